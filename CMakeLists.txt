@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(dyret_workbench VERSION 0.1.0 DESCRIPTION "Gait and morphology workbench for the DyRET robot"
+        LANGUAGES CXX)
+
+option(DYRET_BUILD_GUI "Build the Qt workbench and the widget library" ON)
+option(DYRET_BUILD_TESTS "Build the test suite" ON)
+option(DYRET_ENABLE_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(DyretHelpers)
+
+# Where the bundled robot, gaits and presets live: the source tree while developing, the
+# installed share directory otherwise (engine/core/resource_paths.cpp looks in both).
+set(DYRET_SOURCE_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+set(DYRET_INSTALL_RESOURCE_DIR "${CMAKE_INSTALL_DATADIR}/dyret-workbench/resources")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+if(DYRET_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Svg Test)
+endif()
+
+add_subdirectory(engine)
+if(DYRET_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(DYRET_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY resources/ DESTINATION "${DYRET_INSTALL_RESOURCE_DIR}")
+add_subdirectory(packaging)

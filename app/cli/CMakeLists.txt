@@ -1,0 +1,11 @@
+add_executable(dyret-cli
+  main.cpp
+  cli_support.cpp
+  gait_commands.cpp
+  ik_command.cpp
+  model_command.cpp
+)
+dyret_configure_target(dyret-cli)
+target_link_libraries(dyret-cli PRIVATE dyret::engine CLI11::CLI11)
+target_compile_definitions(dyret-cli PRIVATE DYRET_VERSION="${PROJECT_VERSION}")
+install(TARGETS dyret-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

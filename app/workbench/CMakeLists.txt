@@ -1,0 +1,13 @@
+add_library(dyret_workbench_app STATIC
+  main_window.cpp
+  main_window.h
+)
+dyret_configure_target(dyret_workbench_app)
+set_target_properties(dyret_workbench_app PROPERTIES AUTOMOC ON)
+target_link_libraries(dyret_workbench_app PUBLIC dyret::widgets dyret::engine Qt5::Widgets)
+target_compile_definitions(dyret_workbench_app PUBLIC DYRET_VERSION="${PROJECT_VERSION}")
+
+add_executable(dyret-workbench main.cpp)
+dyret_configure_target(dyret-workbench)
+target_link_libraries(dyret-workbench PRIVATE dyret_workbench_app)
+install(TARGETS dyret-workbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,39 @@
+# dyret_engine: everything the workbench does, with no Qt at all (not even QtCore).
+add_library(dyret_engine STATIC)
+add_library(dyret::engine ALIAS dyret_engine)
+dyret_configure_target(dyret_engine)
+
+target_sources(dyret_engine PRIVATE
+  core/format.cpp
+  core/leg.cpp
+  core/resource_paths.cpp
+  model/morphology.cpp
+  model/robot_model.cpp
+  model/urdf_loader.cpp
+  kinematics/gait_analysis.cpp
+  kinematics/leg_kinematics.cpp
+  gait/complexity_map.cpp
+  gait/foot_path.cpp
+  gait/gait_fields.cpp
+  gait/gait_params.cpp
+  gait/gait_planner.cpp
+  gait/ground_height.cpp
+  gait/leg_phases.cpp
+  gait/looping_spline.cpp
+  gait/wag.cpp
+  io/dyret_ros_format.cpp
+  io/gait_file.cpp
+  io/json_reports.cpp
+  io/morphology_option.cpp
+  io/strict_yaml.cpp
+)
+
+# Includes are rooted at the repository: #include "engine/model/robot_model.h".
+target_include_directories(dyret_engine PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(dyret_engine
+  PUBLIC Eigen3::Eigen
+  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(dyret_engine PRIVATE
+  DYRET_SOURCE_RESOURCE_DIR="${DYRET_SOURCE_RESOURCE_DIR}"
+  DYRET_INSTALL_RESOURCE_DIR="${DYRET_INSTALL_RESOURCE_DIR}"
+  DYRET_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,30 @@
+#include "engine/core/format.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace dyret {
+
+std::string formatNumber(double value) {
+  if (std::isnan(value)) {
+    return "nan";
+  }
+  if (std::isinf(value)) {
+    return value > 0 ? "inf" : "-inf";
+  }
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string formatFixed(double value, int decimals) {
+  if (!std::isfinite(value)) {
+    return formatNumber(value);
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
+  return buffer;
+}
+
+}  // namespace dyret

@@ -1,0 +1,98 @@
+#include "engine/kinematics/gait_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "engine/core/angles.h"
+#include "engine/model/servo_spec.h"
+
+namespace dyret {
+
+std::array<LegGeometry, 4> legGeometries(const RobotModel& model, const Morphology& morphology) {
+  std::array<LegGeometry, 4> legs;
+  for (Leg leg : kAllLegs) {
+    legs[legIndex(leg)] = LegGeometry::fromModel(model.leg(leg).lengths, morphology.leg(leg));
+  }
+  return legs;
+}
+
+std::array<LegGeometry, 4> dyretLegGeometries(const Morphology& morphology) {
+  std::array<LegGeometry, 4> legs;
+  for (Leg leg : kAllLegs) {
+    legs[legIndex(leg)] = LegGeometry::dyret(morphology.leg(leg));
+  }
+  return legs;
+}
+
+GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometry, 4>& legs,
+                         double voltage_v, int samples, const LegJointLimits& limits) {
+  GaitAnalysis analysis;
+  analysis.samples = std::max(samples, 8);
+  analysis.voltage_v = voltage_v;
+  analysis.guideline_rpm = kServoSpeedGuidelineRpm;
+  analysis.joint_limit_rad = std::min(std::abs(limits.lower_rad), std::abs(limits.upper_rad));
+  for (int joint = 0; joint < 3; ++joint) {
+    analysis.servo_limit_rpm[joint] = servoForJoint(joint).noLoadRpm(voltage_v);
+  }
+  analysis.theoretical_speed_m_per_min = theoreticalSpeedMPerMin(planner.gait());
+  analysis.speed_cap_m_per_min = kTheoreticalSpeedCapMPerMin;
+  analysis.within_speed_cap =
+      analysis.theoretical_speed_m_per_min <= kTheoreticalSpeedCapMPerMin + 1e-9;
+
+  const int n = analysis.samples;
+  // Seconds between neighbouring samples: one period is 1 / f.
+  const double dt_s = 1.0 / (planner.frequencyHz() * n);
+
+  for (Leg leg : kAllLegs) {
+    std::vector<IkResult> ik(n);
+    for (int i = 0; i < n; ++i) {
+      const double phase = double(i) / n;
+      const Eigen::Vector3d target = planner.footTarget(leg, phase);
+      ik[i] = solveLegIk(leg, target, legs[legIndex(leg)], limits);
+      if (ik[i].reachable()) {
+        const double angles[3] = {ik[i].angles.coxa_rad, ik[i].angles.femur_rad,
+                                  ik[i].angles.tibia_rad};
+        for (int joint = 0; joint < 3; ++joint) {
+          analysis.peak_abs_angle_rad[joint] =
+              std::max(analysis.peak_abs_angle_rad[joint], std::abs(angles[joint]));
+        }
+        if (!ik[i].withinLimits()) {
+          ++analysis.joint_limit_samples;
+          analysis.within_joint_limits = false;
+        }
+      } else {
+        ++analysis.unreachable_samples;
+        analysis.reachable = false;
+        if (!analysis.first_unreachable) {
+          analysis.first_unreachable = UnreachableTarget{leg, phase, target, ik[i].status};
+        }
+      }
+    }
+    // Joint speed between neighbours where both have angles.
+    auto& peaks = analysis.peak_rpm_per_leg[legIndex(leg)];
+    for (int i = 0; i < n; ++i) {
+      const IkResult& a = ik[i];
+      const IkResult& b = ik[(i + 1) % n];
+      if (!a.reachable() || !b.reachable()) {
+        continue;
+      }
+      const double deltas[3] = {wrapAngle(b.angles.coxa_rad - a.angles.coxa_rad),
+                                wrapAngle(b.angles.femur_rad - a.angles.femur_rad),
+                                wrapAngle(b.angles.tibia_rad - a.angles.tibia_rad)};
+      for (int joint = 0; joint < 3; ++joint) {
+        peaks[joint] = std::max(peaks[joint], radPerSecToRpm(std::abs(deltas[joint]) / dt_s));
+      }
+    }
+    for (int joint = 0; joint < 3; ++joint) {
+      analysis.peak_rpm[joint] = std::max(analysis.peak_rpm[joint], peaks[joint]);
+    }
+  }
+  for (int joint = 0; joint < 3; ++joint) {
+    analysis.within_guideline &= analysis.peak_rpm[joint] <= analysis.guideline_rpm;
+    analysis.within_servo_limits &= analysis.peak_rpm[joint] <= analysis.servo_limit_rpm[joint];
+  }
+  return analysis;
+}
+
+}  // namespace dyret

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "engine/gait/gait_planner.h"
+#include "engine/kinematics/leg_kinematics.h"
+
+namespace dyret {
+
+/// The first foot target of a gait that the leg cannot reach.
+struct UnreachableTarget {
+  Leg leg{Leg::kFrontLeft};
+  double gait_phase{0.0};
+  Eigen::Vector3d target_mm{Eigen::Vector3d::Zero()};
+  IkStatus status{IkStatus::kOutOfReach};
+};
+
+/// Feasibility of a gait on a morphology, over one period.
+struct GaitAnalysis {
+  int samples{0};
+  double voltage_v{0.0};
+
+  bool reachable{true};  ///< every sampled foot target of every leg has an IK solution
+  int unreachable_samples{0};
+  std::optional<UnreachableTarget> first_unreachable;
+
+  /// Samples whose angles leave the joint limits (+-1.57 rad on DyRET), and the largest |angle|
+  /// of each joint (coxa, femur, tibia) over all legs.
+  bool within_joint_limits{true};
+  int joint_limit_samples{0};
+  std::array<double, 3> peak_abs_angle_rad{};
+  double joint_limit_rad{0.0};
+
+  /// Peak speed of each joint (coxa, femur, tibia) of each leg (rpm), and over all legs.
+  std::array<std::array<double, 3>, 4> peak_rpm_per_leg{};
+  std::array<double, 3> peak_rpm{};
+  double guideline_rpm{0.0};                ///< 25 rpm, what hand-designed gaits kept to
+  std::array<double, 3> servo_limit_rpm{};  ///< no-load speed of each joint's servo at voltage_v
+  bool within_guideline{true};
+  bool within_servo_limits{true};
+
+  double theoretical_speed_m_per_min{0.0};  ///< step length x frequency
+  double speed_cap_m_per_min{0.0};          ///< 10 m/min
+  bool within_speed_cap{true};
+
+  bool feasible() const { return reachable && within_servo_limits; }
+};
+
+/// Each leg's effective link lengths for a morphology, from the model's base lengths.
+std::array<LegGeometry, 4> legGeometries(const RobotModel& model, const Morphology& morphology);
+/// The same with the DyRET controller's lengths (72 / 185 / 255 mm).
+std::array<LegGeometry, 4> dyretLegGeometries(const Morphology& morphology);
+
+/// Samples one period at `samples` evenly spaced gait phases: IK of every foot target, joint
+/// speeds from the differences between neighbouring samples (wrapping around the period).
+GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometry, 4>& legs,
+                         double voltage_v = 14.8, int samples = 1000,
+                         const LegJointLimits& limits = {});
+
+}  // namespace dyret

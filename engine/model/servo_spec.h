@@ -1,0 +1,46 @@
+#pragma once
+
+#include <algorithm>
+#include <string_view>
+
+namespace dyret {
+
+/// Datasheet figures of a Dynamixel servo at two supply voltages; values in between and around
+/// (10-16 V) follow the straight line through them, the usual servo model.
+struct ServoSpec {
+  std::string_view name;
+  double stall_torque_nm_at_12v;
+  double stall_torque_nm_at_14v8;
+  double no_load_rpm_at_12v;
+  double no_load_rpm_at_14v8;
+  double stall_current_a_at_12v;
+  double stall_current_a_at_14v8;
+
+  static constexpr double interpolate(double at_12v, double at_14v8, double voltage_v) {
+    return std::max(0.0, at_12v + (at_14v8 - at_12v) * (voltage_v - 12.0) / (14.8 - 12.0));
+  }
+  constexpr double stallTorqueNm(double voltage_v) const {
+    return interpolate(stall_torque_nm_at_12v, stall_torque_nm_at_14v8, voltage_v);
+  }
+  constexpr double noLoadRpm(double voltage_v) const {
+    return interpolate(no_load_rpm_at_12v, no_load_rpm_at_14v8, voltage_v);
+  }
+  constexpr double stallCurrentA(double voltage_v) const {
+    return interpolate(stall_current_a_at_12v, stall_current_a_at_14v8, voltage_v);
+  }
+};
+
+/// Hip (coxa) servo: MX-64AT (thesis, P3 table).
+inline constexpr ServoSpec kMx64at{"MX-64AT", 6.0, 7.3, 63.0, 78.0, 4.1, 5.2};
+/// Femur and tibia servo: MX-106 (datasheet values as given in the thesis brief).
+inline constexpr ServoSpec kMx106{"MX-106", 8.4, 10.0, 45.0, 55.0, 5.2, 6.3};
+
+/// Index 0 coxa, 1 femur, 2 tibia.
+constexpr const ServoSpec& servoForJoint(int joint_in_leg) {
+  return joint_in_leg == 0 ? kMx64at : kMx106;
+}
+
+/// The guideline hand-designed gaits kept to: servo speed under 25 rpm.
+inline constexpr double kServoSpeedGuidelineRpm = 25.0;
+
+}  // namespace dyret

@@ -1,0 +1,10 @@
+# Packaging: a Debian package of the two executables and the resources.
+set(CPACK_PACKAGE_NAME "dyret-workbench")
+set(CPACK_PACKAGE_VENDOR "DyRET Workbench")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_GENERATOR "DEB")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "DyRET Workbench developers")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

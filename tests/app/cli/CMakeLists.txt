@@ -1,0 +1,4 @@
+# Runs the real dyret-cli binary and checks its output and exit codes.
+dyret_add_gtest(cli_tests SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
+add_dependencies(cli_tests dyret-cli)

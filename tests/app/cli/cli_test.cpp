@@ -1,0 +1,190 @@
+// Runs the real dyret-cli and checks output and exit codes (0 ok, 2 bad input).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/support/test_paths.h"
+
+namespace dyret {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+CliRun cli(const std::string& args) {
+  // Tests run in parallel processes: each gets its own scratch folder.
+  static const auto dir = test::scratchDir("cli-" + std::to_string(getpid()));
+  const auto out = dir / "out.txt";
+  const auto err = dir / "err.txt";
+  const std::string command = std::string(DYRET_CLI_PATH) + " " + args + " >" + out.string() +
+                              " 2>" + err.string() + " </dev/null";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string preset(const std::string& name) { return test::gaitPreset(name).string(); }
+
+TEST(Cli, IkPrintsTheRestPoseAngles) {
+  const CliRun run = cli("ik --leg FL --target -80,0,-485");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(json["reachable"].get<bool>());
+  EXPECT_NEAR(json["coxa_rad"].get<double>(), 0.1635, 1e-3);
+  EXPECT_NEAR(json["femur_rad"].get<double>(), 0.3611, 1e-3);
+  EXPECT_NEAR(json["tibia_rad"].get<double>(), -0.6203, 1e-3);
+}
+
+TEST(Cli, IkUnreachableIsAResult) {
+  const CliRun run = cli("ik --leg BR --target 80,0,-700");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_FALSE(nlohmann::json::parse(run.out)["reachable"].get<bool>());
+  // With the longest legs the same target is reachable.
+  const CliRun longer = cli("ik --leg BR --target 80,0,-600 --femur-ext 50 --tibia-ext 95");
+  EXPECT_TRUE(nlohmann::json::parse(longer.out)["reachable"].get<bool>());
+}
+
+TEST(Cli, BadArgumentsExitTwoWithTheReason) {
+  const struct {
+    const char* args;
+    const char* reason;
+  } cases[] = {
+      {"ik --leg XX --target 0,0,-400", "--leg"},
+      {"ik --leg FL --target 1,2", "--target"},
+      {"ik --leg FL --target a,b,c", "--target"},
+      {"ik --leg FL --target 0,0,-400 --femur-ext 60", "--femur-ext"},
+      {"ik --leg FL --target 0,0,-400 --tibia-ext -1", "--tibia-ext"},
+      {"ik --leg FL", "--target"},
+      {"nosuchcommand", ""},
+      {"", ""},
+      {"gait show /nonexistent.yaml", "no such file"},
+      {"gait convert x.yaml --to xml", "--to"},
+      {"gait trajectory /nonexistent.yaml --samples 0", "--samples"},
+      {"model show /nonexistent.urdf", "no such file"},
+      {"model show --morphology medium", "--morphology"},
+  };
+  for (const auto& c : cases) {
+    const CliRun run = cli(c.args);
+    EXPECT_EQ(run.exit_code, 2) << c.args << ": " << run.err;
+    EXPECT_NE(run.err.find(c.reason), std::string::npos) << c.args << ": " << run.err;
+    EXPECT_EQ(run.out, "") << c.args;
+  }
+}
+
+TEST(Cli, ModelShowPrintsTheBundledRobot) {
+  const CliRun run = cli("model show");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("dyret"), std::string::npos);
+  EXPECT_NE(run.out.find("5.186 kg"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("72.0 / 185.0 / 255.0"), std::string::npos) << run.out;
+  const CliRun tall = cli("model show --morphology tall --json");
+  ASSERT_EQ(tall.exit_code, 0) << tall.err;
+  const auto json = nlohmann::json::parse(tall.out);
+  EXPECT_EQ(json["legs"].size(), 4U);
+  EXPECT_NEAR(json["legs"][0]["femur_mm"].get<double>(), 225.0, 1e-9);
+  EXPECT_NEAR(json["legs"][0]["tibia_mm"].get<double>(), 331.0, 1e-9);
+}
+
+TEST(Cli, ModelShowRejectsAMalformedAndANonQuadrupedUrdf) {
+  const auto dir = test::scratchDir("cli-urdf");
+  std::ofstream(dir / "broken.urdf") << "<robot name=\"x\"><link name=\"a\"></robot>";
+  std::ofstream(dir / "single.urdf") << "<robot name=\"x\"><link name=\"a\"/></robot>";
+  const CliRun broken = cli("model show " + (dir / "broken.urdf").string());
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_NE(broken.err.find("broken.urdf: invalid URDF"), std::string::npos) << broken.err;
+  const CliRun single = cli("model show " + (dir / "single.urdf").string());
+  EXPECT_EQ(single.exit_code, 2);
+  EXPECT_NE(single.err.find("not a DyRET-style quadruped"), std::string::npos) << single.err;
+}
+
+TEST(Cli, GaitShowAnalysesThePreset) {
+  const CliRun run = cli("gait show " + preset("p2-base"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("theoretical speed  3.053 m/min"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("every foot target reachable"), std::string::npos) << run.out;
+  const CliRun json = cli("gait show " + preset("p2-base") + " --json --voltage 12");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto parsed = nlohmann::json::parse(json.out);
+  EXPECT_NEAR(parsed["joints"]["coxa"]["servo_limit_rpm"].get<double>(), 63.0, 1e-9);
+  EXPECT_TRUE(parsed["reachable"].get<bool>());
+}
+
+TEST(Cli, GaitShowRejectsABadFileWithItsLine) {
+  const auto dir = test::scratchDir("cli-gait");
+  std::ofstream(dir / "bad.yaml") << "format: dyret-gait/1\ncontroller: high_level\ngait:\n"
+                                     "  step_length_mm: 900\n";
+  const CliRun run = cli("gait show " + (dir / "bad.yaml").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("bad.yaml:4: gait.step_length_mm: 900 is outside"), std::string::npos)
+      << run.err;
+}
+
+TEST(Cli, GaitTrajectoryCsv) {
+  const CliRun run = cli("gait trajectory " + preset("p2-base") + " --samples 10");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::istringstream lines(run.out);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "phase,leg,x_mm,y_mm,z_mm,coxa_rad,femur_rad,tibia_rad");
+  int rows = 0;
+  std::string first;
+  while (std::getline(lines, line)) {
+    if (rows == 0) {
+      first = line;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 40);
+  // FL at phase 0: front ground point, spread outwards, on the ground, with the wag at t = 0.
+  EXPECT_EQ(first.rfind("0,FL,-86.9", 0), 0U) << first;
+  EXPECT_NE(first.find(",97.4"), std::string::npos) << first;
+  EXPECT_NE(first.find(",-430.0000,"), std::string::npos) << first;
+  // Unreachable targets print nan: a ground far below the legs.
+  const auto dir = test::scratchDir("cli-trajectory");
+  std::ofstream(dir / "deep.yaml") << "format: dyret-gait/1\ncontroller: high_level\n"
+                                      "gait: {step_length_mm: 185, step_height_mm: 75, "
+                                      "step_smoothing_mm: 50, frequency_hz: 0.275, "
+                                      "lift_duration: 0.2, wag_phase: 0, wag_amplitude_x_mm: 15, "
+                                      "wag_amplitude_y_mm: 10}\nground_height_mm: -700\n";
+  const CliRun deep = cli("gait trajectory " + (dir / "deep.yaml").string() + " --samples 4");
+  ASSERT_EQ(deep.exit_code, 0) << deep.err;
+  EXPECT_NE(deep.out.find(",nan,nan,nan"), std::string::npos) << deep.out;
+}
+
+TEST(Cli, GaitConvertRoundTrips) {
+  const auto dir = test::scratchDir("cli-convert");
+  const CliRun json = cli("gait convert " + preset("conservative-individual") + " --to json --out " +
+                       (dir / "g.json").string());
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const CliRun yaml = cli("gait convert " + (dir / "g.json").string() + " --to yaml");
+  ASSERT_EQ(yaml.exit_code, 0) << yaml.err;
+  const CliRun direct = cli("gait convert " + preset("conservative-individual") + " --to yaml");
+  EXPECT_EQ(yaml.out, direct.out);
+  const CliRun ros = cli("gait convert " + preset("p2-base") + " --to dyret-ros");
+  ASSERT_EQ(ros.exit_code, 0) << ros.err;
+  EXPECT_NE(ros.out.find("gaitType: highLevelSplineGait"), std::string::npos);
+  EXPECT_NE(ros.out.find("femurLengths: [0]"), std::string::npos);
+}
+
+TEST(Cli, HelpAndVersionExitZero) {
+  EXPECT_EQ(cli("--help").exit_code, 0);
+  EXPECT_EQ(cli("--version").exit_code, 0);
+  EXPECT_EQ(cli("gait trajectory --help").exit_code, 0);
+}
+
+}  // namespace
+}  // namespace dyret

@@ -1,0 +1,30 @@
+dyret_add_gtest(engine_core_tests SOURCES
+  core/format_test.cpp
+  core/leg_test.cpp
+  core/angles_test.cpp)
+
+dyret_add_gtest(engine_model_tests SOURCES
+  model/urdf_loader_test.cpp
+  model/morphology_test.cpp
+  model/servo_spec_test.cpp)
+
+dyret_add_gtest(engine_kinematics_tests SOURCES
+  kinematics/leg_kinematics_test.cpp
+  kinematics/gait_analysis_test.cpp)
+
+dyret_add_gtest(engine_gait_tests SOURCES
+  gait/complexity_map_test.cpp
+  gait/foot_path_test.cpp
+  gait/gait_fields_test.cpp
+  gait/gait_planner_test.cpp
+  gait/ground_height_test.cpp
+  gait/leg_phases_test.cpp
+  gait/looping_spline_test.cpp
+  gait/wag_test.cpp)
+
+dyret_add_gtest(engine_io_tests SOURCES
+  io/dyret_ros_format_test.cpp
+  io/gait_file_test.cpp
+  io/gait_file_errors_test.cpp
+  io/gait_file_fuzz_test.cpp
+  io/morphology_option_test.cpp)

@@ -1,0 +1,104 @@
+#include "engine/gait/gait_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/gait/wag.h"
+
+namespace dyret {
+namespace {
+
+HighLevelGait withoutWag() {
+  HighLevelGait gait;
+  gait.wag_amplitude_x_mm = 0;
+  gait.wag_amplitude_y_mm = 0;
+  return gait;
+}
+
+TEST(GaitPlanner, SpreadsAndMirrorsTheFeet) {
+  const GaitPlanner planner(withoutWag(), Morphology{});
+  // FL at leg phase 0 sits on the front ground point, 80 mm outwards.
+  const Eigen::Vector3d fl = planner.footTarget(Leg::kFrontLeft, 0.0);
+  EXPECT_NEAR(fl.x(), -80.0, 1e-9);
+  EXPECT_NEAR(fl.y(), 92.5, 1e-9);
+  EXPECT_NEAR(fl.z(), -430.0, 1e-9);
+  // FR is half a period later; right legs are mirrored (outwards is +x).
+  const Eigen::Vector3d fr = planner.footTarget(Leg::kFrontRight, 0.5);
+  EXPECT_NEAR(fr.x(), 80.0, 1e-9);
+  EXPECT_NEAR(fr.y(), 92.5, 1e-9);
+  // A spline point with x = +10 (inwards) lands 70 mm from the coxa on both sides.
+  VariableComplexityGait inward;
+  inward.air2_mm = {10, 0, 50};
+  const GaitPlanner vc(inward, Morphology{});
+  double left_min = 1e9, right_max = -1e9;
+  for (int i = 0; i < 1000; ++i) {
+    left_min = std::min(left_min, std::abs(vc.footTarget(Leg::kFrontLeft, i / 1000.0).x()));
+    right_max = std::max(right_max, -std::abs(vc.footTarget(Leg::kFrontRight, i / 1000.0).x()));
+  }
+  EXPECT_NEAR(left_min, 70.0, 0.1);
+  EXPECT_NEAR(-right_max, 70.0, 0.1);
+}
+
+TEST(GaitPlanner, FeetNeverGoBelowTheGround) {
+  const Morphology tall = Morphology::fractionOfRange(0.8, MorphologyLimits{});
+  const GaitPlanner planner(HighLevelGait{}, tall);
+  for (Leg leg : kAllLegs) {
+    EXPECT_NEAR(planner.groundHeightMm(leg), -430 - 0.8 * (40 + 76), 1e-9);
+    double lowest = 0.0;
+    for (int i = 0; i < 1000; ++i) {
+      lowest = std::min(lowest, planner.footTarget(leg, i / 1000.0).z());
+    }
+    EXPECT_NEAR(lowest, planner.groundHeightMm(leg), 1e-9);
+  }
+}
+
+TEST(GaitPlanner, OneFootInTheAirAtATime) {
+  const GaitPlanner planner(HighLevelGait{}, Morphology{});
+  for (int i = 0; i < 1000; ++i) {
+    int in_air = 0;
+    for (Leg leg : kAllLegs) {
+      in_air += planner.inSwing(leg, i / 1000.0) ? 1 : 0;
+    }
+    EXPECT_LE(in_air, 1);
+  }
+}
+
+TEST(GaitPlanner, WagIsAddedToEveryFoot) {
+  const HighLevelGait gait;  // base gait, Ax 15, Ay 10
+  const GaitPlanner with(gait, Morphology{});
+  const GaitPlanner without(withoutWag(), Morphology{});
+  for (double t : {0.0, 0.13, 0.5, 0.77}) {
+    const Eigen::Vector2d wag = wagOffset(wagParams(gait), t);
+    for (Leg leg : kAllLegs) {
+      const Eigen::Vector3d d = with.footTarget(leg, t) - without.footTarget(leg, t);
+      EXPECT_NEAR(d.x(), wag.x(), 1e-9);
+      EXPECT_NEAR(d.y(), wag.y(), 1e-9);
+      EXPECT_NEAR(d.z(), 0.0, 1e-9);
+    }
+  }
+}
+
+TEST(GaitPlanner, StanceFeetMoveBackwardsForwardAndForwardsInReverse) {
+  const GaitPlanner forward(withoutWag(), Morphology{});
+  const GaitPlanner reverse(withoutWag(), Morphology{}, {}, WalkDirection::kReverse);
+  for (Leg leg : kAllLegs) {
+    for (const GaitPlanner* p : {&forward, &reverse}) {
+      // A phase early in this leg's stance.
+      const double t0 = 0.1 - legPhaseOffset(leg, p->direction());
+      const double dy = p->footTarget(leg, t0 + 0.01).y() - p->footTarget(leg, t0).y();
+      if (p == &forward) {
+        EXPECT_LT(dy, 0.0);
+      } else {
+        EXPECT_GT(dy, 0.0);
+      }
+    }
+  }
+}
+
+TEST(GaitPlanner, RestTargetsStandUnderTheHips) {
+  const GaitPlanner planner(HighLevelGait{}, Morphology{}, GroundHeightRule::fixed(-485));
+  EXPECT_EQ(planner.restTarget(Leg::kFrontLeft), Eigen::Vector3d(-80, 0, -485));
+  EXPECT_EQ(planner.restTarget(Leg::kBackRight), Eigen::Vector3d(80, 0, -485));
+}
+
+}  // namespace
+}  // namespace dyret
