@@ -11,7 +11,10 @@
 namespace dyret {
 
 RobotSummaryWidget::RobotSummaryWidget(QWidget* parent)
-    : QWidget(parent), title_(new QLabel(this)), details_(new QLabel(this)), legs_(new QTableWidget(this)) {
+    : QWidget(parent),
+      title_(new QLabel(this)),
+      details_(new QLabel(this)),
+      legs_(new QTableWidget(this)) {
   QFont title_font = title_->font();
   title_font.setPointSizeF(title_font.pointSizeF() * 1.8);
   title_font.setBold(true);
@@ -20,8 +23,8 @@ RobotSummaryWidget::RobotSummaryWidget(QWidget* parent)
   details_->setWordWrap(true);
 
   legs_->setColumnCount(6);
-  legs_->setHorizontalHeaderLabels({"Leg", "Hip (mm)", "Coxa offset (mm)", "Femur (mm)",
-                                    "Tibia (mm)", "Joints"});
+  legs_->setHorizontalHeaderLabels(
+      {"Leg", "Hip (mm)", "Coxa offset (mm)", "Femur (mm)", "Tibia (mm)", "Joints"});
   legs_->verticalHeader()->hide();
   legs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   legs_->horizontalHeader()->setStretchLastSection(true);
@@ -68,6 +71,8 @@ void RobotSummaryWidget::showRobot(const RobotModel& model, const Morphology& mo
   }
 }
 
-QString RobotSummaryWidget::robotName() const { return title_->text(); }
+QString RobotSummaryWidget::robotName() const {
+  return title_->text();
+}
 
 }  // namespace dyret

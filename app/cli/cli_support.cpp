@@ -14,7 +14,8 @@ Eigen::Vector3d parseVector3(const std::string& text, const std::string& option_
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     // Allow spaces around the numbers ("-80, 0, -485").
     part.erase(0, part.find_first_not_of(' '));
     part.erase(part.find_last_not_of(' ') + 1);
@@ -44,6 +45,8 @@ void checkRange(double value, double min, double max, const std::string& option_
   }
 }
 
-MorphologyLimits dyretLimits() { return MorphologyLimits{}; }
+MorphologyLimits dyretLimits() {
+  return MorphologyLimits{};
+}
 
 }  // namespace dyret::cli

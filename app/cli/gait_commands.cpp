@@ -48,9 +48,9 @@ void printGait(const GaitFile& file, const Morphology& morphology, const GaitAna
               std::string(legCode(order.legs[2])).c_str(),
               std::string(legCode(order.legs[3])).c_str());
   if (file.provenance) {
-    std::printf("provenance     run %s, individual %s\n", file.provenance->run.c_str(),
-                file.provenance->individual ? std::to_string(*file.provenance->individual).c_str()
-                                            : "-");
+    std::printf(
+        "provenance     run %s, individual %s\n", file.provenance->run.c_str(),
+        file.provenance->individual ? std::to_string(*file.provenance->individual).c_str() : "-");
   }
 
   std::printf("\nanalysis (one period, %d samples, %s V)\n", analysis.samples,
@@ -63,22 +63,25 @@ void printGait(const GaitFile& file, const Morphology& morphology, const GaitAna
     std::printf("  reachability       every foot target reachable\n");
   } else {
     const auto& u = *analysis.first_unreachable;
-    std::printf("  reachability       UNREACHABLE at %d samples; first: leg %s at phase %s, "
-                "target (%s, %s, %s) mm, %s\n",
-                analysis.unreachable_samples, std::string(legCode(u.leg)).c_str(),
-                formatFixed(u.gait_phase, 3).c_str(), formatFixed(u.target_mm.x(), 1).c_str(),
-                formatFixed(u.target_mm.y(), 1).c_str(), formatFixed(u.target_mm.z(), 1).c_str(),
-                std::string(ikStatusName(u.status)).c_str());
+    std::printf(
+        "  reachability       UNREACHABLE at %d samples; first: leg %s at phase %s, "
+        "target (%s, %s, %s) mm, %s\n",
+        analysis.unreachable_samples, std::string(legCode(u.leg)).c_str(),
+        formatFixed(u.gait_phase, 3).c_str(), formatFixed(u.target_mm.x(), 1).c_str(),
+        formatFixed(u.target_mm.y(), 1).c_str(), formatFixed(u.target_mm.z(), 1).c_str(),
+        std::string(ikStatusName(u.status)).c_str());
   }
   if (analysis.within_joint_limits) {
-    std::printf("  joint limits       within +-%s rad\n", formatNumber(analysis.joint_limit_rad).c_str());
+    std::printf("  joint limits       within +-%s rad\n",
+                formatNumber(analysis.joint_limit_rad).c_str());
   } else {
-    std::printf("  joint limits       beyond +-%s rad at %d samples (peak |angle| coxa %s, femur %s, "
-                "tibia %s rad)\n",
-                formatNumber(analysis.joint_limit_rad).c_str(), analysis.joint_limit_samples,
-                formatFixed(analysis.peak_abs_angle_rad[0], 3).c_str(),
-                formatFixed(analysis.peak_abs_angle_rad[1], 3).c_str(),
-                formatFixed(analysis.peak_abs_angle_rad[2], 3).c_str());
+    std::printf(
+        "  joint limits       beyond +-%s rad at %d samples (peak |angle| coxa %s, femur %s, "
+        "tibia %s rad)\n",
+        formatNumber(analysis.joint_limit_rad).c_str(), analysis.joint_limit_samples,
+        formatFixed(analysis.peak_abs_angle_rad[0], 3).c_str(),
+        formatFixed(analysis.peak_abs_angle_rad[1], 3).c_str(),
+        formatFixed(analysis.peak_abs_angle_rad[2], 3).c_str());
   }
   const char* names[3] = {"coxa", "femur", "tibia"};
   for (int j = 0; j < 3; ++j) {
@@ -113,8 +116,9 @@ void registerGaitCommands(CLI::App& app) {
   };
   auto show_options = std::make_shared<ShowOptions>();
   CLI::App* show = gait->add_subcommand(
-      "show", "Validate a gait file; print its parameters and analysis (theoretical speed, "
-              "reachability, peak joint speeds against the limits)");
+      "show",
+      "Validate a gait file; print its parameters and analysis (theoretical speed, "
+      "reachability, peak joint speeds against the limits)");
   show->add_option("file", show_options->file, "gait file (YAML, JSON or DyRET ROS)")->required();
   show->add_option("--morphology", show_options->morphology,
                    "override the file's: short, tall, F,T or F,T x 4 (FL, FR, BR, BL)");
@@ -144,8 +148,9 @@ void registerGaitCommands(CLI::App& app) {
   };
   auto trajectory_options = std::make_shared<TrajectoryOptions>();
   CLI::App* trajectory = gait->add_subcommand(
-      "trajectory", "CSV of the foot targets (leg frame, mm; wag included) and their IK angles "
-                    "(rad; nan where unreachable) at N evenly spaced gait phases");
+      "trajectory",
+      "CSV of the foot targets (leg frame, mm; wag included) and their IK angles "
+      "(rad; nan where unreachable) at N evenly spaced gait phases");
   trajectory->add_option("file", trajectory_options->file, "gait file")->required();
   trajectory->add_option("--samples", trajectory_options->samples, "phases in [0, 1) (1..100000)");
   trajectory->add_option("--morphology", trajectory_options->morphology,
@@ -164,9 +169,9 @@ void registerGaitCommands(CLI::App& app) {
         const Eigen::Vector3d p = planner.footTarget(leg, phase);
         const IkResult ik = solveLegIk(leg, p, legs[legIndex(leg)]);
         const double nan = std::nan("");
-        out += formatNumber(phase) + "," + std::string(legCode(leg)) + "," +
-               formatFixed(p.x(), 4) + "," + formatFixed(p.y(), 4) + "," + formatFixed(p.z(), 4) +
-               "," + fixedOrNan(ik.reachable() ? ik.angles.coxa_rad : nan, 6) + "," +
+        out += formatNumber(phase) + "," + std::string(legCode(leg)) + "," + formatFixed(p.x(), 4) +
+               "," + formatFixed(p.y(), 4) + "," + formatFixed(p.z(), 4) + "," +
+               fixedOrNan(ik.reachable() ? ik.angles.coxa_rad : nan, 6) + "," +
                fixedOrNan(ik.reachable() ? ik.angles.femur_rad : nan, 6) + "," +
                fixedOrNan(ik.reachable() ? ik.angles.tibia_rad : nan, 6) + "\n";
       }
@@ -181,9 +186,10 @@ void registerGaitCommands(CLI::App& app) {
     std::string out;
   };
   auto convert_options = std::make_shared<ConvertOptions>();
-  CLI::App* convert = gait->add_subcommand(
-      "convert", "Convert a gait file between YAML, JSON and the DyRET robot's ROS gait "
-                 "configuration");
+  CLI::App* convert =
+      gait->add_subcommand("convert",
+                           "Convert a gait file between YAML, JSON and the DyRET robot's ROS gait "
+                           "configuration");
   convert->add_option("file", convert_options->file, "gait file")->required();
   convert->add_option("--to", convert_options->to, "yaml, json or dyret-ros")->required();
   convert->add_option("--out", convert_options->out, "write here instead of standard output");

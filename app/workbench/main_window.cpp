@@ -26,7 +26,8 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
     robot_ = std::make_unique<RobotModel>(loadRobotModel(urdf_path.toStdString()));
     summary_->showRobot(*robot_, Morphology{}, urdf_path);
     setWindowTitle(tr("DyRET Workbench — %1").arg(QString::fromStdString(robot_->name())));
-    statusBar()->showMessage(tr("Simulation: %1 loaded").arg(QString::fromStdString(robot_->name())));
+    statusBar()->showMessage(
+        tr("Simulation: %1 loaded").arg(QString::fromStdString(robot_->name())));
   } catch (const Error& e) {
     setWindowTitle(tr("DyRET Workbench"));
     statusBar()->showMessage(QString::fromStdString(e.what()));

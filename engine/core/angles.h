@@ -16,7 +16,11 @@ inline double wrapAngle(double angle_rad) {
   return wrapped - kPi;
 }
 
-inline constexpr double radPerSecToRpm(double rad_per_s) { return rad_per_s * 60.0 / (2.0 * kPi); }
-inline constexpr double rpmToRadPerSec(double rpm) { return rpm * 2.0 * kPi / 60.0; }
+inline constexpr double radPerSecToRpm(double rad_per_s) {
+  return rad_per_s * 60.0 / (2.0 * kPi);
+}
+inline constexpr double rpmToRadPerSec(double rpm) {
+  return rpm * 2.0 * kPi / 60.0;
+}
 
 }  // namespace dyret

@@ -13,9 +13,15 @@ enum class Leg { kFrontLeft = 0, kFrontRight = 1, kBackRight = 2, kBackLeft = 3 
 inline constexpr std::array<Leg, 4> kAllLegs = {Leg::kFrontLeft, Leg::kFrontRight, Leg::kBackRight,
                                                 Leg::kBackLeft};
 
-constexpr int legIndex(Leg leg) { return static_cast<int>(leg); }
-constexpr bool isFrontLeg(Leg leg) { return leg == Leg::kFrontLeft || leg == Leg::kFrontRight; }
-constexpr bool isRightLeg(Leg leg) { return leg == Leg::kFrontRight || leg == Leg::kBackRight; }
+constexpr int legIndex(Leg leg) {
+  return static_cast<int>(leg);
+}
+constexpr bool isFrontLeg(Leg leg) {
+  return leg == Leg::kFrontLeft || leg == Leg::kFrontRight;
+}
+constexpr bool isRightLeg(Leg leg) {
+  return leg == Leg::kFrontRight || leg == Leg::kBackRight;
+}
 
 /// "FL", "FR", "BR", "BL".
 std::string_view legCode(Leg leg);

@@ -34,10 +34,13 @@ std::filesystem::path resourceDir() {
       return std::filesystem::weakly_canonical(candidate, error);
     }
   }
-  throw ConfigError("cannot find the workbench resources (set DYRET_RESOURCE_DIR to the "
-                    "'resources' folder)");
+  throw ConfigError(
+      "cannot find the workbench resources (set DYRET_RESOURCE_DIR to the "
+      "'resources' folder)");
 }
 
-std::filesystem::path bundledRobotUrdf() { return resourceDir() / "robots" / "dyret" / "dyret.urdf"; }
+std::filesystem::path bundledRobotUrdf() {
+  return resourceDir() / "robots" / "dyret" / "dyret.urdf";
+}
 
 }  // namespace dyret

@@ -40,18 +40,19 @@ const std::vector<GaitField> kVariableComplexityFields = {
 };
 
 double* highLevelMember(HighLevelGait& g, std::size_t i) {
-  double* members[] = {&g.step_length_mm, &g.step_height_mm, &g.step_smoothing_mm,
-                       &g.frequency_hz,   &g.lift_duration,  &g.wag_phase,
+  double* members[] = {&g.step_length_mm,     &g.step_height_mm,    &g.step_smoothing_mm,
+                       &g.frequency_hz,       &g.lift_duration,     &g.wag_phase,
                        &g.wag_amplitude_x_mm, &g.wag_amplitude_y_mm};
   DYRET_DEMAND(i < std::size(members));
   return members[i];
 }
 
 double* variableComplexityMember(VariableComplexityGait& g, std::size_t i) {
-  double* members[] = {&g.ground_front_y_mm, &g.ground_back_y_mm, &g.air1_mm.x(), &g.air1_mm.y(),
-                       &g.air1_mm.z(),       &g.air2_mm.x(),      &g.air2_mm.y(), &g.air2_mm.z(),
-                       &g.air3_mm.x(),       &g.air3_mm.y(),      &g.air3_mm.z(), &g.lift_duration,
-                       &g.frequency_hz,      &g.wag_phase,        &g.wag_amplitude_x_mm,
+  double* members[] = {&g.ground_front_y_mm,  &g.ground_back_y_mm, &g.air1_mm.x(),
+                       &g.air1_mm.y(),        &g.air1_mm.z(),      &g.air2_mm.x(),
+                       &g.air2_mm.y(),        &g.air2_mm.z(),      &g.air3_mm.x(),
+                       &g.air3_mm.y(),        &g.air3_mm.z(),      &g.lift_duration,
+                       &g.frequency_hz,       &g.wag_phase,        &g.wag_amplitude_x_mm,
                        &g.wag_amplitude_y_mm, &g.spline_scaling};
   DYRET_DEMAND(i < std::size(members));
   return members[i];

@@ -27,7 +27,9 @@ double liftDuration(const GaitParams& gait) {
 
 WagParams wagParams(const GaitParams& gait) {
   return std::visit(
-      [](const auto& g) { return WagParams{g.wag_phase, g.wag_amplitude_x_mm, g.wag_amplitude_y_mm}; },
+      [](const auto& g) {
+        return WagParams{g.wag_phase, g.wag_amplitude_x_mm, g.wag_amplitude_y_mm};
+      },
       gait);
 }
 

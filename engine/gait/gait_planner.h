@@ -21,7 +21,8 @@ inline constexpr double kFootSpreadMm = 80.0;
 class GaitPlanner {
  public:
   GaitPlanner(const GaitParams& gait, const Morphology& morphology,
-              const GroundHeightRule& ground = {}, WalkDirection direction = WalkDirection::kForward);
+              const GroundHeightRule& ground = {},
+              WalkDirection direction = WalkDirection::kForward);
 
   /// Foot target of one leg at gait phase t (periods since the start; any real number).
   Eigen::Vector3d footTarget(Leg leg, double gait_phase) const;

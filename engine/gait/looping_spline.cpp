@@ -12,10 +12,10 @@ namespace {
 
 // 5-point Gauss-Legendre nodes and weights on [-1, 1].
 constexpr std::array<double, 5> kGaussNodes = {0.0, -0.5384693101056831, 0.5384693101056831,
-                                                -0.9061798459386640, 0.9061798459386640};
+                                               -0.9061798459386640, 0.9061798459386640};
 constexpr std::array<double, 5> kGaussWeights = {0.5688888888888889, 0.4786286704993665,
-                                                  0.4786286704993665, 0.2369268850561891,
-                                                  0.2369268850561891};
+                                                 0.4786286704993665, 0.2369268850561891,
+                                                 0.2369268850561891};
 
 double positiveModulo(double value, double period) {
   double r = std::fmod(value, period);
@@ -76,9 +76,8 @@ LoopingSpline::LoopingSpline(std::vector<Eigen::Vector3d> points, double alpha)
     seg.m1 = tangents[(i + 1) % n] * seg.dt;
     seg.cumulative.assign(kSubIntervals + 1, 0.0);
     for (int k = 0; k < kSubIntervals; ++k) {
-      seg.cumulative[k + 1] =
-          seg.cumulative[k] + segmentArcLength(seg, double(k) / kSubIntervals,
-                                               double(k + 1) / kSubIntervals);
+      seg.cumulative[k + 1] = seg.cumulative[k] + segmentArcLength(seg, double(k) / kSubIntervals,
+                                                                   double(k + 1) / kSubIntervals);
     }
     segment_start_length_[i + 1] = segment_start_length_[i] + seg.cumulative.back();
   }
@@ -143,13 +142,13 @@ double LoopingSpline::parameterAtArcLength(double s) const {
   // Segment, then sub-interval, by binary search on the tables.
   const auto seg_it =
       std::upper_bound(segment_start_length_.begin(), segment_start_length_.end(), s);
-  const int i = std::clamp(static_cast<int>(seg_it - segment_start_length_.begin()) - 1, 0,
-                           pointCount() - 1);
+  const int i =
+      std::clamp(static_cast<int>(seg_it - segment_start_length_.begin()) - 1, 0, pointCount() - 1);
   const Segment& seg = segments_[i];
   const double local = s - segment_start_length_[i];
   const auto sub_it = std::upper_bound(seg.cumulative.begin(), seg.cumulative.end(), local);
-  const int k = std::clamp(static_cast<int>(sub_it - seg.cumulative.begin()) - 1, 0,
-                           kSubIntervals - 1);
+  const int k =
+      std::clamp(static_cast<int>(sub_it - seg.cumulative.begin()) - 1, 0, kSubIntervals - 1);
   double lo = double(k) / kSubIntervals;
   double hi = double(k + 1) / kSubIntervals;
   const double target = local - seg.cumulative[k];

@@ -32,7 +32,9 @@ class LoopingSpline {
 
   /// Parameter whose arc length from point 0 is s (s taken modulo the total length).
   double parameterAtArcLength(double s) const;
-  Eigen::Vector3d positionAtArcLength(double s) const { return positionAtParameter(parameterAtArcLength(s)); }
+  Eigen::Vector3d positionAtArcLength(double s) const {
+    return positionAtParameter(parameterAtArcLength(s));
+  }
 
  private:
   struct Segment {

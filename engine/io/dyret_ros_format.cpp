@@ -23,9 +23,9 @@ constexpr double kDefaultDifficultyFactor = 0.5;
 /// The controller's parameter names paired with our values, in the controller's order.
 std::vector<std::pair<std::string, double>> rosParameters(const GaitParams& gait) {
   if (const auto* g = std::get_if<HighLevelGait>(&gait)) {
-    return {{"stepLength", g->step_length_mm},     {"stepHeight", g->step_height_mm},
-            {"smoothing", g->step_smoothing_mm},   {"frequency", g->frequency_hz},
-            {"liftDuration", g->lift_duration},    {"wagPhase", g->wag_phase},
+    return {{"stepLength", g->step_length_mm},         {"stepHeight", g->step_height_mm},
+            {"smoothing", g->step_smoothing_mm},       {"frequency", g->frequency_hz},
+            {"liftDuration", g->lift_duration},        {"wagPhase", g->wag_phase},
             {"wagAmplitude_x", g->wag_amplitude_x_mm}, {"wagAmplitude_y", g->wag_amplitude_y_mm}};
   }
   const auto& g = std::get<VariableComplexityGait>(gait);
@@ -58,18 +58,29 @@ struct FieldRef {
 };
 const std::map<std::string, FieldRef>& rosToField(bool high_level) {
   static const std::map<std::string, FieldRef> kHigh = {
-      {"stepLength", {"step_length_mm", -1}},      {"stepHeight", {"step_height_mm", -1}},
-      {"smoothing", {"step_smoothing_mm", -1}},    {"frequency", {"frequency_hz", -1}},
-      {"liftDuration", {"lift_duration", -1}},     {"wagPhase", {"wag_phase", -1}},
-      {"wagAmplitude_x", {"wag_amplitude_x_mm", -1}}, {"wagAmplitude_y", {"wag_amplitude_y_mm", -1}}};
+      {"stepLength", {"step_length_mm", -1}},
+      {"stepHeight", {"step_height_mm", -1}},
+      {"smoothing", {"step_smoothing_mm", -1}},
+      {"frequency", {"frequency_hz", -1}},
+      {"liftDuration", {"lift_duration", -1}},
+      {"wagPhase", {"wag_phase", -1}},
+      {"wagAmplitude_x", {"wag_amplitude_x_mm", -1}},
+      {"wagAmplitude_y", {"wag_amplitude_y_mm", -1}}};
   static const std::map<std::string, FieldRef> kLow = {
-      {"p0_y", {"ground_front_y_mm", -1}}, {"p1_y", {"ground_back_y_mm", -1}},
-      {"p2_x", {"air1_mm", 0}},            {"p2_y", {"air1_mm", 1}},
-      {"p2_z", {"air1_mm", 2}},            {"p3_x", {"air2_mm", 0}},
-      {"p3_y", {"air2_mm", 1}},            {"p3_z", {"air2_mm", 2}},
-      {"p4_x", {"air3_mm", 0}},            {"p4_y", {"air3_mm", 1}},
-      {"p4_z", {"air3_mm", 2}},            {"liftDuration", {"lift_duration", -1}},
-      {"frequency", {"frequency_hz", -1}}, {"wagPhase", {"wag_phase", -1}},
+      {"p0_y", {"ground_front_y_mm", -1}},
+      {"p1_y", {"ground_back_y_mm", -1}},
+      {"p2_x", {"air1_mm", 0}},
+      {"p2_y", {"air1_mm", 1}},
+      {"p2_z", {"air1_mm", 2}},
+      {"p3_x", {"air2_mm", 0}},
+      {"p3_y", {"air2_mm", 1}},
+      {"p3_z", {"air2_mm", 2}},
+      {"p4_x", {"air3_mm", 0}},
+      {"p4_y", {"air3_mm", 1}},
+      {"p4_z", {"air3_mm", 2}},
+      {"liftDuration", {"lift_duration", -1}},
+      {"frequency", {"frequency_hz", -1}},
+      {"wagPhase", {"wag_phase", -1}},
       {"wagAmplitude_x", {"wag_amplitude_x_mm", -1}},
       {"wagAmplitude_y", {"wag_amplitude_y_mm", -1}},
       {"splineScalingFactor", {"spline_scaling", -1}}};
@@ -107,7 +118,8 @@ std::string formatDyretRos(const GaitFile& file) {
       "DyRET gait configuration (dyret_controller ConfigureGait). The ground height is not part "
       "of it: the robot's controller applies its own rule.");
   out << YAML::BeginMap;
-  out << YAML::Key << "gaitType" << YAML::Value << (high ? kHighLevelType : kVariableComplexityType);
+  out << YAML::Key << "gaitType" << YAML::Value
+      << (high ? kHighLevelType : kVariableComplexityType);
   out << YAML::Key << "liveUpdate" << YAML::Value << false;
   out << YAML::Key << "directionForward" << YAML::Value << true;
   out << YAML::Key << "prepareForGait" << YAML::Value << true;

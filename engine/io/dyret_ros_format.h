@@ -4,7 +4,6 @@
 
 #include "engine/io/gait_file.h"
 
-
 namespace dyret {
 
 /// The DyRET robot's own gait configuration (dyret_controller's ConfigureGait request): gaitType,

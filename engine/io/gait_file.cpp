@@ -18,7 +18,8 @@ using io_detail::MapReader;
 
 namespace {
 
-void checkRange(const MapReader& map, const std::string& key, double value, const GaitField& field) {
+void checkRange(const MapReader& map, const std::string& key, double value,
+                const GaitField& field) {
   if (value < field.min || value > field.max) {
     const std::string unit = field.unit.empty() ? "" : " " + std::string(field.unit);
     map.fail(key, formatNumber(value) + " is outside [" + formatNumber(field.min) + ", " +
@@ -62,9 +63,9 @@ GaitParams readGait(MapReader& map, const std::string& controller) {
       const GaitField& component = fields[i + c];
       if (values[c] < component.min || values[c] > component.max) {
         const char* axis = c == 0 ? "x" : (c == 1 ? "y" : "z");
-        map.fail(key, std::string(axis) + " = " +
-                          formatNumber(values[c]) + " is outside [" + formatNumber(component.min) +
-                          ", " + formatNumber(component.max) + "] mm");
+        map.fail(key, std::string(axis) + " = " + formatNumber(values[c]) + " is outside [" +
+                          formatNumber(component.min) + ", " + formatNumber(component.max) +
+                          "] mm");
       }
       setGaitFieldValue(gait, i + c, values[c]);
     }
@@ -80,8 +81,8 @@ std::array<double, 4> readPerLeg(MapReader& map, const std::string& key) {
   if (node.IsSequence()) {
     const auto list = io_detail::readNumberList(node, map.childPath(key), map.source());
     if (list.size() != 4) {
-      map.fail(key, "expected one number or four [fl, fr, br, bl], got " +
-                        std::to_string(list.size()));
+      map.fail(key,
+               "expected one number or four [fl, fr, br, bl], got " + std::to_string(list.size()));
     }
     std::copy(list.begin(), list.end(), values.begin());
   } else {
@@ -204,7 +205,9 @@ GaitFile readNativeGaitFile(const YAML::Node& document, const std::string& sourc
 
 // ---- writing ----
 
-void emitNumber(YAML::Emitter& out, double value) { out << formatNumber(value); }
+void emitNumber(YAML::Emitter& out, double value) {
+  out << formatNumber(value);
+}
 
 void emitPerLeg(YAML::Emitter& out, const Morphology& m, double LegExtension::*member) {
   if (m.isUniform()) {
@@ -320,8 +323,9 @@ std::string formatJson(const GaitFile& file) {
     }
   }
   json["gait"] = gait;
-  json["morphology"] = {{"femur_extension_mm", perLegJson(file.morphology, &LegExtension::femur_mm)},
-                        {"tibia_extension_mm", perLegJson(file.morphology, &LegExtension::tibia_mm)}};
+  json["morphology"] = {
+      {"femur_extension_mm", perLegJson(file.morphology, &LegExtension::femur_mm)},
+      {"tibia_extension_mm", perLegJson(file.morphology, &LegExtension::tibia_mm)}};
   if (file.ground_height) {
     switch (file.ground_height->kind) {
       case GroundHeightRule::Kind::kThesis:
@@ -338,12 +342,18 @@ std::string formatJson(const GaitFile& file) {
   if (file.provenance) {
     const Provenance& p = *file.provenance;
     nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
-    if (!p.run.empty()) provenance["run"] = p.run;
-    if (p.individual) provenance["individual"] = *p.individual;
-    if (p.generation) provenance["generation"] = *p.generation;
-    if (!p.objectives.empty()) provenance["objectives"] = p.objectives;
-    if (!p.date.empty()) provenance["date"] = p.date;
-    if (!p.tool.empty()) provenance["tool"] = p.tool;
+    if (!p.run.empty())
+      provenance["run"] = p.run;
+    if (p.individual)
+      provenance["individual"] = *p.individual;
+    if (p.generation)
+      provenance["generation"] = *p.generation;
+    if (!p.objectives.empty())
+      provenance["objectives"] = p.objectives;
+    if (!p.date.empty())
+      provenance["date"] = p.date;
+    if (!p.tool.empty())
+      provenance["tool"] = p.tool;
     json["provenance"] = provenance;
   }
   return json.dump(2) + "\n";
@@ -352,9 +362,12 @@ std::string formatJson(const GaitFile& file) {
 }  // namespace
 
 std::optional<GaitFormat> parseGaitFormat(const std::string& name) {
-  if (name == "yaml") return GaitFormat::kYaml;
-  if (name == "json") return GaitFormat::kJson;
-  if (name == "dyret-ros") return GaitFormat::kDyretRos;
+  if (name == "yaml")
+    return GaitFormat::kYaml;
+  if (name == "json")
+    return GaitFormat::kJson;
+  if (name == "dyret-ros")
+    return GaitFormat::kDyretRos;
   return std::nullopt;
 }
 

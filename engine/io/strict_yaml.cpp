@@ -127,9 +127,13 @@ MapReader::MapReader(const YAML::Node& node, std::string path, const std::string
   }
 }
 
-bool MapReader::has(const std::string& key) const { return node_[key].IsDefined(); }
+bool MapReader::has(const std::string& key) const {
+  return node_[key].IsDefined();
+}
 
-std::string MapReader::childPath(const std::string& key) const { return joinPath(path_, key); }
+std::string MapReader::childPath(const std::string& key) const {
+  return joinPath(path_, key);
+}
 
 void MapReader::fail(const std::string& key, const std::string& reason) const {
   const YAML::Node child = node_[key];
@@ -203,7 +207,8 @@ void MapReader::finish() const {
       for (const auto& k : known_) {
         allowed += (allowed.empty() ? "" : ", ") + k;
       }
-      failAt(source_, entry.first, childPath(key), "unknown key (expected one of: " + allowed + ")");
+      failAt(source_, entry.first, childPath(key),
+             "unknown key (expected one of: " + allowed + ")");
     }
   }
 }

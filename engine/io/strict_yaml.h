@@ -65,7 +65,8 @@ class MapReader {
 
 /// A finite number from a plain scalar node.
 double readNumber(const YAML::Node& node, const std::string& path, const std::string& source);
-std::int64_t readInteger(const YAML::Node& node, const std::string& path, const std::string& source);
+std::int64_t readInteger(const YAML::Node& node, const std::string& path,
+                         const std::string& source);
 std::string readString(const YAML::Node& node, const std::string& path, const std::string& source);
 /// A sequence of finite numbers.
 std::vector<double> readNumberList(const YAML::Node& node, const std::string& path,

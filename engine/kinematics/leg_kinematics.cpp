@@ -78,10 +78,10 @@ Eigen::Vector3d legForwardKinematics(const LegAngles& angles, const LegGeometry&
   const double knee = angles.femur_rad + angles.tibia_rad;
   const double s = geometry.coxa_offset_mm + geometry.femur_mm * std::cos(angles.femur_rad) +
                    geometry.tibia_mm * std::cos(knee);
-  return Eigen::Vector3d(-s * std::sin(angles.coxa_rad),
-                         -(geometry.femur_mm * std::sin(angles.femur_rad) +
-                           geometry.tibia_mm * std::sin(knee)),
-                         -s * std::cos(angles.coxa_rad));
+  return Eigen::Vector3d(
+      -s * std::sin(angles.coxa_rad),
+      -(geometry.femur_mm * std::sin(angles.femur_rad) + geometry.tibia_mm * std::sin(knee)),
+      -s * std::cos(angles.coxa_rad));
 }
 
 }  // namespace dyret

@@ -13,9 +13,8 @@ namespace {
 void checkWithin(double value, const ExtensionRange& range, Leg leg, const char* what) {
   if (!std::isfinite(value) || value < range.min_mm - 1e-9 || value > range.max_mm + 1e-9) {
     throw ConfigError(std::string("morphology: ") + what + " extension of leg " +
-                      std::string(legCode(leg)) + " is " + formatNumber(value) +
-                      " mm, outside [" + formatNumber(range.min_mm) + ", " +
-                      formatNumber(range.max_mm) + "] mm");
+                      std::string(legCode(leg)) + " is " + formatNumber(value) + " mm, outside [" +
+                      formatNumber(range.min_mm) + ", " + formatNumber(range.max_mm) + "] mm");
   }
 }
 

@@ -31,8 +31,8 @@ struct Link {
   Eigen::Matrix3d inertia_kg_m2{Eigen::Matrix3d::Zero()};
   std::vector<Shape> visuals;
   std::vector<Shape> collisions;
-  int parent_joint{-1};            ///< index into RobotModel::joints(), -1 for the root
-  std::vector<int> child_joints;   ///< indices into RobotModel::joints()
+  int parent_joint{-1};           ///< index into RobotModel::joints(), -1 for the root
+  std::vector<int> child_joints;  ///< indices into RobotModel::joints()
 };
 
 struct Joint {
@@ -44,10 +44,10 @@ struct Joint {
   /// Pose of the joint frame (= child link frame at zero position) in the parent link frame.
   Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};
   Eigen::Vector3d axis{Eigen::Vector3d::UnitX()};
-  double lower{0.0};         ///< rad or m
-  double upper{0.0};         ///< rad or m
-  double effort{0.0};        ///< N m or N
-  double velocity{0.0};      ///< rad/s or m/s
+  double lower{0.0};     ///< rad or m
+  double upper{0.0};     ///< rad or m
+  double effort{0.0};    ///< N m or N
+  double velocity{0.0};  ///< rad/s or m/s
   double damping{0.0};
   double friction{0.0};
 };

@@ -142,8 +142,8 @@ Tables buildTables(const urdf::ModelInterface& model, std::vector<std::string>* 
               material = materials[visual->material_name];
             }
             if (material) {
-              shape->rgba = Eigen::Vector4f(material->color.r, material->color.g,
-                                            material->color.b, material->color.a);
+              shape->rgba = Eigen::Vector4f(material->color.r, material->color.g, material->color.b,
+                                            material->color.a);
             }
             link.visuals.push_back(*shape);
           }

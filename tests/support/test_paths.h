@@ -6,8 +6,12 @@
 
 namespace dyret::test {
 
-inline std::filesystem::path resources() { return DYRET_RESOURCE_DIR_FOR_TESTS; }
-inline std::filesystem::path bundledUrdf() { return resources() / "robots/dyret/dyret.urdf"; }
+inline std::filesystem::path resources() {
+  return DYRET_RESOURCE_DIR_FOR_TESTS;
+}
+inline std::filesystem::path bundledUrdf() {
+  return resources() / "robots/dyret/dyret.urdf";
+}
 inline std::filesystem::path gaitPreset(const std::string& name) {
   return resources() / "gaits" / (name + ".yaml");
 }

@@ -37,7 +37,9 @@ CliRun cli(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
-std::string preset(const std::string& name) { return test::gaitPreset(name).string(); }
+std::string preset(const std::string& name) {
+  return test::gaitPreset(name).string();
+}
 
 TEST(Cli, IkPrintsTheRestPoseAngles) {
   const CliRun run = cli("ik --leg FL --target -80,0,-485");
@@ -167,8 +169,8 @@ TEST(Cli, GaitTrajectoryCsv) {
 
 TEST(Cli, GaitConvertRoundTrips) {
   const auto dir = test::scratchDir("cli-convert");
-  const CliRun json = cli("gait convert " + preset("conservative-individual") + " --to json --out " +
-                       (dir / "g.json").string());
+  const CliRun json = cli("gait convert " + preset("conservative-individual") +
+                          " --to json --out " + (dir / "g.json").string());
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const CliRun yaml = cli("gait convert " + (dir / "g.json").string() + " --to yaml");
   ASSERT_EQ(yaml.exit_code, 0) << yaml.err;

@@ -7,7 +7,9 @@
 namespace dyret {
 namespace {
 
-LoopingSpline baseGaitSpline() { return LoopingSpline(highLevelControlPoints(HighLevelGait{})); }
+LoopingSpline baseGaitSpline() {
+  return LoopingSpline(highLevelControlPoints(HighLevelGait{}));
+}
 
 // dyret-facts 2.3: L = 185, H = 75, S = 50.
 TEST(LoopingSpline, KnotsAndSegmentLengthsOfTheBaseGait) {

@@ -10,8 +10,8 @@ TEST(Wag, ReferenceValues) {
   const WagParams wag{0.0, 15.0, 10.0};
   const struct {
     double t, x, y;
-  } cases[] = {{0.0, -6.921, 4.937}, {0.25, 7.406, -4.937}, {0.5, 6.921, 4.937},
-               {0.75, -7.406, -4.937}};
+  } cases[] = {
+      {0.0, -6.921, 4.937}, {0.25, 7.406, -4.937}, {0.5, 6.921, 4.937}, {0.75, -7.406, -4.937}};
   for (const auto& c : cases) {
     const Eigen::Vector2d w = wagOffset(wag, c.t);
     EXPECT_NEAR(w.x(), c.x, 1e-3) << c.t;

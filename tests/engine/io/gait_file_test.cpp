@@ -47,9 +47,12 @@ GaitFile richFile() {
                                       LegExtension{50, 0}, LegExtension{33.333333333333336, 1e-7}};
   file.morphology = Morphology::perLeg(legs, MorphologyLimits{});
   file.ground_height = GroundHeightRule::fixed(-512.25);
-  file.provenance = Provenance{"runs/p3 \"a\".db", 17, 3, {{"speed_m_per_min", 4.25},
-                                                            {"stability", -0.123456789}},
-                               "2026-12-14T01:02:03Z", "dyret-workbench 0.1.0"};
+  file.provenance = Provenance{"runs/p3 \"a\".db",
+                               17,
+                               3,
+                               {{"speed_m_per_min", 4.25}, {"stability", -0.123456789}},
+                               "2026-12-14T01:02:03Z",
+                               "dyret-workbench 0.1.0"};
   return file;
 }
 
@@ -81,11 +84,10 @@ TEST(GaitFile, PresetsRoundTripThroughEveryFormat) {
 
 TEST(GaitFile, MorphologyIsANumberOrFourNumbers) {
   const std::string text = formatGaitFile(richFile(), GaitFormat::kYaml);
-  EXPECT_NE(text.find("femur_extension_mm: [0.1, 12.5, 50, 33.333333333333336]"),
-            std::string::npos)
+  EXPECT_NE(text.find("femur_extension_mm: [0.1, 12.5, 50, 33.333333333333336]"), std::string::npos)
       << text;
-  const std::string uniform = formatGaitFile(loadGaitFile(test::gaitPreset("p2-base")),
-                                             GaitFormat::kYaml);
+  const std::string uniform =
+      formatGaitFile(loadGaitFile(test::gaitPreset("p2-base")), GaitFormat::kYaml);
   EXPECT_NE(uniform.find("femur_extension_mm: 0\n"), std::string::npos) << uniform;
 }
 

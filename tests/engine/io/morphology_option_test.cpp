@@ -18,8 +18,8 @@ TEST(MorphologyOption, NamesAndNumbers) {
 
 TEST(MorphologyOption, BadTextNamesTheOption) {
   const MorphologyLimits limits;
-  for (const char* bad : {"", "medium", "1", "1,2,3", "1,,2", "a,b", "60,0", "0,96", "nan,0",
-                          "1,2,3,4,5,6,7,800"}) {
+  for (const char* bad :
+       {"", "medium", "1", "1,2,3", "1,,2", "a,b", "60,0", "0,96", "nan,0", "1,2,3,4,5,6,7,800"}) {
     try {
       parseMorphologyOption(bad, limits);
       ADD_FAILURE() << bad;

@@ -54,14 +54,17 @@ TEST(UrdfLoader, LoadsTheBundledDyret) {
 /// A small quadruped URDF in the DyRET naming; `drop` removes the lines naming it, `replace`
 /// swaps text, to make broken variants.
 std::string quadruped(const std::string& coxa_axis = "0 1 0", bool extensions = true) {
-  std::string xml = "<robot name=\"quad\"><link name=\"base\"><inertial><mass value=\"1\"/>"
-                    "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
-                    "</inertial></link>";
+  std::string xml =
+      "<robot name=\"quad\"><link name=\"base\"><inertial><mass value=\"1\"/>"
+      "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+      "</inertial></link>";
   for (const std::string leg : {"fl", "fr", "br", "bl"}) {
     const auto link = [&](const std::string& name, const std::string& extra = "") {
-      return "<link name=\"" + leg + "_" + name + "\"><inertial><mass value=\"0.1\"/>"
+      return "<link name=\"" + leg + "_" + name +
+             "\"><inertial><mass value=\"0.1\"/>"
              "<inertia ixx=\"1e-4\" iyy=\"1e-4\" izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
-             "</inertial>" + extra + "</link>";
+             "</inertial>" +
+             extra + "</link>";
     };
     const auto joint = [&](const std::string& name, const std::string& type,
                            const std::string& parent, const std::string& child,
@@ -81,7 +84,8 @@ std::string quadruped(const std::string& coxa_axis = "0 1 0", bool extensions = 
       xml += joint("joint2", "revolute", leg + "_femur_inner", "tibia", "0 0 -0.2", "-1 0 0");
       xml += joint("ext1", "prismatic", leg + "_tibia", "tibia_inner", "0 0 0", "0 0 -1");
       xml += "<joint name=\"" + leg + "_foot_joint\" type=\"fixed\"><parent link=\"" + leg +
-             "_tibia_inner\"/><child link=\"" + leg + "_foot\"/><origin xyz=\"0 0 -0.29\"/></joint>";
+             "_tibia_inner\"/><child link=\"" + leg +
+             "_foot\"/><origin xyz=\"0 0 -0.29\"/></joint>";
     } else {
       xml += joint("joint2", "revolute", leg + "_femur", "tibia", "0 0 -0.2", "-1 0 0");
       xml += "<joint name=\"" + leg + "_foot_joint\" type=\"fixed\"><parent link=\"" + leg +
@@ -140,8 +144,8 @@ TEST(UrdfLoader, BadFilesGiveTheReason) {
       {"not a quadruped (one link)", "<robot name=\"r\"><link name=\"a\"/></robot>",
        "not a DyRET-style quadruped"},
       {"missing a leg", replaced(quadruped(), "bl_joint1", "bl_jointX"), "bl_joint1"},
-      {"prismatic where revolute", replaced(quadruped(), "fl_joint1\" type=\"revolute",
-                                            "fl_joint1\" type=\"prismatic"),
+      {"prismatic where revolute",
+       replaced(quadruped(), "fl_joint1\" type=\"revolute", "fl_joint1\" type=\"prismatic"),
        "must be revolute"},
       {"coxa pitching", quadruped("1 0 0"), "coxa joint axis"},
       {"no foot", replaced(quadruped(), "<sphere radius=\"0.01\"/>", "<box size=\"1 1 1\"/>"),
