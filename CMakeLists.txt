@@ -25,6 +25,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
+# Bullet in single precision, through pkg-config (Debian's CMake config has relative paths).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+find_package(Threads REQUIRED)
 
 if(DYRET_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Svg Test)

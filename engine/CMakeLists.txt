@@ -6,12 +6,14 @@ dyret_configure_target(dyret_engine)
 target_sources(dyret_engine PRIVATE
   core/format.cpp
   core/leg.cpp
+  core/process_memory.cpp
   core/resource_paths.cpp
   model/morphology.cpp
   model/robot_model.cpp
   model/urdf_loader.cpp
   kinematics/gait_analysis.cpp
   kinematics/leg_kinematics.cpp
+  kinematics/robot_ik.cpp
   gait/complexity_map.cpp
   gait/foot_path.cpp
   gait/gait_fields.cpp
@@ -19,6 +21,7 @@ target_sources(dyret_engine PRIVATE
   gait/gait_planner.cpp
   gait/ground_height.cpp
   gait/leg_phases.cpp
+  gait/start_pose_adjuster.cpp
   gait/looping_spline.cpp
   gait/wag.cpp
   io/dyret_ros_format.cpp
@@ -26,13 +29,25 @@ target_sources(dyret_engine PRIVATE
   io/json_reports.cpp
   io/morphology_option.cpp
   io/strict_yaml.cpp
+  io/surface_file.cpp
+  sim/imu_model.cpp
+  sim/physics_world.cpp
+  sim/sensor_suite.cpp
+  sim/servo_model.cpp
+  sim/surface.cpp
+  sim/terrain.cpp
+  eval/batch_evaluator.cpp
+  eval/evaluation.cpp
+  eval/objectives.cpp
+  eval/protocol.cpp
+  eval/simulation_benchmark.cpp
 )
 
 # Includes are rooted at the repository: #include "engine/model/robot_model.h".
 target_include_directories(dyret_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyret_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET Threads::Threads)
 target_compile_definitions(dyret_engine PRIVATE
   DYRET_SOURCE_RESOURCE_DIR="${DYRET_SOURCE_RESOURCE_DIR}"
   DYRET_INSTALL_RESOURCE_DIR="${DYRET_INSTALL_RESOURCE_DIR}"

@@ -4,6 +4,8 @@ add_executable(dyret-cli
   gait_commands.cpp
   ik_command.cpp
   model_command.cpp
+  evaluate_command.cpp
+  bench_command.cpp
 )
 dyret_configure_target(dyret-cli)
 target_link_libraries(dyret-cli PRIVATE dyret::engine CLI11::CLI11)

@@ -10,5 +10,7 @@ namespace dyret::cli {
 void registerModelCommand(CLI::App& app);
 void registerIkCommand(CLI::App& app);
 void registerGaitCommands(CLI::App& app);
+void registerEvaluateCommand(CLI::App& app);
+void registerBenchCommand(CLI::App& app);
 
 }  // namespace dyret::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   dyret::cli::registerModelCommand(app);
   dyret::cli::registerIkCommand(app);
   dyret::cli::registerGaitCommands(app);
+  dyret::cli::registerEvaluateCommand(app);
+  dyret::cli::registerBenchCommand(app);
 
   try {
     app.parse(argc, argv);

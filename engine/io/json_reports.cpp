@@ -125,4 +125,54 @@ std::string gaitAnalysisJson(const GaitAnalysis& a) {
   return json.dump(2);
 }
 
+std::string evaluationResultJson(const EvaluationResult& r) {
+  Json json;
+  json["status"] = std::string(statusName(r.status));
+  json["ended_by"] = std::string(walkEndName(r.ended_by));
+  json["speed_m_per_min"] = r.speed_m_per_min;
+  json["stability"] = r.stability;
+  json["cost_of_transport"] = r.cost_of_transport ? Json(*r.cost_of_transport) : Json(nullptr);
+  json["distance_m"] = r.distance_m;
+  json["duration_s"] = r.duration_s;
+  json["energy_j"] = r.energy_j;
+  json["max_tilt_rad"] = r.max_tilt_rad;
+  json["sim_steps"] = r.sim_steps;
+  json["wall_s"] = r.wall_s;
+  json["reason"] = r.reason;
+  Json walks = Json::array();
+  for (const auto& w : r.walks) {
+    walks.push_back({{"direction", w.direction == WalkDirection::kForward ? "forward" : "reverse"},
+                     {"ended_by", std::string(walkEndName(w.ended_by))},
+                     {"distance_m", w.distance_m},
+                     {"duration_s", w.duration_s},
+                     {"speed_m_per_min", w.speed_m_per_min},
+                     {"stability", w.stability},
+                     {"energy_j", w.energy_j},
+                     {"max_tilt_rad", w.max_tilt_rad}});
+  }
+  json["walks"] = walks;
+  return json.dump(2);
+}
+
+std::string simulationBenchmarkJson(const SimulationBenchmark& b) {
+  Json json;
+  json["physics_step_s"] = b.physics_step_s;
+  json["real_time_factor_median"] = b.real_time_factor_median;
+  json["real_time_factor_min"] = b.real_time_factor_min;
+  json["steps_per_s_median"] = b.steps_per_s_median;
+  json["steps_per_s_min"] = b.steps_per_s_min;
+  json["evaluations_per_s_1_thread"] = b.evaluations_per_s_1_thread;
+  json["evaluations_per_s_2_threads"] = b.evaluations_per_s_2_threads;
+  json["thread_scaling"] = b.thread_scaling;
+  json["fidelity_speed_rel_err"] = b.fidelity_speed_rel_err;
+  json["fidelity_stability_rel_err"] = b.fidelity_stability_rel_err;
+  json["default_step_speed_m_per_min"] = b.default_step_speed_m_per_min;
+  json["fine_step_speed_m_per_min"] = b.fine_step_speed_m_per_min;
+  json["default_step_stability"] = b.default_step_stability;
+  json["fine_step_stability"] = b.fine_step_stability;
+  json["rss_growth_rel"] = b.rss_growth_rel;
+  json["memory_evaluations"] = b.memory_evaluations;
+  return json.dump(2);
+}
+
 }  // namespace dyret

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "engine/eval/evaluation.h"
+#include "engine/eval/simulation_benchmark.h"
 #include "engine/kinematics/gait_analysis.h"
 #include "engine/kinematics/leg_kinematics.h"
 #include "engine/model/morphology.h"
@@ -19,5 +21,13 @@ std::string robotModelJson(const RobotModel& model, const Morphology& morphology
 
 /// A gait's analysis: speed against the cap, reachability, peak joint speeds against limits.
 std::string gaitAnalysisJson(const GaitAnalysis& analysis);
+
+/// {"status", "ended_by", "speed_m_per_min", "stability", "cost_of_transport" (null when the robot
+/// did not move or fell), "distance_m", "duration_s", "energy_j", "max_tilt_rad", "sim_steps",
+/// "wall_s", "reason", "walks": [...]}.
+std::string evaluationResultJson(const EvaluationResult& result);
+
+/// Every figure of the simulation benchmark, keys as the SimulationBenchmark fields.
+std::string simulationBenchmarkJson(const SimulationBenchmark& bench);
 
 }  // namespace dyret

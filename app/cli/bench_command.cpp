@@ -1,0 +1,70 @@
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/cli_support.h"
+#include "app/cli/commands.h"
+#include "engine/core/format.h"
+#include "engine/core/resource_paths.h"
+#include "engine/eval/simulation_benchmark.h"
+#include "engine/io/json_reports.h"
+#include "engine/model/urdf_loader.h"
+
+namespace dyret::cli {
+
+void registerBenchCommand(CLI::App& app) {
+  struct Options {
+    bool json = false;
+    SimulationBenchmarkOptions bench;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Measure the simulation on this machine: real-time factor of a 10 s walk on one "
+      "core, steps/s, evaluations/s at 1 and 2 threads, fidelity against a 4x finer step, "
+      "memory growth over repeated evaluations");
+  cmd->add_flag("--json", o->json, "print JSON (progress goes to stderr)");
+  cmd->add_option("--repeats", o->bench.repeats, "runs of the 10 s walk (1..100)");
+  cmd->add_option("--batch", o->bench.batch_evaluations,
+                  "evaluations per thread-scaling batch (2..200)");
+  cmd->add_option("--memory-evaluations", o->bench.memory_evaluations,
+                  "evaluations of the memory run (10..100000)");
+  cmd->callback([o] {
+    checkRange(o->bench.repeats, 1, 100, "--repeats", "");
+    checkRange(o->bench.batch_evaluations, 2, 200, "--batch", "");
+    checkRange(o->bench.memory_evaluations, 10, 100000, "--memory-evaluations", "");
+    const RobotModel model = loadRobotModel(bundledRobotUrdf());
+    const SimulationBenchmark b = runSimulationBenchmark(
+        model, o->bench, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+    if (o->json) {
+      std::cout << simulationBenchmarkJson(b) << "\n";
+      return;
+    }
+    std::printf("physics step              %s s\n", formatNumber(b.physics_step_s).c_str());
+    std::printf("real-time factor, 1 core  median %s, min %s (target >= 50)\n",
+                formatFixed(b.real_time_factor_median, 1).c_str(),
+                formatFixed(b.real_time_factor_min, 1).c_str());
+    std::printf("physics steps/s           median %s, min %s\n",
+                formatFixed(b.steps_per_s_median, 0).c_str(),
+                formatFixed(b.steps_per_s_min, 0).c_str());
+    std::printf("evaluations/s (p4)        1 thread %s, 2 threads %s: x%s (target >= 1.8)\n",
+                formatFixed(b.evaluations_per_s_1_thread, 2).c_str(),
+                formatFixed(b.evaluations_per_s_2_threads, 2).c_str(),
+                formatFixed(b.thread_scaling, 2).c_str());
+    std::printf(
+        "fidelity vs 4x finer step speed %s vs %s m/min (%s %%), stability %s vs %s (%s %%) "
+        "(target <= 5 %%)\n",
+        formatFixed(b.default_step_speed_m_per_min, 3).c_str(),
+        formatFixed(b.fine_step_speed_m_per_min, 3).c_str(),
+        formatFixed(100 * b.fidelity_speed_rel_err, 1).c_str(),
+        formatFixed(b.default_step_stability, 4).c_str(),
+        formatFixed(b.fine_step_stability, 4).c_str(),
+        formatFixed(100 * b.fidelity_stability_rel_err, 1).c_str());
+    std::printf(
+        "resident memory growth    %s %% over %d evaluations after warm-up (target < 5 %%)\n",
+        formatFixed(100 * b.rss_growth_rel, 2).c_str(), b.memory_evaluations);
+  });
+}
+
+}  // namespace dyret::cli

@@ -1,0 +1,90 @@
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/cli_support.h"
+#include "app/cli/commands.h"
+#include "engine/core/error.h"
+#include "engine/core/format.h"
+#include "engine/core/resource_paths.h"
+#include "engine/eval/evaluation.h"
+#include "engine/io/gait_file.h"
+#include "engine/io/json_reports.h"
+#include "engine/io/morphology_option.h"
+#include "engine/io/surface_file.h"
+#include "engine/model/urdf_loader.h"
+
+namespace dyret::cli {
+
+void registerEvaluateCommand(CLI::App& app) {
+  struct Options {
+    std::string file;
+    std::string morphology;
+    std::string surface = "lab-carpet";
+    double voltage_v = 14.8;
+    std::string protocol = "p3";
+    std::uint64_t seed = 1;
+    std::uint64_t terrain_seed = 1;
+    double time_step_s = SimConfig{}.time_step_s;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate",
+      "One simulated evaluation of a gait file: walk it by the protocol, print speed, "
+      "stability, cost of transport and how the walk ended");
+  cmd->add_option("file", o->file, "gait file")->required();
+  cmd->add_option("--morphology", o->morphology,
+                  "override the file's: short, tall, F,T or F,T x 4");
+  cmd->add_option("--surface", o->surface,
+                  "lab-carpet, soft-carpet, concrete, ice, sand, gravel, or a surface file");
+  cmd->add_option("--voltage", o->voltage_v, "servo supply voltage (V, 10..16)");
+  cmd->add_option("--protocol", o->protocol, "p1, p3, p4 or final");
+  cmd->add_option("--seed", o->seed, "sensor noise seed");
+  cmd->add_option("--terrain-seed", o->terrain_seed, "seed of the rough ground's bumps");
+  cmd->add_option("--time-step", o->time_step_s, "physics time step (s, 1e-4..0.01)");
+  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->callback([o] {
+    checkRange(o->voltage_v, 10.0, 16.0, "--voltage", "V");
+    checkRange(o->time_step_s, 1e-4, 0.01, "--time-step", "s");
+    const auto protocol = findProtocol(o->protocol);
+    if (!protocol) {
+      throw ConfigError("--protocol: '" + o->protocol + "' is not p1, p3, p4 or final");
+    }
+    const Surface surface = resolveSurface(o->surface);
+    const RobotModel model = loadRobotModel(bundledRobotUrdf());
+    const MorphologyLimits limits = MorphologyLimits::fromModel(model);
+    const GaitFile file = loadGaitFile(o->file, limits);
+    Candidate candidate{
+        file.gait,
+        o->morphology.empty() ? file.morphology : parseMorphologyOption(o->morphology, limits),
+        file.groundRule()};
+    EvaluationEnvironment environment;
+    environment.surface = surface;
+    environment.voltage_v = o->voltage_v;
+    environment.terrain_seed = o->terrain_seed;
+    environment.sim.time_step_s = o->time_step_s;
+    const EvaluationResult result =
+        evaluateInSimulation(model, candidate, *protocol, environment, o->seed);
+    if (o->json) {
+      std::cout << evaluationResultJson(result) << "\n";
+      return;
+    }
+    std::printf("status             %s%s%s\n", std::string(statusName(result.status)).c_str(),
+                result.reason.empty() ? "" : ": ", result.reason.c_str());
+    std::printf("ended by           %s\n", std::string(walkEndName(result.ended_by)).c_str());
+    std::printf("speed              %s m/min\n", formatFixed(result.speed_m_per_min, 3).c_str());
+    std::printf("stability          %s\n", formatFixed(result.stability, 4).c_str());
+    std::printf("cost of transport  %s\n",
+                result.cost_of_transport ? formatFixed(*result.cost_of_transport, 3).c_str() : "-");
+    std::printf("distance           %s m in %s s\n", formatFixed(result.distance_m, 3).c_str(),
+                formatFixed(result.duration_s, 2).c_str());
+    std::printf("energy             %s J\n", formatFixed(result.energy_j, 1).c_str());
+    std::printf("max tilt           %s rad\n", formatFixed(result.max_tilt_rad, 3).c_str());
+    std::printf("simulated          %lld steps in %s s\n", static_cast<long long>(result.sim_steps),
+                formatFixed(result.wall_s, 3).c_str());
+  });
+}
+
+}  // namespace dyret::cli

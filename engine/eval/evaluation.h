@@ -1,0 +1,86 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/eval/protocol.h"
+#include "engine/gait/gait_params.h"
+#include "engine/gait/ground_height.h"
+#include "engine/gait/leg_phases.h"
+#include "engine/model/morphology.h"
+#include "engine/model/robot_model.h"
+#include "engine/sim/sim_config.h"
+#include "engine/sim/surface.h"
+
+namespace dyret {
+
+class PhysicsWorld;
+class SensorSuite;
+
+/// What is evaluated: a gait on a body.
+struct Candidate {
+  GaitParams gait{HighLevelGait{}};
+  Morphology morphology;
+  GroundHeightRule ground;
+};
+
+/// Where it is evaluated.
+struct EvaluationEnvironment {
+  Surface surface;
+  double voltage_v{14.8};
+  std::uint64_t terrain_seed{1};  ///< the rough ground's bumps (the noise seed is separate)
+  SimConfig sim;
+};
+
+enum class EvaluationStatus { kOk, kFell, kInvalid };
+enum class WalkEnd { kDistance, kTimeout, kFall };
+
+std::string_view statusName(EvaluationStatus status);
+std::string_view walkEndName(WalkEnd end);
+
+/// One walk of an evaluation (forward, or back in reverse).
+struct WalkMeasurement {
+  WalkDirection direction{WalkDirection::kForward};
+  WalkEnd ended_by{WalkEnd::kTimeout};
+  double distance_m{0.0};
+  double duration_s{0.0};
+  double speed_m_per_min{0.0};
+  double stability{0.0};
+  double energy_j{0.0};
+  double max_tilt_rad{0.0};
+  int imu_samples{0};
+};
+
+/// The outcome of an evaluation: always a result, never an exception or a NaN.
+struct EvaluationResult {
+  EvaluationStatus status{EvaluationStatus::kOk};
+  std::string reason;  ///< why it is invalid or how it fell
+  WalkEnd ended_by{WalkEnd::kTimeout};
+  double speed_m_per_min{0.0};              ///< mean over the walks; 0 when fallen
+  double stability{0.0};                    ///< mean over the walks; -1 when fallen
+  std::optional<double> cost_of_transport;  ///< E / (m g d) over all walks; none when not moved
+  double distance_m{0.0};
+  double duration_s{0.0};
+  double energy_j{0.0};
+  double max_tilt_rad{0.0};
+  std::int64_t sim_steps{0};
+  double wall_s{0.0};
+  std::vector<WalkMeasurement> walks;
+};
+
+/// Watches an evaluation (the 3D view replaying an individual); called every control tick.
+using EvaluationObserver = std::function<void(const PhysicsWorld&, const SensorSuite&)>;
+
+/// Evaluates a candidate in a fresh simulated world: stand, settle, move the legs one at a time
+/// to the start pose, walk (and walk back where the protocol says), score. The result depends
+/// only on the arguments, bit for bit, whatever the thread.
+EvaluationResult evaluateInSimulation(const RobotModel& model, const Candidate& candidate,
+                                      const EvaluationProtocol& protocol,
+                                      const EvaluationEnvironment& environment,
+                                      std::uint64_t noise_seed,
+                                      const EvaluationObserver& observer = {});
+
+}  // namespace dyret

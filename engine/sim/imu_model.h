@@ -1,0 +1,49 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <random>
+
+namespace dyret {
+
+/// Roll about the body's forward (y) axis, pitch about its lateral (x) axis, yaw about z (rad).
+struct Attitude {
+  double roll_rad{0.0};
+  double pitch_rad{0.0};
+  double yaw_rad{0.0};
+};
+
+/// Attitude of a body frame (x right, y forward, z up) in the world.
+Attitude attitudeOf(const Eigen::Matrix3d& rotation);
+/// Angle between the body's up axis and the world's (rad): 0 upright, pi/2 on its side.
+double tiltOf(const Eigen::Matrix3d& rotation);
+
+/// One IMU reading, body frame, like the robot's Xsens: specific force (gravity included, so an
+/// IMU at rest reads +9.81 m/s^2 up), angular velocity, attitude.
+struct ImuSample {
+  double time_s{0.0};
+  Eigen::Vector3d linear_acceleration_m_per_s2{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d angular_velocity_rad_per_s{Eigen::Vector3d::Zero()};
+  Attitude attitude;
+};
+
+/// Turns the true base motion into noisy IMU samples; the noise comes from its own seeded
+/// generator, so it never changes the physics.
+class ImuModel {
+ public:
+  ImuModel(double noise_sigma, std::uint64_t seed) : sigma_(noise_sigma), rng_(seed) {}
+
+  /// @param velocity_change_m_per_s change of the base's world velocity since the last sample
+  /// @param interval_s time since the last sample
+  ImuSample sample(double time_s, const Eigen::Matrix3d& base_rotation,
+                   const Eigen::Vector3d& velocity_change_m_per_s, double interval_s,
+                   const Eigen::Vector3d& angular_velocity_world);
+
+ private:
+  double noise() { return sigma_ > 0.0 ? sigma_ * normal_(rng_) : 0.0; }
+  double sigma_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace dyret

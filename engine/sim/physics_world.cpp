@@ -1,0 +1,618 @@
+#include "engine/sim/physics_world.h"
+
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "engine/core/demand.h"
+#include "engine/model/servo_spec.h"
+#include "engine/sim/bullet_conversions.h"
+#include "engine/sim/servo_model.h"
+#include "engine/sim/terrain.h"
+
+namespace dyret {
+
+using bullet::toBt;
+using bullet::toEigen;
+
+namespace {
+
+constexpr int kGroundGroup = 1;
+constexpr int kRobotGroup = 2;
+constexpr int kGroundUserIndex = -100;
+constexpr double kRoughGroundSizeM = 12.0;
+
+/// A rigid part of the multibody: the base, or a link behind a moving joint, with every URDF
+/// link rigidly attached to it merged in.
+struct Body {
+  int parent_body{-1};
+  int joint{-1};  ///< URDF joint in front of it (-1 for the base)
+  bool prismatic{false};
+  Eigen::Isometry3d joint_frame_in_parent{Eigen::Isometry3d::Identity()};
+  std::vector<std::pair<int, Eigen::Isometry3d>> members;  ///< URDF link, its pose in the body
+  double mass_kg{0.0};
+  Eigen::Vector3d com_m{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d principal_inertia{Eigen::Vector3d::Zero()};
+};
+
+/// Extension (m, along the joint axis) a baked prismatic joint is built with.
+double bakedExtensionM(const RobotModel& model, const Morphology& morphology, int joint) {
+  for (const auto& leg : model.legs()) {
+    if (joint == leg.femur_extension_joint) {
+      return leg.femur_extension_sign * morphology.leg(leg.leg).femur_mm / 1000.0;
+    }
+    if (joint == leg.tibia_extension_joint) {
+      return leg.tibia_extension_sign * morphology.leg(leg.leg).tibia_mm / 1000.0;
+    }
+  }
+  return 0.0;
+}
+
+std::vector<Body> splitIntoBodies(const RobotModel& model, const Morphology& morphology,
+                                  bool extensions_as_joints, std::vector<int>& body_of_link) {
+  std::vector<Body> bodies(1);
+  body_of_link.assign(model.links().size(), -1);
+  std::vector<Eigen::Isometry3d> pose_in_body(model.links().size(), Eigen::Isometry3d::Identity());
+  // Links are in depth-first order: a parent always comes first.
+  for (std::size_t i = 0; i < model.links().size(); ++i) {
+    const Link& link = model.links()[i];
+    if (link.parent_joint < 0) {
+      body_of_link[i] = 0;
+      bodies[0].members.emplace_back(static_cast<int>(i), Eigen::Isometry3d::Identity());
+      continue;
+    }
+    const Joint& joint = model.joints()[link.parent_joint];
+    const int parent_body = body_of_link[joint.parent_link];
+    const Eigen::Isometry3d joint_frame = pose_in_body[joint.parent_link] * joint.origin;
+    const bool revolute =
+        joint.type == Joint::Type::kRevolute || joint.type == Joint::Type::kContinuous;
+    const bool moving_prismatic = joint.type == Joint::Type::kPrismatic && extensions_as_joints;
+    if (revolute || moving_prismatic) {
+      Body body;
+      body.parent_body = parent_body;
+      body.joint = link.parent_joint;
+      body.prismatic = moving_prismatic;
+      body.joint_frame_in_parent = joint_frame;
+      body.members.emplace_back(static_cast<int>(i), Eigen::Isometry3d::Identity());
+      body_of_link[i] = static_cast<int>(bodies.size());
+      pose_in_body[i] = Eigen::Isometry3d::Identity();
+      bodies.push_back(body);
+    } else {
+      Eigen::Isometry3d pose = joint_frame;
+      if (joint.type == Joint::Type::kPrismatic) {
+        pose = pose * Eigen::Translation3d(joint.axis *
+                                           bakedExtensionM(model, morphology, link.parent_joint));
+      }
+      body_of_link[i] = parent_body;
+      pose_in_body[i] = pose;
+      bodies[parent_body].members.emplace_back(static_cast<int>(i), pose);
+    }
+  }
+
+  // Mass properties of each body from its members.
+  for (Body& body : bodies) {
+    double mass = 0.0;
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    for (const auto& [link, pose] : body.members) {
+      const Link& l = model.links()[link];
+      mass += l.mass_kg;
+      weighted += l.mass_kg * (pose * l.com_m);
+    }
+    body.mass_kg = std::max(mass, 1e-6);
+    body.com_m = mass > 0.0 ? Eigen::Vector3d(weighted / mass) : Eigen::Vector3d::Zero();
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+    for (const auto& [link, pose] : body.members) {
+      const Link& l = model.links()[link];
+      const Eigen::Matrix3d r = pose.linear();
+      const Eigen::Vector3d d = pose * l.com_m - body.com_m;
+      inertia += r * l.inertia_kg_m2 * r.transpose() +
+                 l.mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    // Bullet takes a diagonal inertia in the body frame; DyRET's parts are stacked along the
+    // leg, so the products of inertia are zero and nothing is lost.
+    body.principal_inertia = inertia.diagonal().cwiseMax(1e-9);
+  }
+  return bodies;
+}
+
+std::unique_ptr<btCollisionShape> makeShape(const Shape& shape) {
+  switch (shape.type) {
+    case Shape::Type::kBox:
+      return std::make_unique<btBoxShape>(toBt(Eigen::Vector3d(shape.size / 2.0)));
+    case Shape::Type::kCylinder:
+      return std::make_unique<btCylinderShapeZ>(btVector3(
+          btScalar(shape.size.x()), btScalar(shape.size.x()), btScalar(shape.size.y() / 2)));
+    case Shape::Type::kSphere:
+      return std::make_unique<btSphereShape>(btScalar(shape.size.x()));
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  const RobotModel* model{nullptr};
+  SimConfig config;
+  Surface surface;
+  std::uint64_t terrain_seed{0};
+
+  // Bullet world, in construction order (destroyed in reverse).
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+
+  std::unique_ptr<btMultiBody> multibody;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::unique_ptr<btCollisionShape> placeholder_shape{
+      std::make_unique<btSphereShape>(btScalar(0.001))};
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;            // [leg * 3 + joint]
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> extension_motors;  // [leg * 2 + k]
+
+  std::unique_ptr<btCollisionShape> ground_shape;
+  std::unique_ptr<btRigidBody> ground;
+  std::unique_ptr<btDefaultMotionState> ground_motion;
+  Heightfield heightfield;
+
+  std::vector<Body> bodies;
+  std::vector<int> body_of_link;
+  std::array<std::array<int, 3>, 4> joint_link{};  // Bullet link index per servo
+  std::array<std::array<double, 3>, 4> joint_sign{};
+  std::array<std::array<int, 2>, 4> extension_link{};  // -1 when baked
+  std::array<std::array<double, 2>, 4> extension_sign{};
+  std::array<int, 4> foot_body{};
+  std::array<std::array<double, 3>, 4> targets{};
+  std::array<std::array<double, 2>, 4> extension_goal_m{};
+  std::array<std::array<double, 2>, 4> extension_setpoint_m{};
+  std::array<ServoModel, 3> servos{ServoModel(kMx64at, 14.8), ServoModel(kMx106, 14.8),
+                                   ServoModel(kMx106, 14.8)};
+  bool torque_enabled{true};
+  bool stepped{false};
+  PhysicsState state;
+
+  void buildGround();
+  void buildRobot(const Morphology& morphology, const Eigen::Isometry3d& base_pose,
+                  const std::array<LegAngles, 4>& angles);
+  void readState();
+};
+
+void PhysicsWorld::Impl::buildGround() {
+  const bool rough = surface.roughness_rms_m > 0.0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (rough) {
+    const double spacing = std::clamp(surface.roughness_wavelength_m / 4.0, 0.01, 0.05);
+    heightfield = makeHeightfield(kRoughGroundSizeM, spacing, surface.roughness_rms_m,
+                                  surface.roughness_wavelength_m, terrain_seed);
+    auto field = std::make_unique<btHeightfieldTerrainShape>(
+        heightfield.samples_per_side, heightfield.samples_per_side, heightfield.heights_m.data(),
+        heightfield.min_height_m, heightfield.max_height_m, 2, false);
+    field->setLocalScaling(btVector3(btScalar(spacing), btScalar(spacing), 1));
+    // Bullet centres the field on the middle of its height range.
+    pose.translation().z() = 0.5 * (heightfield.min_height_m + heightfield.max_height_m);
+    ground_shape = std::move(field);
+  } else {
+    heightfield = Heightfield{};
+    ground_shape = std::make_unique<btBoxShape>(btVector3(50, 50, 0.5));
+    pose.translation().z() = -0.5;
+  }
+  ground_motion = std::make_unique<btDefaultMotionState>(toBt(pose));
+  btRigidBody::btRigidBodyConstructionInfo info(0, ground_motion.get(), ground_shape.get());
+  ground = std::make_unique<btRigidBody>(info);
+  ground->setFriction(btScalar(surface.friction));
+  ground->setRestitution(btScalar(surface.restitution));
+  ground->setContactStiffnessAndDamping(btScalar(surface.contact_stiffness_n_per_m),
+                                        btScalar(surface.contact_damping_n_s_per_m));
+  ground->setUserIndex(kGroundUserIndex);
+  world->addRigidBody(ground.get(), kGroundGroup, kRobotGroup);
+}
+
+void PhysicsWorld::Impl::buildRobot(const Morphology& morphology,
+                                    const Eigen::Isometry3d& base_pose,
+                                    const std::array<LegAngles, 4>& angles) {
+  bodies = splitIntoBodies(*model, morphology, config.extensions_as_joints, body_of_link);
+  const int link_count = static_cast<int>(bodies.size()) - 1;
+  const Body& base = bodies[0];
+  multibody = std::make_unique<btMultiBody>(link_count, btScalar(base.mass_kg),
+                                            toBt(base.principal_inertia), false, false);
+  multibody->setBasePos(toBt(Eigen::Vector3d(base_pose * base.com_m)));
+  multibody->setWorldToBaseRot(toBt(Eigen::Quaterniond(base_pose.rotation()).inverse()));
+
+  for (int b = 1; b <= link_count; ++b) {
+    const Body& body = bodies[b];
+    const Body& parent = bodies[body.parent_body];
+    const Joint& joint = model->joints()[body.joint];
+    const btQuaternion parent_to_this =
+        toBt(Eigen::Quaterniond(body.joint_frame_in_parent.rotation()).inverse());
+    const btVector3 parent_com_to_pivot =
+        toBt(Eigen::Vector3d(body.joint_frame_in_parent.translation() - parent.com_m));
+    const btVector3 pivot_to_com = toBt(body.com_m);
+    if (body.prismatic) {
+      multibody->setupPrismatic(b - 1, btScalar(body.mass_kg), toBt(body.principal_inertia),
+                                body.parent_body - 1, parent_to_this, toBt(joint.axis),
+                                parent_com_to_pivot, pivot_to_com, true);
+    } else {
+      multibody->setupRevolute(b - 1, btScalar(body.mass_kg), toBt(body.principal_inertia),
+                               body.parent_body - 1, parent_to_this, toBt(joint.axis),
+                               parent_com_to_pivot, pivot_to_com, true);
+    }
+  }
+  multibody->finalizeMultiDof();
+  multibody->setHasSelfCollision(false);
+  multibody->setUseGyroTerm(true);
+  multibody->setLinearDamping(0);
+  multibody->setAngularDamping(0);
+  multibody->setCanSleep(false);
+
+  // Which Bullet link drives each servo and extension.
+  const auto link_of_joint = [&](int joint) {
+    for (int b = 1; b <= link_count; ++b) {
+      if (bodies[b].joint == joint) {
+        return b - 1;
+      }
+    }
+    return -1;
+  };
+  for (const auto& leg : model->legs()) {
+    const int l = legIndex(leg.leg);
+    joint_link[l] = {link_of_joint(leg.coxa_joint), link_of_joint(leg.femur_joint),
+                     link_of_joint(leg.tibia_joint)};
+    joint_sign[l] = {leg.coxa_axis_sign, leg.femur_axis_sign, leg.tibia_axis_sign};
+    extension_link[l] = {
+        leg.femur_extension_joint >= 0 ? link_of_joint(leg.femur_extension_joint) : -1,
+        leg.tibia_extension_joint >= 0 ? link_of_joint(leg.tibia_extension_joint) : -1};
+    extension_sign[l] = {leg.femur_extension_sign, leg.tibia_extension_sign};
+    foot_body[l] = body_of_link[leg.foot_link];
+    const LegAngles& a = angles[l];
+    const double q[3] = {a.coxa_rad, a.femur_rad, a.tibia_rad};
+    for (int j = 0; j < 3; ++j) {
+      multibody->setJointPos(joint_link[l][j], btScalar(joint_sign[l][j] * q[j]));
+      targets[l][j] = q[j];
+    }
+    const double ext_m[2] = {morphology.leg(leg.leg).femur_mm / 1000.0,
+                             morphology.leg(leg.leg).tibia_mm / 1000.0};
+    for (int k = 0; k < 2; ++k) {
+      extension_goal_m[l][k] = extension_setpoint_m[l][k] = ext_m[k];
+      if (extension_link[l][k] >= 0) {
+        multibody->setJointPos(extension_link[l][k], btScalar(extension_sign[l][k] * ext_m[k]));
+      }
+    }
+  }
+  world->addMultiBody(multibody.get());
+
+  // Colliders: the base and the feet (or every link), one compound shape per body.
+  const auto is_foot_link = [&](int link) {
+    return std::any_of(model->legs().begin(), model->legs().end(),
+                       [link](const LegDescription& leg) { return leg.foot_link == link; });
+  };
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    auto compound = std::make_unique<btCompoundShape>(false, 4);
+    for (const auto& [link, pose] : bodies[b].members) {
+      if (!(config.all_links_collide || b == 0 || is_foot_link(link))) {
+        continue;
+      }
+      for (const Shape& shape : model->links()[link].collisions) {
+        auto child = makeShape(shape);
+        const Eigen::Isometry3d in_com =
+            Eigen::Translation3d(-bodies[b].com_m) * pose * shape.origin;
+        compound->addChildShape(toBt(in_com), child.get());
+        shapes.push_back(std::move(child));
+      }
+    }
+    // Every link needs a collider, even one that touches nothing: Bullet gathers a multibody's
+    // joint motors into simulation islands through its link colliders, and a motor on a link
+    // without one is silently never solved.
+    const bool collides = compound->getNumChildShapes() > 0;
+    if (!collides) {
+      compound->addChildShape(btTransform::getIdentity(), placeholder_shape.get());
+    }
+    auto collider =
+        std::make_unique<btMultiBodyLinkCollider>(multibody.get(), static_cast<int>(b) - 1);
+    collider->setCollisionShape(compound.get());
+    collider->setFriction(1);
+    collider->setRestitution(1);  // combined restitution is the product: the ground's value
+    collider->setUserIndex(static_cast<int>(b));
+    world->addCollisionObject(collider.get(), kRobotGroup, collides ? kGroundGroup : 0);
+    if (b == 0) {
+      multibody->setBaseCollider(collider.get());
+    } else {
+      multibody->getLink(static_cast<int>(b) - 1).m_collider = collider.get();
+    }
+    shapes.push_back(std::move(compound));
+    colliders.push_back(std::move(collider));
+  }
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  multibody->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+
+  // One motor per servo; extension motors when the extensions are joints.
+  for (int l = 0; l < 4; ++l) {
+    for (int j = 0; j < 3; ++j) {
+      auto motor =
+          std::make_unique<btMultiBodyJointMotor>(multibody.get(), joint_link[l][j], 0, 0, 0);
+      motor->finalizeMultiDof();  // allocates the impulse buffer read back after each step
+      world->addMultiBodyConstraint(motor.get());
+      motors.push_back(std::move(motor));
+    }
+    for (int k = 0; k < 2; ++k) {
+      if (extension_link[l][k] < 0) {
+        continue;
+      }
+      const Joint& joint = model->joints()[k == 0 ? model->legs()[l].femur_extension_joint
+                                                  : model->legs()[l].tibia_extension_joint];
+      auto motor = std::make_unique<btMultiBodyJointMotor>(
+          multibody.get(), extension_link[l][k], 0, 0, btScalar(joint.effort * config.time_step_s));
+      world->addMultiBodyConstraint(motor.get());
+      extension_motors.push_back(std::move(motor));
+    }
+  }
+}
+
+PhysicsWorld::PhysicsWorld(const RobotModel& model, const Morphology& morphology,
+                           const Surface& surface, std::uint64_t terrain_seed,
+                           const SimConfig& config, const Eigen::Isometry3d& base_pose,
+                           const std::array<LegAngles, 4>& initial_angles)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.model = &model;
+  d.config = config;
+  d.surface = surface;
+  d.terrain_seed = terrain_seed;
+  d.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
+  d.dispatcher = std::make_unique<btCollisionDispatcher>(d.collision_config.get());
+  d.broadphase = std::make_unique<btDbvtBroadphase>();
+  d.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  d.world = std::make_unique<btMultiBodyDynamicsWorld>(d.dispatcher.get(), d.broadphase.get(),
+                                                       d.solver.get(), d.collision_config.get());
+  d.world->setGravity(btVector3(0, 0, btScalar(-9.81)));
+  d.world->getSolverInfo().m_numIterations = config.solver_iterations;
+  d.buildGround();
+  d.buildRobot(morphology, base_pose, initial_angles);
+  setVoltage(config.voltage_v);
+  d.readState();
+}
+
+PhysicsWorld::~PhysicsWorld() {
+  Impl& d = *impl_;
+  for (auto& motor : d.motors) {
+    d.world->removeMultiBodyConstraint(motor.get());
+  }
+  for (auto& motor : d.extension_motors) {
+    d.world->removeMultiBodyConstraint(motor.get());
+  }
+  for (auto& collider : d.colliders) {
+    d.world->removeCollisionObject(collider.get());
+  }
+  d.world->removeMultiBody(d.multibody.get());
+  d.world->removeRigidBody(d.ground.get());
+}
+
+void PhysicsWorld::setJointTargets(const std::array<LegAngles, 4>& targets) {
+  for (int l = 0; l < 4; ++l) {
+    impl_->targets[l] = {targets[l].coxa_rad, targets[l].femur_rad, targets[l].tibia_rad};
+  }
+}
+
+void PhysicsWorld::setExtensionTargets(const Morphology& morphology) {
+  for (Leg leg : kAllLegs) {
+    const int l = legIndex(leg);
+    impl_->extension_goal_m[l] = {morphology.leg(leg).femur_mm / 1000.0,
+                                  morphology.leg(leg).tibia_mm / 1000.0};
+  }
+}
+
+void PhysicsWorld::setVoltage(double voltage_v) {
+  impl_->config.voltage_v = voltage_v;
+  impl_->servos = {ServoModel(kMx64at, voltage_v), ServoModel(kMx106, voltage_v),
+                   ServoModel(kMx106, voltage_v)};
+}
+
+void PhysicsWorld::setTorqueEnabled(bool enabled) {
+  impl_->torque_enabled = enabled;
+}
+
+void PhysicsWorld::step() {
+  Impl& d = *impl_;
+  const double dt = d.config.time_step_s;
+  const double gain = d.config.servo_position_gain_per_s * dt;  // Bullet's kp is per step
+  for (int l = 0; l < 4; ++l) {
+    for (int j = 0; j < 3; ++j) {
+      btMultiBodyJointMotor& motor = *d.motors[l * 3 + j];
+      const int link = d.joint_link[l][j];
+      const double speed = d.multibody->getJointVel(link);
+      // The servo's proportional loop: the torque grows with the position error up to the
+      // torque-speed line (a Dynamixel's PWM is P x error), so the legs are compliant near the
+      // target instead of fighting each other through the ground at full torque.
+      const double error =
+          std::abs(d.joint_sign[l][j] * d.targets[l][j] - d.multibody->getJointPos(link));
+      const double max_torque = d.torque_enabled
+                                    ? std::min(d.servos[j].maxTorqueNm(speed),
+                                               d.config.servo_holding_torque_nm +
+                                                   d.config.servo_stiffness_nm_per_rad * error)
+                                    : 0.0;
+      motor.setMaxAppliedImpulse(btScalar(max_torque * dt));
+      motor.setPositionTarget(btScalar(d.joint_sign[l][j] * d.targets[l][j]), btScalar(gain));
+      motor.setVelocityTarget(0, 1);
+      motor.setRhsClamp(btScalar(d.servos[j].noLoadSpeedRadPerS()));
+      d.state.joints[l][j].max_torque_nm = max_torque;
+    }
+  }
+  // Extensions creep towards their goals at the actuators' speed.
+  std::size_t m = 0;
+  for (int l = 0; l < 4; ++l) {
+    for (int k = 0; k < 2; ++k) {
+      if (d.extension_link[l][k] < 0) {
+        continue;
+      }
+      const auto& leg = d.model->legs()[l];
+      const Joint& joint =
+          d.model->joints()[k == 0 ? leg.femur_extension_joint : leg.tibia_extension_joint];
+      double& setpoint = d.extension_setpoint_m[l][k];
+      const double step = joint.velocity * dt;
+      setpoint += std::clamp(d.extension_goal_m[l][k] - setpoint, -step, step);
+      btMultiBodyJointMotor& motor = *d.extension_motors[m++];
+      motor.setPositionTarget(btScalar(d.extension_sign[l][k] * setpoint), btScalar(0.5));
+      motor.setVelocityTarget(0, 1);
+    }
+  }
+  d.world->stepSimulation(btScalar(dt), 0, btScalar(dt));
+  d.stepped = true;
+  d.state.time_s += dt;
+  d.readState();
+}
+
+void PhysicsWorld::Impl::readState() {
+  const double dt = config.time_step_s;
+  const Eigen::Quaterniond base_rotation = toEigen(multibody->getWorldToBaseRot()).inverse();
+  const Eigen::Vector3d com = toEigen(multibody->getBasePos());
+  state.base_com_m = com;
+  state.base_pose = Eigen::Isometry3d::Identity();
+  state.base_pose.linear() = base_rotation.toRotationMatrix();
+  state.base_pose.translation() = com - state.base_pose.linear() * bodies[0].com_m;
+  state.base_velocity_m_per_s = toEigen(multibody->getBaseVel());
+  state.base_angular_velocity_rad_per_s = toEigen(multibody->getBaseOmega());
+
+  for (int l = 0; l < 4; ++l) {
+    for (int j = 0; j < 3; ++j) {
+      const int link = joint_link[l][j];
+      JointReading& r = state.joints[l][j];
+      r.position_rad = joint_sign[l][j] * multibody->getJointPos(link);
+      r.velocity_rad_per_s = joint_sign[l][j] * multibody->getJointVel(link);
+      // The motors' impulse buffers exist only once the solver has run.
+      r.torque_nm = stepped && torque_enabled
+                        ? joint_sign[l][j] * motors[l * 3 + j]->getAppliedImpulse(0) / dt
+                        : 0.0;
+    }
+    for (int k = 0; k < 2; ++k) {
+      const double value_m =
+          extension_link[l][k] >= 0
+              ? extension_sign[l][k] * multibody->getJointPos(extension_link[l][k])
+              : extension_setpoint_m[l][k];
+      (k == 0 ? state.extensions[l].femur_mm : state.extensions[l].tibia_mm) = 1000.0 * value_m;
+    }
+    state.feet[l] = FootReading{};
+  }
+
+  // Contacts with the ground.
+  state.body_on_ground = false;
+  state.contact_points = 0;
+  for (int i = 0; i < dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(i);
+    const int a = manifold->getBody0()->getUserIndex();
+    const int b = manifold->getBody1()->getUserIndex();
+    if (a != kGroundUserIndex && b != kGroundUserIndex) {
+      continue;
+    }
+    const int body = a == kGroundUserIndex ? b : a;
+    const double sign = a == kGroundUserIndex ? -1.0 : 1.0;  // normal points from B to A
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      if (point.getDistance() > 0.001) {
+        continue;
+      }
+      ++state.contact_points;
+      if (body == 0) {
+        state.body_on_ground = true;
+      }
+      for (int l = 0; l < 4; ++l) {
+        if (foot_body[l] == body) {
+          FootReading& foot = state.feet[l];
+          foot.in_contact = true;
+          const Eigen::Vector3d impulse =
+              point.getAppliedImpulse() * toEigen(point.m_normalWorldOnB) +
+              point.m_appliedImpulseLateral1 * toEigen(point.m_lateralFrictionDir1) +
+              point.m_appliedImpulseLateral2 * toEigen(point.m_lateralFrictionDir2);
+          foot.force_n += sign * impulse / dt;
+        }
+      }
+    }
+  }
+}
+
+const PhysicsState& PhysicsWorld::state() const {
+  return impl_->state;
+}
+const SimConfig& PhysicsWorld::config() const {
+  return impl_->config;
+}
+
+double PhysicsWorld::groundHeightAt(double x_m, double y_m) const {
+  const Heightfield& field = impl_->heightfield;
+  if (field.samples_per_side == 0) {
+    return 0.0;
+  }
+  // Bilinear interpolation on the grid centred at the origin.
+  const int n = field.samples_per_side;
+  const double half = 0.5 * (n - 1) * field.spacing_m;
+  const double u = std::clamp((x_m + half) / field.spacing_m, 0.0, n - 1.001);
+  const double v = std::clamp((y_m + half) / field.spacing_m, 0.0, n - 1.001);
+  const int i = static_cast<int>(u);
+  const int j = static_cast<int>(v);
+  const double fu = u - i;
+  const double fv = v - j;
+  const auto h = [&](int a, int b) {
+    return double(field.heights_m[static_cast<std::size_t>(b) * n + a]);
+  };
+  return (1 - fv) * ((1 - fu) * h(i, j) + fu * h(i + 1, j)) +
+         fv * ((1 - fu) * h(i, j + 1) + fu * h(i + 1, j + 1));
+}
+
+SceneSnapshot PhysicsWorld::snapshot() const {
+  const Impl& d = *impl_;
+  SceneSnapshot scene;
+  scene.time_s = d.state.time_s;
+  scene.base_pose = d.state.base_pose;
+  scene.surface = d.surface;
+  scene.ground_samples_per_side = d.heightfield.samples_per_side;
+  scene.ground_spacing_m = d.heightfield.spacing_m;
+  scene.ground_heights_m = d.heightfield.heights_m;
+
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  d.multibody->forwardKinematics(world_to_local, local_origin);
+  std::vector<Eigen::Isometry3d> body_pose(d.bodies.size());
+  for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+    const Eigen::Isometry3d com_pose =
+        b == 0 ? d.state.base_pose * Eigen::Translation3d(d.bodies[0].com_m)
+               : toEigen(d.multibody->getLink(static_cast<int>(b) - 1).m_cachedWorldTransform);
+    body_pose[b] = com_pose * Eigen::Translation3d(-d.bodies[b].com_m);
+  }
+  for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+    for (const auto& [link, pose] : d.bodies[b].members) {
+      for (const Shape& shape : d.model->links()[link].visuals) {
+        scene.shapes.push_back(SceneShape{shape.type, shape.size,
+                                          body_pose[b] * pose * shape.origin, shape.rgba, link});
+      }
+    }
+  }
+  for (int i = 0; i < d.dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* manifold = d.dispatcher->getManifoldByIndexInternal(i);
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      if (manifold->getContactPoint(p).getDistance() <= 0.001) {
+        scene.contact_points.push_back(toEigen(manifold->getContactPoint(p).getPositionWorldOnB()));
+      }
+    }
+  }
+  return scene;
+}
+
+double standingBaseHeightM(const RobotModel& model, const Morphology& morphology,
+                           const std::array<LegAngles, 4>& angles, double clearance_m) {
+  double lowest = 0.0;
+  for (const auto& leg : model.legs()) {
+    const LegGeometry geometry = LegGeometry::fromModel(leg.lengths, morphology.leg(leg.leg));
+    const Eigen::Vector3d foot_mm = legForwardKinematics(angles[legIndex(leg.leg)], geometry);
+    lowest = std::min(lowest, leg.hip_position_m.z() + foot_mm.z() / 1000.0);
+  }
+  return -lowest + clearance_m;
+}
+
+}  // namespace dyret

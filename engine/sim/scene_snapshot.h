@@ -1,0 +1,35 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+#include "engine/model/robot_model.h"
+#include "engine/sim/surface.h"
+
+namespace dyret {
+
+/// A shape to draw, in world coordinates (m).
+struct SceneShape {
+  Shape::Type type{Shape::Type::kBox};
+  Eigen::Vector3d size{Eigen::Vector3d::Zero()};  ///< as Shape::size
+  Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};
+  Eigen::Vector4f rgba{0.6F, 0.6F, 0.6F, 1.0F};
+  int link{-1};  ///< index into RobotModel::links()
+};
+
+/// Everything a renderer needs for one frame; the simulation never knows who draws it.
+struct SceneSnapshot {
+  double time_s{0.0};
+  std::vector<SceneShape> shapes;
+  Eigen::Isometry3d base_pose{Eigen::Isometry3d::Identity()};
+  std::vector<Eigen::Vector3d> contact_points;              ///< feet on the ground (world, m)
+  std::array<std::vector<Eigen::Vector3d>, 4> foot_traces;  ///< recent foot positions per leg
+  Surface surface;
+  /// Ground heights for drawing rough ground: a grid around the origin (empty when flat).
+  int ground_samples_per_side{0};
+  double ground_spacing_m{0.0};
+  std::vector<float> ground_heights_m;
+};
+
+}  // namespace dyret

@@ -1,0 +1,27 @@
+#include "engine/sim/surface.h"
+
+namespace dyret {
+
+const std::vector<Surface>& surfacePresets() {
+  // name, friction, stiffness, damping, restitution, roughness rms, wavelength
+  static const std::vector<Surface> kPresets = {
+      {"lab-carpet", 1.0, 3.0e4, 1.0e3, 0.0, 0.0, 0.1},
+      {"soft-carpet", 0.9, 8.0e3, 6.0e2, 0.0, 0.0, 0.1},
+      {"concrete", 0.9, 1.0e6, 5.0e3, 0.05, 0.001, 0.05},
+      {"ice", 0.1, 1.0e6, 5.0e3, 0.05, 0.0, 0.1},
+      {"sand", 0.6, 5.0e3, 2.0e3, 0.0, 0.006, 0.2},
+      {"gravel", 0.7, 3.0e4, 1.5e3, 0.0, 0.012, 0.06},
+  };
+  return kPresets;
+}
+
+std::optional<Surface> findSurfacePreset(const std::string& name) {
+  for (const Surface& surface : surfacePresets()) {
+    if (surface.name == name) {
+      return surface;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace dyret
