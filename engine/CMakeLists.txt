@@ -34,6 +34,7 @@ target_sources(dyret_engine PRIVATE
   sim/physics_world.cpp
   sim/sensor_suite.cpp
   sim/servo_model.cpp
+  sim/simulation.cpp
   sim/surface.cpp
   sim/terrain.cpp
   eval/batch_evaluator.cpp

@@ -24,8 +24,8 @@ void registerEvaluateCommand(CLI::App& app) {
     std::string surface = "lab-carpet";
     double voltage_v = 14.8;
     std::string protocol = "p3";
-    std::uint64_t seed = 1;
-    std::uint64_t terrain_seed = 1;
+    std::int64_t seed = 1;
+    std::int64_t terrain_seed = 1;
     double time_step_s = SimConfig{}.time_step_s;
     bool json = false;
   };
@@ -48,6 +48,8 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->callback([o] {
     checkRange(o->voltage_v, 10.0, 16.0, "--voltage", "V");
     checkRange(o->time_step_s, 1e-4, 0.01, "--time-step", "s");
+    checkRange(double(o->seed), 0, 9007199254740992.0, "--seed", "");
+    checkRange(double(o->terrain_seed), 0, 9007199254740992.0, "--terrain-seed", "");
     const auto protocol = findProtocol(o->protocol);
     if (!protocol) {
       throw ConfigError("--protocol: '" + o->protocol + "' is not p1, p3, p4 or final");
@@ -63,10 +65,10 @@ void registerEvaluateCommand(CLI::App& app) {
     EvaluationEnvironment environment;
     environment.surface = surface;
     environment.voltage_v = o->voltage_v;
-    environment.terrain_seed = o->terrain_seed;
+    environment.terrain_seed = static_cast<std::uint64_t>(o->terrain_seed);
     environment.sim.time_step_s = o->time_step_s;
-    const EvaluationResult result =
-        evaluateInSimulation(model, candidate, *protocol, environment, o->seed);
+    const EvaluationResult result = evaluateInSimulation(model, candidate, *protocol, environment,
+                                                         static_cast<std::uint64_t>(o->seed));
     if (o->json) {
       std::cout << evaluationResultJson(result) << "\n";
       return;

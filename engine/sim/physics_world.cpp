@@ -487,7 +487,8 @@ void PhysicsWorld::Impl::readState() {
       r.position_rad = joint_sign[l][j] * multibody->getJointPos(link);
       r.velocity_rad_per_s = joint_sign[l][j] * multibody->getJointVel(link);
       // The motors' impulse buffers exist only once the solver has run.
-      r.torque_nm = stepped && torque_enabled
+      // A motor with no torque allowed creates no solver row and keeps its last impulse.
+      r.torque_nm = stepped && r.max_torque_nm > 0.0
                         ? joint_sign[l][j] * motors[l * 3 + j]->getAppliedImpulse(0) / dt
                         : 0.0;
     }

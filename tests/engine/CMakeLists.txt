@@ -28,3 +28,23 @@ dyret_add_gtest(engine_io_tests SOURCES
   io/gait_file_errors_test.cpp
   io/gait_file_fuzz_test.cpp
   io/morphology_option_test.cpp)
+
+dyret_add_gtest(engine_sim_tests SOURCES
+  sim/imu_model_test.cpp
+  sim/physics_world_test.cpp
+  sim/servo_model_test.cpp
+  sim/simulation_test.cpp
+  sim/surface_test.cpp
+  sim/terrain_test.cpp)
+
+dyret_add_gtest(engine_eval_tests SOURCES
+  eval/batch_evaluator_test.cpp
+  eval/evaluation_test.cpp
+  eval/objectives_test.cpp
+  eval/protocol_test.cpp)
+
+dyret_add_gtest(engine_gait_pose_tests SOURCES
+  gait/start_pose_adjuster_test.cpp)
+
+dyret_add_gtest(engine_io_surface_tests SOURCES
+  io/surface_file_test.cpp)

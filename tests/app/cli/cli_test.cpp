@@ -190,3 +190,66 @@ TEST(Cli, HelpAndVersionExitZero) {
 
 }  // namespace
 }  // namespace dyret
+
+namespace dyret {
+namespace {
+
+TEST(CliEvaluate, PrintsTheJsonKeys) {
+  const CliRun run = cli("evaluate " + preset("p2-base") + " --protocol p4 --json --seed 3");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key :
+       {"status", "ended_by", "speed_m_per_min", "stability", "cost_of_transport", "distance_m",
+        "duration_s", "energy_j", "max_tilt_rad", "sim_steps", "wall_s"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["status"], "ok");
+  // The same seed gives the same JSON (apart from the wall time).
+  auto again = nlohmann::json::parse(
+      cli("evaluate " + preset("p2-base") + " --protocol p4 --json --seed 3").out);
+  auto first = json;
+  first.erase("wall_s");
+  again.erase("wall_s");
+  EXPECT_EQ(first, again);
+}
+
+TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
+  const auto dir = test::scratchDir("cli-surface");
+  std::ofstream(dir / "bad.yaml") << "format: dyret-surface/1\nname: x\nfriction: 9\n";
+  const struct {
+    std::string args;
+    const char* reason;
+  } cases[] = {
+      {"evaluate " + preset("p2-base") + " --surface lava", "--surface"},
+      {"evaluate " + preset("p2-base") + " --surface " + (dir / "bad.yaml").string(),
+       "bad.yaml:3: friction"},
+      {"evaluate " + preset("p2-base") + " --voltage 30", "--voltage"},
+      {"evaluate " + preset("p2-base") + " --protocol p9", "--protocol"},
+      {"evaluate " + preset("p2-base") + " --morphology 99,0", "--morphology"},
+      {"evaluate " + preset("p2-base") + " --seed -1", "--seed"},
+      {"evaluate /nonexistent.yaml", "no such file"},
+      {"bench --repeats 0", "--repeats"},
+  };
+  for (const auto& c : cases) {
+    const CliRun run = cli(c.args);
+    EXPECT_EQ(run.exit_code, 2) << c.args << ": " << run.err;
+    EXPECT_NE(run.err.find(c.reason), std::string::npos) << c.args << ": " << run.err;
+  }
+}
+
+TEST(CliBench, ReportsEveryFigure) {
+  const CliRun run = cli("bench --json --repeats 1 --batch 2 --memory-evaluations 10");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key :
+       {"real_time_factor_median", "real_time_factor_min", "steps_per_s_median",
+        "evaluations_per_s_1_thread", "evaluations_per_s_2_threads", "fidelity_speed_rel_err",
+        "fidelity_stability_rel_err", "physics_step_s", "rss_growth_rel"}) {
+    ASSERT_TRUE(json.contains(key)) << key;
+    EXPECT_TRUE(json[key].is_number()) << key;
+  }
+  EXPECT_GT(json["real_time_factor_median"].get<double>(), 1.0);
+}
+
+}  // namespace
+}  // namespace dyret

@@ -1,0 +1,144 @@
+#include "engine/eval/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/core/process_memory.h"
+#include "engine/io/gait_file.h"
+#include "engine/model/urdf_loader.h"
+#include "tests/support/test_paths.h"
+
+namespace dyret {
+namespace {
+
+const RobotModel& dyretModel() {
+  static const RobotModel model = loadRobotModel(test::bundledUrdf());
+  return model;
+}
+
+Candidate preset(const std::string& name) {
+  const GaitFile file = loadGaitFile(test::gaitPreset(name));
+  return Candidate{file.gait, file.morphology, file.groundRule()};
+}
+
+EvaluationEnvironment labCarpet() {
+  EvaluationEnvironment environment;
+  environment.surface = *findSurfacePreset("lab-carpet");
+  environment.voltage_v = 14.8;
+  return environment;
+}
+
+void expectFinite(const EvaluationResult& r) {
+  for (double v :
+       {r.speed_m_per_min, r.stability, r.distance_m, r.duration_s, r.energy_j, r.max_tilt_rad}) {
+    EXPECT_TRUE(std::isfinite(v));
+  }
+  if (r.cost_of_transport) {
+    EXPECT_TRUE(std::isfinite(*r.cost_of_transport));
+  }
+}
+
+// The P2 base gait walks on both morphologies. Its theoretical speed (step length x frequency)
+// is 3.05 m/min; the feet move backwards at step length / stance time during the stance, 25 %
+// faster (3.82 m/min), and that is what the simulated robot does.
+TEST(Evaluation, BaseGaitWalksForwardOnShortAndTallLegs) {
+  for (const char* name : {"p2-base", "p2-base-tall"}) {
+    const EvaluationResult r =
+        evaluateInSimulation(dyretModel(), preset(name), *findProtocol("p3"), labCarpet(), 1);
+    ASSERT_EQ(r.status, EvaluationStatus::kOk) << name << ": " << r.reason;
+    expectFinite(r);
+    ASSERT_EQ(r.walks.size(), 2U);
+    const double stance_speed = 185.0 * 0.275 / 0.8 * 60.0 / 1000.0;
+    EXPECT_NEAR(r.speed_m_per_min, stance_speed, 0.15 * stance_speed) << name;
+    EXPECT_GT(r.speed_m_per_min, 0.7 * 3.05) << name;
+    EXPECT_GT(r.stability, -0.5) << name;
+    EXPECT_LT(r.stability, 0.0) << name;
+    EXPECT_LT(r.max_tilt_rad, 0.4) << name;
+    ASSERT_TRUE(r.cost_of_transport.has_value());
+    EXPECT_GT(*r.cost_of_transport, 0.0);
+    EXPECT_GT(r.energy_j, 0.0);
+  }
+}
+
+TEST(Evaluation, ForwardAxisProtocolMeasuresForwardProgress) {
+  const EvaluationResult r =
+      evaluateInSimulation(dyretModel(), preset("p2-base"), *findProtocol("p4"), labCarpet(), 1);
+  ASSERT_EQ(r.status, EvaluationStatus::kOk) << r.reason;
+  ASSERT_EQ(r.walks.size(), 1U);
+  EXPECT_GT(r.walks[0].distance_m, 0.3);  // forward, not sideways or backwards
+  EXPECT_LE(r.duration_s, 10.0 + 1e-9);
+}
+
+TEST(Evaluation, AGaitThatCannotBeFollowedFallsOrIsInvalidNeverNaN) {
+  HighLevelGait wild;
+  wild.step_length_mm = 300;
+  wild.frequency_hz = 2.0;
+  wild.step_height_mm = 100;
+  const EvaluationResult r = evaluateInSimulation(dyretModel(), Candidate{wild, Morphology{}, {}},
+                                                  *findProtocol("p3"), labCarpet(), 1);
+  EXPECT_NE(r.status, EvaluationStatus::kOk) << r.reason;
+  EXPECT_FALSE(r.reason.empty());
+  expectFinite(r);
+  EXPECT_DOUBLE_EQ(r.stability, -1.0);
+  EXPECT_DOUBLE_EQ(r.speed_m_per_min, 0.0);
+
+  // A ground below the legs' reach is invalid before anything is simulated.
+  const EvaluationResult deep = evaluateInSimulation(
+      dyretModel(), Candidate{HighLevelGait{}, Morphology{}, GroundHeightRule::fixed(-700)},
+      *findProtocol("p3"), labCarpet(), 1);
+  EXPECT_EQ(deep.status, EvaluationStatus::kInvalid);
+  EXPECT_NE(deep.reason.find("out of reach"), std::string::npos) << deep.reason;
+  EXPECT_EQ(deep.sim_steps, 0);
+}
+
+TEST(Evaluation, NoiseSeedChangesStabilityButNotTheTrajectory) {
+  const Candidate c = preset("p2-base");
+  const auto protocol = *findProtocol("final");
+  const EvaluationResult a = evaluateInSimulation(dyretModel(), c, protocol, labCarpet(), 1);
+  const EvaluationResult b = evaluateInSimulation(dyretModel(), c, protocol, labCarpet(), 1);
+  const EvaluationResult other = evaluateInSimulation(dyretModel(), c, protocol, labCarpet(), 2);
+  EXPECT_EQ(a.speed_m_per_min, b.speed_m_per_min);
+  EXPECT_EQ(a.stability, b.stability);
+  EXPECT_EQ(a.energy_j, b.energy_j);
+  EXPECT_EQ(a.distance_m, other.distance_m);
+  EXPECT_EQ(a.energy_j, other.energy_j);
+  EXPECT_NE(a.stability, other.stability);
+}
+
+TEST(Evaluation, SurfacesAndVoltageChangeTheOutcome) {
+  const Candidate c = preset("p2-base");
+  const auto protocol = *findProtocol("final");
+  const EvaluationResult carpet = evaluateInSimulation(dyretModel(), c, protocol, labCarpet(), 1);
+  EvaluationEnvironment ice = labCarpet();
+  ice.surface = *findSurfacePreset("ice");
+  const EvaluationResult on_ice = evaluateInSimulation(dyretModel(), c, protocol, ice, 1);
+  EXPECT_NE(carpet.distance_m, on_ice.distance_m);
+  EvaluationEnvironment gravel = labCarpet();
+  gravel.surface = *findSurfacePreset("gravel");
+  const EvaluationResult on_gravel = evaluateInSimulation(dyretModel(), c, protocol, gravel, 1);
+  expectFinite(on_gravel);
+  EvaluationEnvironment low = labCarpet();
+  low.voltage_v = 10.0;
+  const EvaluationResult low_voltage = evaluateInSimulation(dyretModel(), c, protocol, low, 1);
+  EXPECT_NE(carpet.energy_j, low_voltage.energy_j);
+}
+
+// Fresh worlds must not leak: after a warm-up, resident memory grows less than 5 %.
+TEST(Evaluation, RepeatedEvaluationsDoNotLeak) {
+  const Candidate c = preset("p2-base");
+  const EvaluationProtocol short_walk{"short", 1000.0, 0.5, false, false, 0.0, 0.6};
+  for (int i = 0; i < 30; ++i) {
+    evaluateInSimulation(dyretModel(), c, short_walk, labCarpet(), i);
+  }
+  const std::size_t warm = residentMemoryBytes();
+  for (int i = 0; i < 300; ++i) {
+    evaluateInSimulation(dyretModel(), c, short_walk, labCarpet(), i);
+  }
+  const std::size_t after = residentMemoryBytes();
+  ASSERT_GT(warm, 0U);
+  EXPECT_LT((double(after) - double(warm)) / double(warm), 0.05) << warm << " -> " << after;
+}
+
+}  // namespace
+}  // namespace dyret

@@ -1,0 +1,148 @@
+#include "engine/sim/physics_world.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/gait/gait_planner.h"
+#include "engine/kinematics/robot_ik.h"
+#include "engine/model/urdf_loader.h"
+#include "engine/sim/imu_model.h"
+#include "tests/support/test_paths.h"
+
+namespace dyret {
+namespace {
+
+const RobotModel& dyretModel() {
+  static const RobotModel model = loadRobotModel(test::bundledUrdf());
+  return model;
+}
+
+std::array<LegAngles, 4> restAngles(const Morphology& morphology) {
+  const GaitPlanner planner(HighLevelGait{}, morphology);
+  std::array<Eigen::Vector3d, 4> feet;
+  for (Leg leg : kAllLegs) {
+    feet[legIndex(leg)] = planner.restTarget(leg);
+  }
+  std::array<LegAngles, 4> angles{};
+  EXPECT_EQ(solveRobotIk(dyretModel(), morphology, feet, angles), 0);
+  return angles;
+}
+
+std::unique_ptr<PhysicsWorld> standingWorld(const Morphology& morphology,
+                                            const SimConfig& config = {}) {
+  const auto angles = restAngles(morphology);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = standingBaseHeightM(dyretModel(), morphology, angles);
+  auto world = std::make_unique<PhysicsWorld>(
+      dyretModel(), morphology, *findSurfacePreset("lab-carpet"), 1, config, base, angles);
+  world->setJointTargets(angles);
+  return world;
+}
+
+TEST(PhysicsWorld, StandsTenSecondsInTheRestPoseWithoutDrifting) {
+  for (const Morphology& morphology :
+       {Morphology{}, Morphology::fractionOfRange(0.8, MorphologyLimits{})}) {
+    auto world = standingWorld(morphology);
+    const double steps_per_s = 1.0 / world->config().time_step_s;
+    for (int i = 0; i < steps_per_s * 0.5; ++i) {
+      world->step();
+    }
+    const Eigen::Vector3d settled = world->state().base_pose.translation();
+    for (int i = 0; i < steps_per_s * 10; ++i) {
+      world->step();
+    }
+    const PhysicsState& s = world->state();
+    EXPECT_LT((s.base_pose.translation() - settled).head<2>().norm(), 0.01);
+    EXPECT_LT(std::abs(s.base_pose.translation().z() - settled.z()), 0.01);
+    EXPECT_LT(tiltOf(s.base_pose.linear()), 0.02);
+    EXPECT_FALSE(s.body_on_ground);
+    for (const FootReading& foot : s.feet) {
+      EXPECT_TRUE(foot.in_contact);
+    }
+    // The feet carry the robot's weight.
+    double vertical = 0.0;
+    for (const FootReading& foot : s.feet) {
+      vertical += foot.force_n.z();
+    }
+    EXPECT_NEAR(vertical, dyretModel().totalMassKg() * 9.81,
+                0.1 * dyretModel().totalMassKg() * 9.81);
+  }
+}
+
+TEST(PhysicsWorld, ServoTorquesStayWithinTheTorqueSpeedLineAtEveryStep) {
+  for (double voltage : {14.8, 11.0}) {
+    SimConfig config;
+    config.voltage_v = voltage;
+    auto world = standingWorld(Morphology{}, config);
+    auto targets = restAngles(Morphology{});
+    for (int i = 0; i < 1500; ++i) {
+      // Swing the legs hard to load the servos.
+      if (i % 100 == 0) {
+        for (auto& leg : targets) {
+          leg.femur_rad += (i / 100 % 2 == 0 ? 0.4 : -0.4);
+        }
+        world->setJointTargets(targets);
+      }
+      world->step();
+      for (const auto& leg : world->state().joints) {
+        for (const JointReading& joint : leg) {
+          ASSERT_LE(std::abs(joint.torque_nm), joint.max_torque_nm + 1e-4) << "step " << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(PhysicsWorld, TheSameInputsGiveTheSameTrajectoryBitForBit) {
+  auto a = standingWorld(Morphology{});
+  auto b = standingWorld(Morphology{});
+  auto targets = restAngles(Morphology{});
+  targets[0].femur_rad += 0.3;
+  a->setJointTargets(targets);
+  b->setJointTargets(targets);
+  for (int i = 0; i < 500; ++i) {
+    a->step();
+    b->step();
+  }
+  EXPECT_EQ(a->state().base_pose.matrix(), b->state().base_pose.matrix());
+  EXPECT_EQ(a->state().joints[0][1].position_rad, b->state().joints[0][1].position_rad);
+}
+
+TEST(PhysicsWorld, LegLengthsChangeAtTheActuatorSpeedWhenTheyAreJoints) {
+  SimConfig config;
+  config.extensions_as_joints = true;
+  auto world = standingWorld(Morphology{}, config);
+  world->setExtensionTargets(Morphology::uniform(10, 10, MorphologyLimits{}));
+  const int steps = static_cast<int>(2.0 / config.time_step_s);
+  for (int i = 0; i < steps; ++i) {
+    world->step();
+  }
+  // About 1 mm/s: two seconds give about 2 mm.
+  EXPECT_NEAR(world->state().extensions[0].femur_mm, 2.0, 0.5);
+  EXPECT_NEAR(world->state().extensions[3].tibia_mm, 2.0, 0.5);
+}
+
+TEST(PhysicsWorld, SnapshotHasTheRobotsShapesAndContacts) {
+  auto world = standingWorld(Morphology{});
+  for (int i = 0; i < 100; ++i) {
+    world->step();
+  }
+  const SceneSnapshot scene = world->snapshot();
+  std::size_t visuals = 0;
+  for (const Link& link : dyretModel().links()) {
+    visuals += link.visuals.size();
+  }
+  EXPECT_EQ(scene.shapes.size(), visuals);
+  EXPECT_GE(scene.contact_points.size(), 4U);
+  // Feet are drawn at the ground.
+  int feet = 0;
+  for (const SceneShape& shape : scene.shapes) {
+    if (shape.type == Shape::Type::kSphere) {
+      EXPECT_NEAR(shape.pose.translation().z(), 0.0142, 0.003);
+      ++feet;
+    }
+  }
+  EXPECT_EQ(feet, 4);
+}
+
+}  // namespace
+}  // namespace dyret

@@ -1,0 +1,77 @@
+#include "engine/sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/model/urdf_loader.h"
+#include "tests/support/test_paths.h"
+
+namespace dyret {
+namespace {
+
+const RobotModel& dyretModel() {
+  static const RobotModel model = loadRobotModel(test::bundledUrdf());
+  return model;
+}
+
+TEST(Simulation, WalksAndReportsLiveFigures) {
+  Simulation sim(dyretModel(), Candidate{}, *findSurfacePreset("lab-carpet"));
+  EXPECT_EQ(sim.advance(8.0), static_cast<int>(1.0 / sim.tickS()));  // at most 1 s per call
+  for (int i = 0; i < 11; ++i) {
+    sim.advance(1.0);  // about 5 s of stepping to the start pose, then walking
+  }
+  const LiveReadout r = sim.readout();
+  EXPECT_NEAR(r.time_s, 12.0, 0.05);
+  EXPECT_FALSE(r.fallen);
+  EXPECT_GT(r.speed_m_per_min, 1.0);
+  EXPECT_LT(r.stability, 0.0);
+  ASSERT_TRUE(r.cost_of_transport.has_value());
+  const SceneSnapshot scene = sim.snapshot();
+  EXPECT_FALSE(scene.shapes.empty());
+  EXPECT_GT(scene.foot_traces[0].size(), 10U);
+  EXPECT_GT(scene.base_pose.translation().y(), 0.05);
+}
+
+TEST(Simulation, PauseStepSpeedAndReset) {
+  Simulation sim(dyretModel(), Candidate{}, *findSurfacePreset("lab-carpet"));
+  sim.setPaused(true);
+  EXPECT_EQ(sim.advance(0.5), 0);
+  sim.stepTick();
+  EXPECT_NEAR(sim.timeS(), sim.tickS(), 1e-9);
+  sim.setPaused(false);
+  sim.setSpeedFactor(2.0);
+  EXPECT_EQ(sim.advance(0.2), static_cast<int>(std::round(0.4 / sim.tickS())));
+  sim.setSpeedFactor(100.0);
+  EXPECT_DOUBLE_EQ(sim.speedFactor(), 8.0);
+  sim.reset();
+  EXPECT_DOUBLE_EQ(sim.timeS(), 0.0);
+}
+
+TEST(Simulation, LegLengthsMoveAtAboutOneMillimetrePerSecond) {
+  Simulation sim(dyretModel(), Candidate{}, *findSurfacePreset("lab-carpet"));
+  sim.setWalking(false);
+  sim.setMorphology(Morphology::uniform(20, 40, MorphologyLimits{}));
+  for (int i = 0; i < 3; ++i) {
+    sim.advance(1.0);
+  }
+  const auto ext = sim.readout().extensions;
+  EXPECT_NEAR(ext[0].femur_mm, 3.0, 0.6);
+  EXPECT_NEAR(ext[2].tibia_mm, 3.0, 0.6);
+  EXPECT_FALSE(sim.readout().fallen);
+}
+
+TEST(Simulation, GaitChangesOnTheFlyKeepThePhase) {
+  Simulation sim(dyretModel(), Candidate{}, *findSurfacePreset("lab-carpet"));
+  sim.advance(1.0);
+  HighLevelGait faster;
+  faster.frequency_hz = 0.4;
+  sim.setGait(faster);
+  sim.advance(1.0);
+  sim.setSurface(*findSurfacePreset("concrete"));
+  sim.setVoltage(12.0);
+  sim.advance(1.0);
+  EXPECT_FALSE(sim.readout().fallen);
+  EXPECT_EQ(std::get<HighLevelGait>(sim.candidate().gait).frequency_hz, 0.4);
+}
+
+}  // namespace
+}  // namespace dyret
