@@ -8,6 +8,7 @@ target_sources(dyret_engine PRIVATE
   core/leg.cpp
   core/process_memory.cpp
   core/resource_paths.cpp
+  core/text_file.cpp
   model/morphology.cpp
   model/robot_model.cpp
   model/urdf_loader.cpp

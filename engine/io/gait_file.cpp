@@ -7,6 +7,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/format.h"
+#include "engine/core/text_file.h"
 #include "engine/gait/gait_fields.h"
 #include "engine/io/dyret_ros_format.h"
 #include "engine/io/dyret_ros_reader.h"
@@ -381,17 +382,11 @@ GaitFile parseGaitFile(const std::string& text, const std::string& source,
 }
 
 GaitFile loadGaitFile(const std::filesystem::path& path, const MorphologyLimits& limits) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw ConfigError(path.string() + ": no such file");
+  const auto text = readWholeFile(path);
+  if (!text) {
+    throw ConfigError(path.string() + ": no such file or not readable");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ConfigError(path.string() + ": cannot be read");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseGaitFile(text.str(), path.string(), limits);
+  return parseGaitFile(*text, path.string(), limits);
 }
 
 std::string formatGaitFile(const GaitFile& file, GaitFormat format) {

@@ -5,6 +5,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/format.h"
+#include "engine/core/text_file.h"
 #include "engine/io/strict_yaml.h"
 
 namespace dyret {
@@ -51,14 +52,11 @@ Surface parseSurfaceFile(const std::string& text, const std::string& source) {
 }
 
 Surface loadSurfaceFile(const std::filesystem::path& path) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw ConfigError(path.string() + ": no such file");
+  const auto text = readWholeFile(path);
+  if (!text) {
+    throw ConfigError(path.string() + ": no such file or not readable");
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseSurfaceFile(text.str(), path.string());
+  return parseSurfaceFile(*text, path.string());
 }
 
 Surface resolveSurface(const std::string& name_or_path, const std::string& option_name) {

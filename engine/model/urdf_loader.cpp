@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/core/text_file.h"
 
 namespace dyret {
 
@@ -443,17 +444,11 @@ RobotModel parseRobotModel(const std::string& urdf_xml, const std::string& sourc
 
 RobotModel loadRobotModel(const std::filesystem::path& urdf_path,
                           std::vector<std::string>* warnings) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(urdf_path, error)) {
-    throw ModelError(urdf_path.string() + ": no such file");
+  const auto text = readWholeFile(urdf_path);
+  if (!text) {
+    throw ModelError(urdf_path.string() + ": no such file or not readable");
   }
-  std::ifstream in(urdf_path, std::ios::binary);
-  if (!in) {
-    throw ModelError(urdf_path.string() + ": cannot be read");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseRobotModel(text.str(), urdf_path.string(), warnings);
+  return parseRobotModel(*text, urdf_path.string(), warnings);
 }
 
 }  // namespace dyret

@@ -131,7 +131,7 @@ TEST(GaitFileErrors, MissingFile) {
     loadGaitFile("/nonexistent/gait.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/gait.yaml: no such file");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/gait.yaml: no such file or not readable");
   }
 }
 
