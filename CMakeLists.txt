@@ -28,6 +28,15 @@ find_package(PkgConfig REQUIRED)
 # Bullet in single precision, through pkg-config (Debian's CMake config has relative paths).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(Threads REQUIRED)
+find_package(SQLite3 REQUIRED)
+
+# Recorded in every run's manifest.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                OUTPUT_VARIABLE DYRET_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT DYRET_GIT_COMMIT)
+  set(DYRET_GIT_COMMIT "unknown")
+endif()
+set(DYRET_LIBRARY_VERSIONS "bullet ${BULLET_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, urdfdom ${urdfdom_VERSION}, sqlite ${SQLite3_VERSION}, eigen ${Eigen3_VERSION}")
 
 if(DYRET_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Svg Test)

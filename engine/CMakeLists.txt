@@ -31,6 +31,7 @@ target_sources(dyret_engine PRIVATE
   io/morphology_option.cpp
   io/strict_yaml.cpp
   io/surface_file.cpp
+  io/svg_plot.cpp
   sim/imu_model.cpp
   sim/physics_world.cpp
   sim/sensor_suite.cpp
@@ -43,14 +44,30 @@ target_sources(dyret_engine PRIVATE
   eval/objectives.cpp
   eval/protocol.cpp
   eval/simulation_benchmark.cpp
+  evo/dyret_genome.cpp
+  evo/evaluation_backend.cpp
+  evo/evaluation_order.cpp
+  evo/evolution_run.cpp
+  evo/experiment.cpp
+  evo/nsga2.cpp
+  evo/objectives_space.cpp
+  evo/test_problems.cpp
+  io/experiment_config.cpp
+  io/run_json.cpp
+  stats/nonparametric.cpp
+  store/run_report_builder.cpp
+  store/run_session.cpp
+  store/run_store.cpp
 )
 
 # Includes are rooted at the repository: #include "engine/model/robot_model.h".
 target_include_directories(dyret_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyret_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET Threads::Threads)
+  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET Threads::Threads SQLite::SQLite3)
 target_compile_definitions(dyret_engine PRIVATE
   DYRET_SOURCE_RESOURCE_DIR="${DYRET_SOURCE_RESOURCE_DIR}"
   DYRET_INSTALL_RESOURCE_DIR="${DYRET_INSTALL_RESOURCE_DIR}"
-  DYRET_VERSION="${PROJECT_VERSION}")
+  DYRET_VERSION="${PROJECT_VERSION}"
+  DYRET_GIT_COMMIT="${DYRET_GIT_COMMIT}"
+  DYRET_LIBRARY_VERSIONS="${DYRET_LIBRARY_VERSIONS}")

@@ -6,8 +6,16 @@ add_executable(dyret-cli
   model_command.cpp
   evaluate_command.cpp
   bench_command.cpp
+  run_commands.cpp
+  statistics_commands.cpp
+  run_plot.cpp
 )
 dyret_configure_target(dyret-cli)
-target_link_libraries(dyret-cli PRIVATE dyret::engine CLI11::CLI11)
+target_link_libraries(dyret-cli PRIVATE dyret::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dyret-cli PRIVATE DYRET_VERSION="${PROJECT_VERSION}")
 install(TARGETS dyret-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(DYRET_BUILD_GUI)
+  # PNG plots: the engine's SVG rasterised by QtSvg on the offscreen platform.
+  target_compile_definitions(dyret-cli PRIVATE DYRET_CLI_PNG)
+  target_link_libraries(dyret-cli PRIVATE Qt5::Gui Qt5::Svg)
+endif()

@@ -8,10 +8,43 @@
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
 #include "engine/eval/simulation_benchmark.h"
+#include "engine/io/experiment_config.h"
 #include "engine/io/json_reports.h"
 #include "engine/model/urdf_loader.h"
+#include "engine/store/run_session.h"
+
+#include <unistd.h>
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 
 namespace dyret::cli {
+
+namespace {
+
+/// The evolution engine's own cost per evaluation (selection, variation, run store), measured
+/// on ZDT1 whose evaluation costs next to nothing: seconds per evaluation.
+double engineOverheadSPerEvaluation() {
+  const std::string text =
+      "format: dyret-experiment/1\nproblem: zdt1\npopulation: 64\ngenerations: 32\nseed: "
+      "1\nreference: [11, 11]\n";
+  const auto path =
+      std::filesystem::temp_directory_path() / ("dyret-bench-" + std::to_string(getpid()) + ".db");
+  const auto start = std::chrono::steady_clock::now();
+  {
+    auto session = startRun(path, parseExperimentConfig(text, "bench"), text, true);
+    session->run->run();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::error_code error;
+  for (const char* suffix : {"", "-wal", "-shm"}) {
+    std::filesystem::remove(path.string() + suffix, error);
+  }
+  return seconds / (64.0 * 32.0);
+}
+
+}  // namespace
 
 void registerBenchCommand(CLI::App& app) {
   struct Options {
@@ -37,8 +70,16 @@ void registerBenchCommand(CLI::App& app) {
     const RobotModel model = loadRobotModel(bundledRobotUrdf());
     const SimulationBenchmark b = runSimulationBenchmark(
         model, o->bench, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+    const double overhead_s = engineOverheadSPerEvaluation();
+    // Against one simulated P3 evaluation (1.5 m there and back) on one core.
+    const double p3_evaluation_s = 2.0 / std::max(b.evaluations_per_s_1_thread, 1e-9);
+    const double overhead_rel = overhead_s / p3_evaluation_s;
+    std::cerr << "bench: engine overhead " << overhead_s * 1000 << " ms per evaluation\n";
     if (o->json) {
-      std::cout << simulationBenchmarkJson(b) << "\n";
+      auto json = nlohmann::ordered_json::parse(simulationBenchmarkJson(b));
+      json["engine_overhead_s_per_evaluation"] = overhead_s;
+      json["engine_overhead_rel"] = overhead_rel;
+      std::cout << json.dump(2) << "\n";
       return;
     }
     std::printf("physics step              %s s\n", formatNumber(b.physics_step_s).c_str());
@@ -64,6 +105,10 @@ void registerBenchCommand(CLI::App& app) {
     std::printf(
         "resident memory growth    %s %% over %d evaluations after warm-up (target < 5 %%)\n",
         formatFixed(100 * b.rss_growth_rel, 2).c_str(), b.memory_evaluations);
+    std::printf(
+        "evolution engine          %s ms per evaluation (selection, variation, store): %s %% of a "
+        "P3 evaluation (target < 1 %%)\n",
+        formatFixed(1000 * overhead_s, 3).c_str(), formatFixed(100 * overhead_rel, 3).c_str());
   });
 }
 

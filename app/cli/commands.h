@@ -5,12 +5,22 @@ namespace CLI {
 class App;
 }
 
+namespace dyret {
+struct RunReport;
+}
+
 namespace dyret::cli {
+
+/// Draws a run's fronts and hypervolume to FILE.svg (always) or FILE.png (with the GUI build).
+/// @throws ConfigError for another extension, or PNG without the GUI build.
+void writeRunPlot(const RunReport& report, const std::string& path);
 
 void registerModelCommand(CLI::App& app);
 void registerIkCommand(CLI::App& app);
 void registerGaitCommands(CLI::App& app);
 void registerEvaluateCommand(CLI::App& app);
 void registerBenchCommand(CLI::App& app);
+void registerRunCommands(CLI::App& app);
+void registerStatisticsCommands(CLI::App& app);
 
 }  // namespace dyret::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   dyret::cli::registerGaitCommands(app);
   dyret::cli::registerEvaluateCommand(app);
   dyret::cli::registerBenchCommand(app);
+  dyret::cli::registerRunCommands(app);
+  dyret::cli::registerStatisticsCommands(app);
 
   try {
     app.parse(argc, argv);

@@ -175,4 +175,53 @@ std::string simulationBenchmarkJson(const SimulationBenchmark& b) {
   return json.dump(2);
 }
 
+std::string runReportJson(const RunReport& r) {
+  const auto individual = [&r](const ReportIndividual& ind) {
+    Json objectives = Json::object();
+    for (std::size_t k = 0; k < r.objectives.size() && k < ind.objectives.size(); ++k) {
+      objectives[r.objectives[k].name] = ind.objectives[k];
+    }
+    return Json{{"id", ind.id},
+                {"generation", ind.generation},
+                {"objectives", objectives},
+                {"genes", ind.genes}};
+  };
+  Json json;
+  json["run"] = r.path;
+  json["problem"] = r.problem;
+  json["objectives"] = Json::array();
+  for (const auto& o : r.objectives) {
+    json["objectives"].push_back({{"name", o.name}, {"goal", o.maximise ? "max" : "min"}});
+  }
+  json["reference"] = r.reference;
+  json["gene_names"] = r.gene_names;
+  json["generations_planned"] = r.generations_planned;
+  json["finished"] = r.finished;
+  json["generations"] = Json::array();
+  for (const auto& g : r.generations) {
+    Json population = Json::array();
+    for (const auto& ind : g.population) {
+      population.push_back(individual(ind));
+    }
+    json["generations"].push_back({{"index", g.index},
+                                   {"evaluations", g.evaluations},
+                                   {"hypervolume", g.hypervolume},
+                                   {"population", population}});
+  }
+  json["final_hypervolume"] = r.final_hypervolume;
+  json["front"] = Json::array();
+  for (const auto& ind : r.front) {
+    json["front"].push_back(individual(ind));
+  }
+  json["best"] = Json::object();
+  for (std::size_t k = 0; k < r.best.size(); ++k) {
+    json["best"][r.objectives[k].name] = individual(r.best[k]);
+  }
+  json["evaluations"] = r.evaluations.size();
+  json["retries"] = r.retries;
+  json["discarded"] = r.discarded;
+  json["scored_worst"] = r.scored_worst;
+  return json.dump(2);
+}
+
 }  // namespace dyret

@@ -4,6 +4,7 @@
 
 #include "engine/eval/evaluation.h"
 #include "engine/eval/simulation_benchmark.h"
+#include "engine/evo/run_report.h"
 #include "engine/kinematics/gait_analysis.h"
 #include "engine/kinematics/leg_kinematics.h"
 #include "engine/model/morphology.h"
@@ -26,6 +27,11 @@ std::string gaitAnalysisJson(const GaitAnalysis& analysis);
 /// did not move or fell), "distance_m", "duration_s", "energy_j", "max_tilt_rad", "sim_steps",
 /// "wall_s", "reason", "walks": [...]}.
 std::string evaluationResultJson(const EvaluationResult& result);
+
+/// A run's report: {"run", "problem", "objectives", "reference", "finished", "generations":
+/// [{"index", "evaluations", "hypervolume", "population": [{"id", "objectives": {name: value}}]}],
+/// "final_hypervolume", "front", "best", "retries", "discarded", "scored_worst"}.
+std::string runReportJson(const RunReport& report);
 
 /// Every figure of the simulation benchmark, keys as the SimulationBenchmark fields.
 std::string simulationBenchmarkJson(const SimulationBenchmark& bench);

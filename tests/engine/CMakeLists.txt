@@ -48,3 +48,16 @@ dyret_add_gtest(engine_gait_pose_tests SOURCES
 
 dyret_add_gtest(engine_io_surface_tests SOURCES
   io/surface_file_test.cpp)
+
+dyret_add_gtest(engine_evo_tests SOURCES
+  evo/dyret_genome_test.cpp
+  evo/evaluation_order_test.cpp
+  evo/nsga2_test.cpp
+  evo/objectives_space_test.cpp)
+
+dyret_add_gtest(engine_stats_tests SOURCES
+  stats/nonparametric_test.cpp)
+
+dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
+  store/run_store_test.cpp
+  io/experiment_config_test.cpp)

@@ -2,3 +2,7 @@
 dyret_add_gtest(cli_tests SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
 add_dependencies(cli_tests dyret-cli)
+
+dyret_add_gtest(cli_run_tests SOURCES run_commands_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_run_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
+add_dependencies(cli_run_tests dyret-cli)

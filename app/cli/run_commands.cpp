@@ -1,0 +1,275 @@
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/cli_support.h"
+#include "app/cli/commands.h"
+#include "engine/core/error.h"
+#include "engine/core/format.h"
+#include "engine/core/text_file.h"
+#include "engine/io/experiment_config.h"
+#include "engine/io/gait_file.h"
+#include "engine/io/json_reports.h"
+#include "engine/store/run_report_builder.h"
+#include "engine/store/run_session.h"
+
+namespace dyret::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void onSignal(int) {
+  g_stop = true;
+}
+
+/// "[#####-----] 12/64 evaluations  generation 2/8  HV 3.21  ETA 0:45" on stderr.
+class ProgressBar {
+ public:
+  void operator()(const RunProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!started_) {
+      start_ = now;
+      first_ = p.evaluations;
+      started_ = true;
+    }
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const std::int64_t done = p.evaluations - first_;
+    const std::int64_t left = std::max<std::int64_t>(p.evaluations_total - p.evaluations, 0);
+    const double eta = done > 0 ? elapsed / done * left : 0.0;
+    const int width = 30;
+    const int filled =
+        p.evaluations_total > 0 ? static_cast<int>(width * p.evaluations / p.evaluations_total) : 0;
+    std::string bar(filled, '#');
+    bar.resize(width, '-');
+    std::fprintf(stderr, "\r[%s] %lld/%lld evaluations  generation %d/%d  HV %s  ETA %d:%02d ",
+                 bar.c_str(), static_cast<long long>(p.evaluations),
+                 static_cast<long long>(p.evaluations_total),
+                 std::min(p.generation + 1, p.generations), p.generations,
+                 formatFixed(p.hypervolume, 4).c_str(), static_cast<int>(eta) / 60,
+                 static_cast<int>(eta) % 60);
+    std::fflush(stderr);
+  }
+  ~ProgressBar() {
+    if (started_) {
+      std::fprintf(stderr, "\n");
+    }
+  }
+
+ private:
+  bool started_{false};
+  std::chrono::steady_clock::time_point start_;
+  std::int64_t first_{0};
+};
+
+void runToEnd(RunSession& session) {
+  g_stop = false;
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  {
+    ProgressBar bar;
+    session.run->run(&g_stop, [&bar](const RunProgress& p) { bar(p); });
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (g_stop) {
+    session.store->recordEvent("pause", 0, "stopped by a signal; resume to continue");
+  } else if (session.run->finished()) {
+    session.store->recordEvent("finish", 0, "all generations evaluated");
+  }
+  const RunReport report = buildRunReport(*session.store);
+  std::printf(
+      "{\"run\": \"%s\", \"finished\": %s, \"generations\": %zu, \"evaluations\": %zu, "
+      "\"final_hypervolume\": %s}\n",
+      session.store->path().c_str(), report.finished ? "true" : "false", report.generations.size(),
+      report.evaluations.size(), formatNumber(report.final_hypervolume).c_str());
+}
+
+void printReport(const RunReport& r) {
+  std::printf(
+      "run %s: %s, %zu/%d generations%s, %zu evaluations (%lld retried, %lld discarded, %lld "
+      "scored as worst)\n",
+      r.path.c_str(), r.problem.c_str(), r.generations.size(), r.generations_planned,
+      r.finished ? "" : " (unfinished)", r.evaluations.size(), static_cast<long long>(r.retries),
+      static_cast<long long>(r.discarded), static_cast<long long>(r.scored_worst));
+  std::string names;
+  for (const auto& o : r.objectives) {
+    names += "  " + o.name + (o.maximise ? " (max)" : " (min)");
+  }
+  std::printf("objectives:%s; reference", names.c_str());
+  for (double v : r.reference) {
+    std::printf(" %s", formatNumber(v).c_str());
+  }
+  std::printf("\n\ngeneration  evaluations  hypervolume  population (id: objectives)\n");
+  for (const auto& g : r.generations) {
+    std::printf("%10d  %11lld  %11s ", g.index, static_cast<long long>(g.evaluations),
+                formatFixed(g.hypervolume, 5).c_str());
+    for (const auto& ind : g.population) {
+      std::printf(" %lld:(", static_cast<long long>(ind.id));
+      for (std::size_t k = 0; k < ind.objectives.size(); ++k) {
+        std::printf("%s%s", k ? ", " : "", formatFixed(ind.objectives[k], 3).c_str());
+      }
+      std::printf(")");
+    }
+    std::printf("\n");
+  }
+  std::printf("\nfinal hypervolume %s; front of all evaluations: %zu individuals\n",
+              formatFixed(r.final_hypervolume, 5).c_str(), r.front.size());
+  for (std::size_t k = 0; k < r.best.size(); ++k) {
+    std::printf("best %s: individual %lld (%s)\n", r.objectives[k].name.c_str(),
+                static_cast<long long>(r.best[k].id),
+                formatFixed(r.best[k].objectives[k], 4).c_str());
+  }
+}
+
+}  // namespace
+
+void registerRunCommands(CLI::App& app) {
+  // evolve
+  struct EvolveOptions {
+    std::string config;
+    std::string out;
+    int threads = 0;
+    std::int64_t seed = -1;
+    bool overwrite = false;
+  };
+  auto e = std::make_shared<EvolveOptions>();
+  CLI::App* evolve = app.add_subcommand(
+      "evolve",
+      "Run an evolution from an experiment config into a run file (progress on stderr, "
+      "a JSON summary on stdout); Ctrl-C stops after the evaluations in flight");
+  evolve->add_option("config", e->config, "experiment config (YAML)")->required();
+  evolve->add_option("--out", e->out, "run file to create (SQLite)")->required();
+  evolve->add_option("--threads", e->threads,
+                     "evaluation threads (1..256; results do not depend on it)");
+  evolve->add_option("--seed", e->seed, "override the config's seed (0..2147483647)");
+  evolve->add_flag("--overwrite", e->overwrite, "replace an existing run file");
+  evolve->callback([e] {
+    const auto text = readWholeFile(e->config);
+    if (!text) {
+      throw ConfigError(e->config + ": no such file or not readable");
+    }
+    ExperimentConfig config = parseExperimentConfig(*text, e->config);
+    if (e->threads != 0) {
+      checkRange(e->threads, 1, 256, "--threads", "");
+      config.threads = e->threads;
+    }
+    if (e->seed != -1) {
+      checkRange(double(e->seed), 0, 2147483647, "--seed", "");
+      config.seed = static_cast<std::uint64_t>(e->seed);
+    }
+    auto session = startRun(e->out, config, *text, e->overwrite);
+    runToEnd(*session);
+  });
+
+  // resume
+  struct ResumeOptions {
+    std::string run;
+    int threads = 0;
+  };
+  auto r = std::make_shared<ResumeOptions>();
+  CLI::App* resume = app.add_subcommand("resume", "Continue a stopped or killed run where it was");
+  resume->add_option("run", r->run, "run file")->required();
+  resume->add_option("--threads", r->threads, "evaluation threads (1..256)");
+  resume->callback([r] {
+    std::optional<int> threads;
+    if (r->threads != 0) {
+      checkRange(r->threads, 1, 256, "--threads", "");
+      threads = r->threads;
+    }
+    auto session = resumeRun(r->run, threads);
+    if (!session->resumed_in_flight.empty()) {
+      std::fprintf(stderr, "resume: %zu individuals of this generation still to evaluate\n",
+                   session->resumed_in_flight.size());
+    }
+    runToEnd(*session);
+  });
+
+  // report
+  struct ReportOptions {
+    std::string run;
+    bool json = false;
+    std::string plot;
+  };
+  auto p = std::make_shared<ReportOptions>();
+  CLI::App* report = app.add_subcommand(
+      "report",
+      "Per generation the hypervolume and the population, the front, the best individual "
+      "per objective");
+  report->add_option("run", p->run, "run file")->required();
+  report->add_flag("--json", p->json, "print JSON");
+  report->add_option("--plot", p->plot,
+                     "also draw the fronts and the hypervolume (FILE.svg or FILE.png)");
+  report->callback([p] {
+    const auto store = RunStore::open(p->run, true);
+    const RunReport run_report = buildRunReport(*store);
+    if (!p->plot.empty()) {
+      writeRunPlot(run_report, p->plot);
+    }
+    if (p->json) {
+      std::cout << runReportJson(run_report) << "\n";
+    } else {
+      printReport(run_report);
+    }
+  });
+
+  // export
+  struct ExportOptions {
+    std::string run;
+    std::int64_t individual = 0;
+    std::string out;
+    std::string to = "yaml";
+  };
+  auto x = std::make_shared<ExportOptions>();
+  CLI::App* exporter =
+      app.add_subcommand("export", "Write one individual of a run as a gait file, with provenance");
+  exporter->add_option("run", x->run, "run file")->required();
+  exporter->add_option("--individual", x->individual, "individual id")->required();
+  exporter->add_option("--out", x->out, "gait file to write")->required();
+  exporter->add_option("--to", x->to, "yaml, json or dyret-ros");
+  exporter->callback([x] {
+    const auto format = parseGaitFormat(x->to);
+    if (!format) {
+      throw ConfigError("--to: '" + x->to + "' is not yaml, json or dyret-ros");
+    }
+    const auto store = RunStore::open(x->run, true);
+    const ExperimentConfig config = runConfig(*store);
+    if (config.isTestProblem()) {
+      throw ConfigError(x->run + ": a " + config.problem + " run has no gaits to export");
+    }
+    const auto individual = store->individual(x->individual);
+    if (!individual) {
+      throw ConfigError("--individual: run " + x->run + " has no individual " +
+                        std::to_string(x->individual));
+    }
+    const Candidate candidate = config.genome.decode(individual->genes);
+    GaitFile file{candidate.gait, candidate.morphology, candidate.ground, Provenance{}};
+    if (candidate.ground == GroundHeightRule{}) {
+      file.ground_height.reset();
+    }
+    Provenance provenance;
+    provenance.run = x->run;
+    provenance.individual = individual->id;
+    provenance.generation = individual->generation;
+    const auto specs = config.resolvedObjectives();
+    for (const StoredEvaluation& ev : store->evaluations()) {
+      if (ev.individual_id == individual->id && ev.kind == "evolution" &&
+          ev.disposition == "told") {
+        for (std::size_t k = 0; k < specs.size(); ++k) {
+          provenance.objectives[specs[k].name] = ev.objectives[k];
+        }
+      }
+    }
+    provenance.date = store->manifest()["created_at"];
+    provenance.tool = "dyret-workbench " + programVersion();
+    file.provenance = provenance;
+    saveGaitFile(file, x->out, *format);
+  });
+}
+
+}  // namespace dyret::cli

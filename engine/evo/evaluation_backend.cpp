@@ -1,0 +1,153 @@
+#include "engine/evo/evaluation_backend.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "engine/core/error.h"
+#include "engine/evo/test_problems.h"
+
+namespace dyret {
+
+std::vector<double> dyretObjectives(const EvaluationResult& result,
+                                    const ExperimentConfig& config) {
+  const auto specs = config.resolvedObjectives();
+  const auto worst = config.resolvedReference();
+  std::vector<double> values;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].name == "speed") {
+      values.push_back(result.speed_m_per_min);
+    } else if (specs[i].name == "stability") {
+      values.push_back(result.stability);
+    } else {
+      values.push_back(result.cost_of_transport.value_or(worst[i]));
+    }
+  }
+  return values;
+}
+
+namespace {
+
+/// Runs `work(i)` for every request on a pool of threads, reporting each as it finishes.
+void runPool(std::size_t count, int threads,
+             const std::function<EvaluationOutcome(std::size_t)>& work,
+             const std::function<void(std::size_t, const EvaluationOutcome&)>& done) {
+  std::atomic<std::size_t> next{0};
+  std::mutex report;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    try {
+      for (std::size_t i = next++; i < count; i = next++) {
+        const EvaluationOutcome outcome = work(i);
+        std::lock_guard lock(report);
+        done(i, outcome);
+      }
+    } catch (...) {
+      std::lock_guard lock(report);
+      if (!failure) {
+        failure = std::current_exception();
+      }
+      next = count;
+    }
+  };
+  const int n = std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(count, 1)));
+  if (n == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < n; ++t) {
+      pool.emplace_back(worker);
+    }
+    for (auto& thread : pool) {
+      thread.join();
+    }
+  }
+  if (failure) {
+    std::rethrow_exception(failure);
+  }
+}
+
+class TestProblemBackend : public EvaluationBackend {
+ public:
+  explicit TestProblemBackend(const ExperimentConfig& config)
+      : problem_(*TestProblem::named(config.problem, config.genes)), threads_(config.threads) {}
+  std::string name() const override { return "function:" + problem_.name(); }
+  void evaluate(const std::vector<EvaluationRequest>& requests,
+                const std::function<void(std::size_t, const EvaluationOutcome&)>& done) override {
+    runPool(
+        requests.size(), 1,
+        [&](std::size_t i) {
+          EvaluationOutcome outcome;
+          outcome.objectives = problem_.evaluate(requests[i].genes);
+          return outcome;
+        },
+        done);
+  }
+
+ private:
+  TestProblem problem_;
+  int threads_;
+};
+
+class SimulationBackend : public EvaluationBackend {
+ public:
+  SimulationBackend(const ExperimentConfig& config, const RobotModel& model)
+      : config_(config), model_(model) {
+    const auto protocol = findProtocol(config.protocol);
+    if (!protocol) {
+      throw ConfigError("protocol: unknown protocol '" + config.protocol + "'");
+    }
+    protocol_ = *protocol;
+    environment_.surface = config.surface;
+    environment_.voltage_v = config.voltage_v;
+    environment_.terrain_seed = config.seed;
+  }
+  std::string name() const override { return "simulation"; }
+  void evaluate(const std::vector<EvaluationRequest>& requests,
+                const std::function<void(std::size_t, const EvaluationOutcome&)>& done) override {
+    runPool(
+        requests.size(), config_.threads,
+        [&](std::size_t i) {
+          const Candidate candidate = config_.genome.decode(requests[i].genes);
+          const EvaluationResult result = evaluateInSimulation(
+              model_, candidate, protocol_, environment_, requests[i].noise_seed);
+          EvaluationOutcome outcome;
+          outcome.status = result.status;
+          outcome.reason = result.reason;
+          outcome.objectives = dyretObjectives(result, config_);
+          outcome.wall_s = result.wall_s;
+          outcome.measurements = {{"speed_m_per_min", result.speed_m_per_min},
+                                  {"stability", result.stability},
+                                  {"distance_m", result.distance_m},
+                                  {"duration_s", result.duration_s},
+                                  {"energy_j", result.energy_j},
+                                  {"max_tilt_rad", result.max_tilt_rad},
+                                  {"sim_steps", double(result.sim_steps)}};
+          if (result.cost_of_transport) {
+            outcome.measurements["cost_of_transport"] = *result.cost_of_transport;
+          }
+          return outcome;
+        },
+        done);
+  }
+
+ private:
+  ExperimentConfig config_;
+  const RobotModel& model_;
+  EvaluationProtocol protocol_;
+  EvaluationEnvironment environment_;
+};
+
+}  // namespace
+
+std::unique_ptr<EvaluationBackend> makeSimulationBackend(const ExperimentConfig& config,
+                                                         const RobotModel& model) {
+  if (config.isTestProblem()) {
+    return std::make_unique<TestProblemBackend>(config);
+  }
+  return std::make_unique<SimulationBackend>(config, model);
+}
+
+}  // namespace dyret

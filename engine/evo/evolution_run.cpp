@@ -1,0 +1,182 @@
+#include "engine/evo/evolution_run.h"
+
+#include <algorithm>
+
+#include "engine/evo/evaluation_order.h"
+#include "engine/evo/objectives_space.h"
+
+namespace dyret {
+
+std::string_view dispositionName(Disposition disposition) {
+  switch (disposition) {
+    case Disposition::kTold:
+      return "told";
+    case Disposition::kRetry:
+      return "retry";
+    case Disposition::kScoredWorst:
+      return "scored_worst";
+    case Disposition::kDiscarded:
+      return "discarded";
+  }
+  return "told";
+}
+
+EvolutionRun::EvolutionRun(ExperimentConfig config, Nsga2 nsga, EvaluationBackend& backend,
+                           RunRecorder& recorder, std::vector<std::vector<double>> told_objectives,
+                           std::map<std::int64_t, int> attempts)
+    : config_(std::move(config)),
+      nsga_(std::move(nsga)),
+      backend_(backend),
+      recorder_(recorder),
+      attempts_(std::move(attempts)),
+      specs_(config_.resolvedObjectives()),
+      reference_maximised_(toMaximised(config_.resolvedReference(), specs_)) {
+  for (const auto& objectives : told_objectives) {
+    addToArchive(objectives);
+  }
+  hypervolume_ = hypervolume(archive_, reference_maximised_);
+}
+
+void EvolutionRun::addToArchive(const std::vector<double>& objectives) {
+  ++told_count_;
+  const std::vector<double> point = toMaximised(objectives, specs_);
+  for (const auto& member : archive_) {
+    if (dominates(member, point) || member == point) {
+      return;
+    }
+  }
+  std::erase_if(archive_,
+                [&point](const std::vector<double>& member) { return dominates(point, member); });
+  archive_.push_back(point);
+}
+
+double EvolutionRun::archiveHypervolume() const {
+  return hypervolume_;
+}
+
+std::uint64_t EvolutionRun::noiseSeed(std::int64_t id, int attempt) const {
+  // splitmix64 of (seed, id, attempt): independent of order and thread count.
+  std::uint64_t z = config_.seed * 0x9e3779b97f4a7c15ULL +
+                    static_cast<std::uint64_t>(id) * 0xbf58476d1ce4e5b9ULL +
+                    static_cast<std::uint64_t>(attempt) * 0x94d049bb133111ebULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+void EvolutionRun::run(const std::atomic<bool>* stop,
+                       const std::function<void(const RunProgress&)>& progress) {
+  const auto report = [&] {
+    if (progress) {
+      progress(
+          RunProgress{nsga_.generation(), config_.generations, toldEvaluations(),
+                      static_cast<std::int64_t>(config_.generations) * config_.resolvedPopulation(),
+                      archiveHypervolume()});
+    }
+  };
+  report();
+  const bool order = config_.order_by_morphology.value_or(backend_.reconfigurationIsSlow());
+  while (!finished() && !(stop != nullptr && stop->load())) {
+    std::vector<const Individual*> untold;
+    for (const Individual& ind : nsga_.pending()) {
+      if (!ind.evaluated) {
+        untold.push_back(&ind);
+      }
+    }
+    if (order && !config_.isTestProblem()) {
+      std::vector<Morphology> morphologies;
+      for (const Individual* ind : untold) {
+        morphologies.push_back(config_.genome.decode(ind->genes).morphology);
+      }
+      const auto visit = morphologyOrder(morphologies, Morphology{}, nsga_.generation() % 2 == 1);
+      std::vector<const Individual*> ordered;
+      for (int i : visit) {
+        ordered.push_back(untold[i]);
+      }
+      untold = ordered;
+    }
+    std::vector<EvaluationRequest> requests;
+    for (const Individual* ind : untold) {
+      const int attempt = attempts_[ind->id] + 1;
+      requests.push_back({ind->id, attempt, ind->genes, noiseSeed(ind->id, attempt)});
+    }
+    backend_.evaluate(requests, [&](std::size_t i, const EvaluationOutcome& outcome) {
+      handle(requests[i], outcome);
+      report();
+    });
+  }
+}
+
+void EvolutionRun::handle(const EvaluationRequest& request, const EvaluationOutcome& outcome) {
+  const int generation = nsga_.generation();
+  const auto it =
+      std::find_if(nsga_.pending().begin(), nsga_.pending().end(),
+                   [&](const Individual& ind) { return ind.id == request.individual_id; });
+  const Individual individual = *it;
+  attempts_[request.individual_id] = request.attempt;
+
+  const bool failed =
+      outcome.status == EvaluationStatus::kInvalid ||
+      (outcome.status == EvaluationStatus::kFell && config_.policy.falls_are_failures);
+  Disposition disposition = Disposition::kTold;
+  std::vector<double> told_objectives = outcome.objectives;
+  if (failed) {
+    if (request.attempt <= config_.policy.retries) {
+      disposition = Disposition::kRetry;
+    } else {
+      FailurePolicy::Then then = config_.policy.then;
+      if (then == FailurePolicy::Then::kStopAndAsk) {
+        const FailureDecision decision =
+            question_ ? question_(individual, outcome) : FailureDecision::kScoreAsWorst;
+        if (!question_) {
+          recorder_.recordEvent("no_operator", individual.id, "nobody to ask: scored as worst");
+        }
+        then = decision == FailureDecision::kDiscard ? FailurePolicy::Then::kDiscardAndRedraw
+                                                     : FailurePolicy::Then::kScoreAsWorst;
+        if (decision == FailureDecision::kRetry) {
+          disposition = Disposition::kRetry;
+        }
+      }
+      if (disposition != Disposition::kRetry) {
+        if (then == FailurePolicy::Then::kDiscardAndRedraw) {
+          disposition = Disposition::kDiscarded;
+        } else {
+          disposition = Disposition::kScoredWorst;
+          told_objectives = config_.worstObjectives();
+        }
+      }
+    }
+  }
+
+  switch (disposition) {
+    case Disposition::kTold:
+    case Disposition::kScoredWorst:
+      nsga_.tell(request.individual_id, told_objectives);
+      addToArchive(told_objectives);
+      break;
+    case Disposition::kDiscarded: {
+      const std::int64_t fresh = nsga_.redraw(request.individual_id);
+      const auto created = std::find_if(nsga_.pending().begin(), nsga_.pending().end(),
+                                        [&](const Individual& ind) { return ind.id == fresh; });
+      recorder_.recordIndividuals({*created});
+      break;
+    }
+    case Disposition::kRetry:
+      break;
+  }
+  recorder_.recordEvaluation(individual, request, outcome, disposition, nsga_.state());
+  if (disposition != Disposition::kTold) {
+    recorder_.recordEvent(std::string(dispositionName(disposition)), individual.id,
+                          std::string(statusName(outcome.status)) + ": " + outcome.reason);
+  }
+  if (nsga_.generation() > generation) {
+    hypervolume_ = hypervolume(archive_, reference_maximised_);
+    recorder_.recordGeneration(generation, toldEvaluations(), archiveHypervolume(),
+                               nsga_.population());
+    if (!finished()) {
+      recorder_.recordIndividuals(nsga_.pending());
+    }
+  }
+}
+
+}  // namespace dyret

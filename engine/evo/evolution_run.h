@@ -1,0 +1,91 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/evo/evaluation_backend.h"
+#include "engine/evo/experiment.h"
+#include "engine/evo/nsga2.h"
+
+namespace dyret {
+
+/// What became of one evaluation.
+enum class Disposition { kTold, kRetry, kScoredWorst, kDiscarded };
+std::string_view dispositionName(Disposition disposition);
+
+/// Where a run is written as it goes (store/ implements it with SQLite). Each call is one
+/// transaction, so a run killed at any moment loses at most the evaluations in flight.
+class RunRecorder {
+ public:
+  virtual ~RunRecorder() = default;
+  /// Individuals that have just been created (a new generation, or a redraw).
+  virtual void recordIndividuals(const std::vector<Individual>& individuals) = 0;
+  /// An evaluation and the algorithm's state right after it, together.
+  virtual void recordEvaluation(const Individual& individual, const EvaluationRequest& request,
+                                const EvaluationOutcome& outcome, Disposition disposition,
+                                const Nsga2State& state) = 0;
+  /// A generation is complete: its survivors and the archive's hypervolume.
+  virtual void recordGeneration(int index, std::int64_t evaluations, double hypervolume,
+                                const std::vector<Individual>& population) = 0;
+  virtual void recordEvent(const std::string& kind, std::int64_t individual_id,
+                           const std::string& message) = 0;
+};
+
+/// The operator's answer when the policy says "stop and ask".
+enum class FailureDecision { kRetry, kScoreAsWorst, kDiscard };
+using FailureQuestion = std::function<FailureDecision(const Individual&, const EvaluationOutcome&)>;
+
+struct RunProgress {
+  int generation{0};
+  int generations{0};
+  std::int64_t evaluations{0};  ///< told so far
+  std::int64_t evaluations_total{0};
+  double hypervolume{0.0};
+};
+
+/// The evolution loop: asks NSGA-II for untold candidates, has the backend evaluate them,
+/// applies the failure policy, tells, and records everything as it happens.
+class EvolutionRun {
+ public:
+  /// @param told_objectives objective vectors told so far (when resuming)
+  /// @param attempts evaluations made so far per individual (when resuming)
+  EvolutionRun(ExperimentConfig config, Nsga2 nsga, EvaluationBackend& backend,
+               RunRecorder& recorder, std::vector<std::vector<double>> told_objectives = {},
+               std::map<std::int64_t, int> attempts = {});
+
+  void setFailureQuestion(FailureQuestion question) { question_ = std::move(question); }
+  /// Runs until every generation is evaluated or `stop` becomes true (finishing the evaluations
+  /// in flight).
+  void run(const std::atomic<bool>* stop = nullptr,
+           const std::function<void(const RunProgress&)>& progress = {});
+
+  bool finished() const { return nsga_.generation() >= config_.generations; }
+  const Nsga2& nsga() const { return nsga_; }
+  /// Hypervolume of the archive of every evaluation told so far.
+  double archiveHypervolume() const;
+  std::int64_t toldEvaluations() const { return told_count_; }
+
+ private:
+  void handle(const EvaluationRequest& request, const EvaluationOutcome& outcome);
+  /// Adds told objectives to the archive, keeping only its non-dominated points.
+  void addToArchive(const std::vector<double>& objectives);
+  std::uint64_t noiseSeed(std::int64_t id, int attempt) const;
+
+  ExperimentConfig config_;
+  Nsga2 nsga_;
+  EvaluationBackend& backend_;
+  RunRecorder& recorder_;
+  std::vector<std::vector<double>> archive_;  ///< non-dominated told points, maximised
+  std::int64_t told_count_{0};
+  double hypervolume_{0.0};
+  std::map<std::int64_t, int> attempts_;
+  FailureQuestion question_;
+  std::vector<ObjectiveSpec> specs_;
+  std::vector<double> reference_maximised_;
+};
+
+}  // namespace dyret

@@ -1,0 +1,53 @@
+#include "engine/evo/experiment.h"
+
+#include "engine/evo/test_problems.h"
+
+namespace dyret {
+
+std::optional<ObjectiveSpec> dyretObjective(const std::string& name) {
+  if (name == "speed")
+    return ObjectiveSpec{"speed", true};
+  if (name == "stability")
+    return ObjectiveSpec{"stability", true};
+  if (name == "cost_of_transport")
+    return ObjectiveSpec{"cost_of_transport", false};
+  return std::nullopt;
+}
+
+std::vector<ObjectiveSpec> ExperimentConfig::resolvedObjectives() const {
+  if (!objectives.empty()) {
+    return objectives;
+  }
+  if (isTestProblem()) {
+    return TestProblem::named(problem, genes)->objectives();
+  }
+  return {*dyretObjective("speed"), *dyretObjective("stability")};
+}
+
+std::vector<double> ExperimentConfig::resolvedReference() const {
+  if (!reference.empty()) {
+    return reference;
+  }
+  if (isTestProblem()) {
+    return TestProblem::named(problem, genes)->defaultReference();
+  }
+  std::vector<double> ref;
+  for (const auto& objective : resolvedObjectives()) {
+    ref.push_back(objective.name == "stability" ? -1.0 : objective.name == "speed" ? 0.0 : 1000.0);
+  }
+  return ref;
+}
+
+int ExperimentConfig::resolvedPopulation() const {
+  if (population_by_complexity &&
+      genome.controller == DyretGenome::Controller::kVariableComplexity) {
+    return populationForComplexity(genome.complexity);
+  }
+  return population;
+}
+
+int ExperimentConfig::geneCount() const {
+  return isTestProblem() ? TestProblem::named(problem, genes)->geneCount() : genome.geneCount();
+}
+
+}  // namespace dyret

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/eval/protocol.h"
+#include "engine/evo/dyret_genome.h"
+#include "engine/evo/nsga2.h"
+#include "engine/sim/surface.h"
+
+namespace dyret {
+
+/// What happens when an evaluation does not end `ok`.
+struct FailurePolicy {
+  enum class Then { kScoreAsWorst, kDiscardAndRedraw, kStopAndAsk };
+  int retries{1};  ///< evaluate again up to this many times first
+  Then then{Then::kScoreAsWorst};
+  bool falls_are_failures{false};  ///< false: a fall is scored as the thesis did (-1, 0)
+  bool operator==(const FailurePolicy&) const = default;
+};
+
+/// An experiment as its config file describes it (io/experiment_config reads it).
+struct ExperimentConfig {
+  std::string problem{"dyret"};  ///< dyret, zdt1, zdt2, zdt3, dtlz2
+  int genes{0};                  ///< variables of a test problem (0: its usual number)
+  DyretGenome genome;
+  std::vector<ObjectiveSpec> objectives;  ///< empty: the problem's defaults
+  std::string protocol{"p3"};
+  Surface surface;
+  double voltage_v{14.8};
+  int population{8};
+  int generations{8};  ///< including the initial random generation
+  bool population_by_complexity{false};
+  std::uint64_t seed{1};
+  int threads{1};
+  VariationConfig variation;
+  FailurePolicy policy;
+  std::vector<double> reference;  ///< hypervolume reference (objective units); empty: default
+  std::optional<bool> order_by_morphology;  ///< empty: when the backend says reconfiguring is slow
+  bool keep_samples{false};
+  bool operator==(const ExperimentConfig&) const = default;
+
+  bool isTestProblem() const { return problem != "dyret"; }
+  /// The objectives, the problem's defaults filled in.
+  std::vector<ObjectiveSpec> resolvedObjectives() const;
+  /// The reference point, defaults filled in: stability -1, speed 0, cost of transport 1000.
+  std::vector<double> resolvedReference() const;
+  int resolvedPopulation() const;
+  int geneCount() const;
+  /// Objective values given to a failure scored as worst (the reference point).
+  std::vector<double> worstObjectives() const { return resolvedReference(); }
+};
+
+/// Names of the DyRET objectives: "speed" (m/min, max), "stability" (max),
+/// "cost_of_transport" (min).
+std::optional<ObjectiveSpec> dyretObjective(const std::string& name);
+
+}  // namespace dyret

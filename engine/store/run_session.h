@@ -1,0 +1,43 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/evo/evaluation_backend.h"
+#include "engine/evo/evolution_run.h"
+#include "engine/evo/experiment.h"
+#include "engine/model/robot_model.h"
+#include "engine/store/run_store.h"
+
+namespace dyret {
+
+/// A run being written: its file, its config, the robot, the backend and the loop, wired.
+struct RunSession {
+  std::unique_ptr<RunStore> store;
+  ExperimentConfig config;
+  std::unique_ptr<RobotModel> model;
+  std::unique_ptr<EvaluationBackend> backend;
+  std::unique_ptr<EvolutionRun> run;
+  std::vector<std::int64_t> resumed_in_flight;  ///< untold individuals found when resuming
+};
+
+/// Creates a run file and the loop at its first evaluation.
+/// @throws StoreError (file exists, cannot write), ModelError, ConfigError
+std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
+                                     const ExperimentConfig& config, const std::string& config_text,
+                                     bool overwrite);
+
+/// Reopens a run where it stopped: the saved algorithm state, the evaluations already made.
+/// @param threads overrides the config's thread count (results do not depend on it)
+std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
+                                      std::optional<int> threads = {});
+
+/// The config a run was made with (its text, then the seed and threads it ran with).
+ExperimentConfig runConfig(const RunStore& store);
+
+/// Program version and git commit, for run manifests.
+std::string programVersion();
+
+}  // namespace dyret

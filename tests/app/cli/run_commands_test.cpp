@@ -1,0 +1,233 @@
+// evolve, resume, report, export, reevaluate and compare through the real dyret-cli, including
+// killing it with SIGKILL mid-run and resuming.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "tests/support/test_paths.h"
+
+extern char** environ;
+
+namespace dyret {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+CliRun cli(const std::string& args) {
+  static const auto dir = test::scratchDir("run-cli-" + std::to_string(getpid()));
+  const std::string command = std::string(DYRET_CLI_PATH) + " " + args + " >" +
+                              (dir / "out").string() + " 2>" + (dir / "err").string() +
+                              " </dev/null";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
+}
+
+std::filesystem::path writeConfig(const std::filesystem::path& dir, const std::string& name,
+                                  const std::string& body) {
+  const auto path = dir / name;
+  std::ofstream(path) << "format: dyret-experiment/1\n" << body;
+  return path;
+}
+
+/// The final population's ids and objectives, and the hypervolumes, from report --json.
+std::string outcome(const std::filesystem::path& run) {
+  const CliRun report = cli("report " + run.string() + " --json");
+  EXPECT_EQ(report.exit_code, 0) << report.err;
+  const auto json = nlohmann::json::parse(report.out);
+  nlohmann::json summary;
+  summary["final_hypervolume"] = json["final_hypervolume"];
+  for (const auto& g : json["generations"]) {
+    summary["hypervolumes"].push_back(g["hypervolume"]);
+  }
+  summary["population"] = json["generations"].back()["population"];
+  return summary.dump();
+}
+
+TEST(CliRuns, EvolveReportAndRefuseToOverwrite) {
+  const auto dir = test::scratchDir("cli-evolve");
+  const auto config = writeConfig(
+      dir, "zdt.yaml", "problem: zdt1\npopulation: 20\ngenerations: 10\nreference: [11, 11]\n");
+  const CliRun run = cli("evolve " + config.string() + " --out " + (dir / "z.db").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(summary["finished"].get<bool>());
+  EXPECT_EQ(summary["evaluations"], 200);
+  EXPECT_NE(run.err.find("200/200 evaluations"), std::string::npos);
+  const CliRun report = cli("report " + (dir / "z.db").string() + " --json");
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const auto json = nlohmann::json::parse(report.out);
+  ASSERT_EQ(json["generations"].size(), 10U);
+  const auto& g0 = json["generations"][0];
+  for (const char* key : {"index", "evaluations", "hypervolume", "population"}) {
+    EXPECT_TRUE(g0.contains(key)) << key;
+  }
+  EXPECT_TRUE(g0["population"][0]["objectives"].contains("f1"));
+  EXPECT_GT(json["final_hypervolume"].get<double>(), 0.0);
+  // Plots.
+  EXPECT_EQ(
+      cli("report " + (dir / "z.db").string() + " --plot " + (dir / "z.svg").string()).exit_code,
+      0);
+  EXPECT_NE(slurp(dir / "z.svg").find("<svg"), std::string::npos);
+  // Same seed, same run; an existing file is refused.
+  const CliRun again = cli("evolve " + config.string() + " --out " + (dir / "z.db").string());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("already exists"), std::string::npos) << again.err;
+  ASSERT_EQ(cli("evolve " + config.string() + " --out " + (dir / "z2.db").string() + " --threads 2")
+                .exit_code,
+            0);
+  EXPECT_EQ(outcome(dir / "z.db"), outcome(dir / "z2.db"));
+}
+
+TEST(CliRuns, BadInputExitsTwo) {
+  const auto dir = test::scratchDir("cli-run-bad");
+  const auto bad = writeConfig(dir, "bad.yaml", "population: lots\n");
+  std::ofstream(dir / "junk.db")
+      << "not a database, just text, and long enough to look like a file";
+  const struct {
+    std::string args;
+    const char* reason;
+  } cases[] = {
+      {"evolve " + bad.string() + " --out " + (dir / "x.db").string(), "bad.yaml:2: population"},
+      {"evolve /nonexistent.yaml --out " + (dir / "x.db").string(), "no such file"},
+      {"resume " + (dir / "junk.db").string(), "junk.db"},
+      {"report /nonexistent.db", "no such run file"},
+      {"report " + (dir / "junk.db").string() + " --plot x.gif", "junk.db"},
+  };
+  for (const auto& c : cases) {
+    const CliRun run = cli(c.args);
+    EXPECT_EQ(run.exit_code, 2) << c.args << ": " << run.err;
+    EXPECT_NE(run.err.find(c.reason), std::string::npos) << c.args << ": " << run.err;
+  }
+  // The junk file was not touched.
+  EXPECT_NE(slurp(dir / "junk.db").find("not a database"), std::string::npos);
+}
+
+pid_t spawnCli(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  std::vector<char*> argv;
+  std::string program = DYRET_CLI_PATH;
+  argv.push_back(program.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+// kill -9 at several moments loses at most the evaluations in flight: resume ends exactly as an
+// uninterrupted run with the same seed.
+TEST(CliRuns, KilledRunsResumeToTheSameFinalPopulation) {
+  const auto dir = test::scratchDir("cli-kill");
+  const auto config = writeConfig(
+      dir, "small.yaml",
+      "problem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 3\nseed: 7\nthreads: 1\n");
+  ASSERT_EQ(cli("evolve " + config.string() + " --out " + (dir / "whole.db").string()).exit_code,
+            0);
+  const std::string expected = outcome(dir / "whole.db");
+  int resumed_mid_run = 0;
+  for (int delay_ms : {600, 1300, 2100}) {
+    const auto run = dir / ("killed-" + std::to_string(delay_ms) + ".db");
+    const pid_t pid = spawnCli({"evolve", config.string(), "--out", run.string()}, dir / "log");
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    const bool killed = WIFSIGNALED(status);
+    const CliRun resumed = cli("resume " + run.string());
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    resumed_mid_run += killed ? 1 : 0;
+    EXPECT_EQ(outcome(run), expected) << "killed after " << delay_ms << " ms";
+  }
+  EXPECT_GE(resumed_mid_run, 2);
+}
+
+TEST(CliRuns, ExportReevaluateAndCompare) {
+  const auto dir = test::scratchDir("cli-export");
+  const auto config = writeConfig(
+      dir, "tiny.yaml",
+      "problem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 2\nseed: 2\nthreads: 2\n");
+  ASSERT_EQ(cli("evolve " + config.string() + " --out " + (dir / "a.db").string()).exit_code, 0);
+  ASSERT_EQ(cli("evolve " + config.string() + " --out " + (dir / "b.db").string() + " --seed 3")
+                .exit_code,
+            0);
+  const auto report =
+      nlohmann::json::parse(cli("report " + (dir / "a.db").string() + " --json").out);
+  const auto id = report["best"]["speed"]["id"].get<std::int64_t>();
+
+  const CliRun exported = cli("export " + (dir / "a.db").string() + " --individual " +
+                              std::to_string(id) + " --out " + (dir / "best.yaml").string());
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  const std::string gait = slurp(dir / "best.yaml");
+  EXPECT_NE(gait.find("format: dyret-gait/1"), std::string::npos);
+  EXPECT_NE(gait.find("individual: " + std::to_string(id)), std::string::npos) << gait;
+  EXPECT_NE(gait.find("speed:"), std::string::npos) << gait;
+  EXPECT_EQ(cli("gait show " + (dir / "best.yaml").string()).exit_code, 0);
+  EXPECT_EQ(cli("export " + (dir / "a.db").string() + " --individual " + std::to_string(id) +
+                " --out " + (dir / "best.ros.yaml").string() + " --to dyret-ros")
+                .exit_code,
+            0);
+  EXPECT_NE(slurp(dir / "best.ros.yaml").find("gaitType: highLevelSplineGait"), std::string::npos);
+  EXPECT_EQ(cli("export " + (dir / "a.db").string() + " --individual 999 --out x.yaml").exit_code,
+            2);
+
+  const CliRun again = cli("reevaluate " + (dir / "a.db").string() + " --individual " +
+                           std::to_string(id) + " --times 3 --voltage 12");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("3 re-evaluations"), std::string::npos) << again.out;
+
+  const CliRun compared =
+      cli("compare " + (dir / "a.db").string() + " " + (dir / "b.db").string() + " --json");
+  ASSERT_EQ(compared.exit_code, 0) << compared.err;
+  const auto tests = nlohmann::json::parse(compared.out)["tests"];
+  ASSERT_GE(tests.size(), 2U);
+  EXPECT_EQ(tests[0]["name"], "speed");
+  for (const auto& t : tests) {
+    EXPECT_GE(t["p_holm"].get<double>(), t["p"].get<double>());
+    EXPECT_LE(std::abs(t["cliffs_delta"].get<double>()), 1.0);
+  }
+}
+
+// The thesis' P3 preset, 8 x 8 with 10 genes, end to end in simulation.
+TEST(CliRuns, P3PresetRunsEndToEnd) {
+  const auto dir = test::scratchDir("cli-p3");
+  const auto preset = test::resources() / "experiments" / "p3-14v8.yaml";
+  const CliRun run = cli("evolve " + preset.string() + " --out " + (dir / "p3.db").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json =
+      nlohmann::json::parse(cli("report " + (dir / "p3.db").string() + " --json").out);
+  EXPECT_EQ(json["generations"].size(), 8U);
+  EXPECT_EQ(json["evaluations"], 64);
+  EXPECT_FALSE(json["front"].empty());
+  EXPECT_EQ(json["gene_names"].size(), 10U);
+  EXPECT_GT(json["final_hypervolume"].get<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace dyret
