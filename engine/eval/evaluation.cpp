@@ -52,6 +52,7 @@ class EvaluationRun {
         candidate_(candidate),
         protocol_(protocol),
         observer_(observer),
+        keep_samples_(environment.keep_samples),
         config_(withVoltage(environment.sim, environment.voltage_v)),
         rest_planner_(candidate.gait, candidate.morphology, candidate.ground),
         sensors_(config_, noise_seed) {
@@ -182,6 +183,24 @@ class EvaluationRun {
     }
     recording_ = false;
     sensors_.setRecording(false);
+    if (keep_samples_) {
+      const auto& imu = sensors_.imuSamples();
+      const auto& mocap = sensors_.mocapSamples();
+      for (std::size_t i = 0; i < imu.size(); ++i) {
+        const ImuSample& s = imu[i];
+        const Eigen::Vector3d p = i < mocap.size() ? mocap[i].position_m : Eigen::Vector3d::Zero();
+        samples_.push_back(SensorSample{
+            float(s.time_s),
+            float(s.attitude.roll_rad),
+            float(s.attitude.pitch_rad),
+            float(s.attitude.yaw_rad),
+            {float(s.linear_acceleration_m_per_s2.x()), float(s.linear_acceleration_m_per_s2.y()),
+             float(s.linear_acceleration_m_per_s2.z())},
+            {float(s.angular_velocity_rad_per_s.x()), float(s.angular_velocity_rad_per_s.y()),
+             float(s.angular_velocity_rad_per_s.z())},
+            {float(p.x()), float(p.y()), float(p.z())}});
+      }
+    }
     m.duration_s = elapsed;
     m.energy_j = sensors_.energyJ() - energy_start;
     m.max_tilt_rad = max_tilt_;
@@ -199,6 +218,7 @@ class EvaluationRun {
 
   void finish(EvaluationResult& result) {
     result.sim_steps = steps_;
+    result.samples = std::move(samples_);
     for (const WalkMeasurement& w : result.walks) {
       result.distance_m += w.distance_m;
       result.duration_s += w.duration_s;
@@ -245,6 +265,8 @@ class EvaluationRun {
   const Candidate& candidate_;
   const EvaluationProtocol& protocol_;
   const EvaluationObserver& observer_;
+  bool keep_samples_;
+  std::vector<SensorSample> samples_;
   SimConfig config_;
   GaitPlanner rest_planner_;
   SensorSuite sensors_;

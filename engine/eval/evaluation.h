@@ -33,6 +33,17 @@ struct EvaluationEnvironment {
   double voltage_v{14.8};
   std::uint64_t terrain_seed{1};  ///< the rough ground's bumps (the noise seed is separate)
   SimConfig sim;
+  /// Keep the raw sensor samples of the walks in the result (run stores can save them).
+  bool keep_samples{false};
+};
+
+/// One raw sensor sample of a walk (IMU at 100 Hz with the motion-capture position).
+struct SensorSample {
+  float time_s;
+  float roll_rad, pitch_rad, yaw_rad;
+  float acceleration_m_per_s2[3];
+  float angular_velocity_rad_per_s[3];
+  float position_m[3];
 };
 
 enum class EvaluationStatus { kOk, kFell, kInvalid };
@@ -69,6 +80,7 @@ struct EvaluationResult {
   std::int64_t sim_steps{0};
   double wall_s{0.0};
   std::vector<WalkMeasurement> walks;
+  std::vector<SensorSample> samples;  ///< only with EvaluationEnvironment::keep_samples
 };
 
 /// Watches an evaluation (the 3D view replaying an individual); called every control tick.

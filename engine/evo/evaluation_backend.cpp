@@ -103,6 +103,7 @@ class SimulationBackend : public EvaluationBackend {
     environment_.surface = config.surface;
     environment_.voltage_v = config.voltage_v;
     environment_.terrain_seed = config.seed;
+    environment_.keep_samples = config.keep_samples;
   }
   std::string name() const override { return "simulation"; }
   void evaluate(const std::vector<EvaluationRequest>& requests,
@@ -118,6 +119,7 @@ class SimulationBackend : public EvaluationBackend {
           outcome.reason = result.reason;
           outcome.objectives = dyretObjectives(result, config_);
           outcome.wall_s = result.wall_s;
+          outcome.samples = result.samples;
           outcome.measurements = {{"speed_m_per_min", result.speed_m_per_min},
                                   {"stability", result.stability},
                                   {"distance_m", result.distance_m},

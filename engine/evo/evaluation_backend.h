@@ -26,6 +26,7 @@ struct EvaluationOutcome {
   std::string reason;
   std::vector<double> objectives;              ///< in the experiment's objective order
   std::map<std::string, double> measurements;  ///< raw figures (distance, energy, ...)
+  std::vector<SensorSample> samples;           ///< raw sensor samples, when the run keeps them
   double wall_s{0.0};
 };
 

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <cstring>
 #include <ctime>
 
 #include "engine/core/error.h"
@@ -60,6 +61,9 @@ class Statement {
   Statement& bind(int i, std::int64_t v) { return check(sqlite3_bind_int64(stmt_, i, v)); }
   Statement& bind(int i, int v) { return check(sqlite3_bind_int64(stmt_, i, v)); }
   Statement& bind(int i, double v) { return check(sqlite3_bind_double(stmt_, i, v)); }
+  Statement& bindBlob(int i, const void* data, std::size_t bytes) {
+    return check(sqlite3_bind_blob64(stmt_, i, data, bytes, SQLITE_TRANSIENT));
+  }
   Statement& bind(int i, const std::string& v) {
     return check(
         sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
@@ -77,6 +81,12 @@ class Statement {
   }
   std::int64_t integer(int column) const { return sqlite3_column_int64(stmt_, column); }
   double real(int column) const { return sqlite3_column_double(stmt_, column); }
+  std::string blob(int column) const {
+    const void* p = sqlite3_column_blob(stmt_, column);
+    const int n = sqlite3_column_bytes(stmt_, column);
+    return p == nullptr ? std::string()
+                        : std::string(static_cast<const char*>(p), static_cast<std::size_t>(n));
+  }
   std::string text(int column) const {
     const auto* p = sqlite3_column_text(stmt_, column);
     return p == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(p));
@@ -264,6 +274,13 @@ void RunStore::recordEvaluation(const Individual& individual, const EvaluationRe
       .bind(10, outcome.wall_s)
       .bind(11, nowUtc())
       .step();
+  if (!outcome.samples.empty()) {
+    // Raw samples as packed floats, one row per evaluation.
+    Statement insert(db_,
+                     "INSERT INTO samples (evaluation_id, data) VALUES (last_insert_rowid(), ?)");
+    insert.bindBlob(1, outcome.samples.data(), outcome.samples.size() * sizeof(SensorSample));
+    insert.step();
+  }
   if (disposition == Disposition::kDiscarded || state.generation != saved_generation_) {
     writeState(state);
   }
@@ -435,6 +452,18 @@ std::vector<StoredGeneration> RunStore::generations() const {
   while (statement.step()) {
     out.push_back({static_cast<int>(statement.integer(0)), statement.integer(1), statement.real(2),
                    idsFromJson(statement.text(3))});
+  }
+  return out;
+}
+
+std::vector<SensorSample> RunStore::samples(std::int64_t evaluation_id) const {
+  Statement statement(db_, "SELECT data FROM samples WHERE evaluation_id = ?");
+  statement.bind(1, evaluation_id);
+  std::vector<SensorSample> out;
+  if (statement.step()) {
+    const std::string bytes = statement.blob(0);
+    out.resize(bytes.size() / sizeof(SensorSample));
+    std::memcpy(out.data(), bytes.data(), out.size() * sizeof(SensorSample));
   }
   return out;
 }

@@ -101,6 +101,8 @@ class RunStore : public RunRecorder {
   std::vector<StoredEvaluation> evaluations() const;
   std::vector<StoredGeneration> generations() const;
   std::vector<StoredEvent> events() const;
+  /// Raw sensor samples kept with an evaluation (empty when the run does not keep them).
+  std::vector<SensorSample> samples(std::int64_t evaluation_id) const;
   const std::filesystem::path& path() const { return path_; }
 
  private:

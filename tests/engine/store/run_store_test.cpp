@@ -140,3 +140,29 @@ TEST(RunStore, An8192EvaluationRunStaysSmall) {
 
 }  // namespace
 }  // namespace dyret
+
+namespace dyret {
+namespace {
+
+TEST(RunStore, KeepsRawSamplesWhenAsked) {
+  const auto dir = test::scratchDir("store-samples");
+  const std::string text =
+      "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 2\ngenerations: "
+      "1\nkeep_samples: true\n";
+  runToEnd(dir / "s.db", text);
+  const auto store = RunStore::open(dir / "s.db", true);
+  const auto evaluations = store->evaluations();
+  ASSERT_EQ(evaluations.size(), 2U);
+  const auto samples = store->samples(evaluations[0].id);
+  // 100 Hz over the walk.
+  EXPECT_GT(samples.size(), 100U);
+  double mean_az = 0.0;
+  for (const auto& sample : samples) {
+    mean_az += sample.acceleration_m_per_s2[2] / samples.size();
+  }
+  EXPECT_NEAR(mean_az, 9.81, 0.5);  // gravity, on average
+  EXPECT_GT(samples.back().time_s, samples.front().time_s);
+}
+
+}  // namespace
+}  // namespace dyret
