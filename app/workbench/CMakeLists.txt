@@ -1,6 +1,9 @@
 add_library(dyret_workbench_app STATIC
   main_window.cpp
   main_window.h
+  metatypes.h
+  simulation_worker.cpp
+  simulation_worker.h
 )
 dyret_configure_target(dyret_workbench_app)
 set_target_properties(dyret_workbench_app PROPERTIES AUTOMOC ON)

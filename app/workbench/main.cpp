@@ -1,6 +1,7 @@
 // dyret-workbench: the desktop application.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QStatusBar>
 #include <QTimer>
 
 #include <iostream>
@@ -22,8 +23,16 @@ int main(int argc, char** argv) {
   QCommandLineOption urdf_option("urdf", "Robot description (default: the bundled DyRET).", "FILE");
   QCommandLineOption quit_option("quit-after-ms", "Close the window after N ms (scripts, tests).",
                                  "N");
+  QCommandLineOption gait_option("gait", "Open a gait file in the editor.", "FILE");
+  QCommandLineOption screenshot_option("screenshot",
+                                       "Save a picture of the whole window, then exit.", "PNG");
+  QCommandLineOption after_option("after-ms", "Wait this long before --screenshot (default 2000).",
+                                  "N");
   parser.addOption(urdf_option);
   parser.addOption(quit_option);
+  parser.addOption(gait_option);
+  parser.addOption(screenshot_option);
+  parser.addOption(after_option);
   parser.process(app);
 
   QString urdf = parser.value(urdf_option);
@@ -43,8 +52,29 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  const int after_ms = parser.isSet(after_option) ? parser.value(after_option).toInt(&ok) : 2000;
+  if (!ok || after_ms < 0) {
+    std::cerr << "dyret-workbench: --after-ms: '" << parser.value(after_option).toStdString()
+              << "' is not a number of milliseconds\n";
+    return 2;
+  }
+
   dyret::MainWindow window(urdf);
+  if (parser.isSet(gait_option) && !window.openGaitFile(parser.value(gait_option))) {
+    std::cerr << "dyret-workbench: " << window.statusBar()->currentMessage().toStdString() << "\n";
+    return 2;
+  }
   window.show();
+  if (parser.isSet(screenshot_option)) {
+    const QString path = parser.value(screenshot_option);
+    QTimer::singleShot(after_ms, &window, [&window, path] {
+      const bool saved = window.grab().save(path);
+      if (!saved) {
+        std::cerr << "dyret-workbench: --screenshot: cannot write " << path.toStdString() << "\n";
+      }
+      QApplication::exit(saved ? 0 : 2);
+    });
+  }
   if (quit_after_ms >= 0) {
     QTimer::singleShot(quit_after_ms, &window, &QWidget::close);
   }

@@ -2,38 +2,273 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QLabel>
 #include <QMenuBar>
+#include <QScrollArea>
+#include <QSettings>
 #include <QStatusBar>
+#include <QToolBar>
 
+#include "app/workbench/simulation_worker.h"
 #include "engine/core/error.h"
+#include "engine/gait/gait_fields.h"
+#include "engine/io/gait_file.h"
+#include "engine/kinematics/gait_analysis.h"
 #include "engine/model/morphology.h"
 #include "engine/model/urdf_loader.h"
+#include "widgets/feasibility_panel.h"
+#include "widgets/gait_panel.h"
+#include "widgets/morphology_panel.h"
 #include "widgets/robot_summary_widget.h"
+#include "widgets/robot_view.h"
 
 namespace dyret {
 
 MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
     : QMainWindow(parent), summary_(new RobotSummaryWidget(this)) {
-  setCentralWidget(summary_);
-  resize(1100, 700);
-
+  registerEngineMetaTypes();
+  resize(1400, 860);
   QMenu* file_menu = menuBar()->addMenu(tr("&File"));
+  QAction* open_gait = file_menu->addAction(tr("&Open gait file..."));
+  open_gait->setShortcut(QKeySequence::Open);
+  connect(open_gait, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open gait file"), QString(),
+                                                      tr("Gait files (*.yaml *.yml *.json)"));
+    if (!path.isEmpty()) {
+      openGaitFile(path);
+    }
+  });
+  QAction* save_gait = file_menu->addAction(tr("&Export gait..."));
+  save_gait->setShortcut(QKeySequence::Save);
+  connect(save_gait, &QAction::triggered, this, &MainWindow::saveGait);
+  file_menu->addSeparator();
   QAction* quit = file_menu->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
   try {
     robot_ = std::make_unique<RobotModel>(loadRobotModel(urdf_path.toStdString()));
-    summary_->showRobot(*robot_, Morphology{}, urdf_path);
-    setWindowTitle(tr("DyRET Workbench — %1").arg(QString::fromStdString(robot_->name())));
-    statusBar()->showMessage(
-        tr("Simulation: %1 loaded").arg(QString::fromStdString(robot_->name())));
   } catch (const Error& e) {
     setWindowTitle(tr("DyRET Workbench"));
+    setCentralWidget(summary_);
     statusBar()->showMessage(QString::fromStdString(e.what()));
+    return;
+  }
+  summary_->showRobot(*robot_, Morphology{}, urdf_path);
+  setWindowTitle(tr("DyRET Workbench — %1").arg(QString::fromStdString(robot_->name())));
+  view_ = new RobotView(this);
+  setCentralWidget(view_);
+  buildDocks();
+  buildToolBar();
+  startSimulation();
+  editorChanged();
+  statusBar()->showMessage(
+      tr("Simulation: %1 on lab-carpet").arg(QString::fromStdString(robot_->name())));
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+MainWindow::~MainWindow() {
+  simulation_thread_.quit();
+  simulation_thread_.wait();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  event->accept();
+}
+
+void MainWindow::buildDocks() {
+  const auto dock = [this](const QString& title, QWidget* widget, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(title);
+    auto* scroll = new QScrollArea(d);
+    scroll->setWidget(widget);
+    scroll->setWidgetResizable(true);
+    d->setWidget(scroll);
+    addDockWidget(area, d);
+    return d;
+  };
+  gait_panel_ = new GaitPanel;
+  morphology_panel_ = new MorphologyPanel(MorphologyLimits::fromModel(*robot_));
+  feasibility_ = new FeasibilityPanel;
+  auto* gait_dock = dock(tr("Gait"), gait_panel_, Qt::RightDockWidgetArea);
+  gait_dock->setMinimumWidth(420);
+  dock(tr("Morphology"), morphology_panel_, Qt::RightDockWidgetArea);
+  dock(tr("Feasibility"), feasibility_, Qt::BottomDockWidgetArea);
+  dock(tr("Robot"), summary_, Qt::BottomDockWidgetArea);
+  connect(gait_panel_, &GaitPanel::gaitChanged, this, [this] { editorChanged(); });
+  connect(morphology_panel_, &MorphologyPanel::morphologyChanged, this,
+          [this] { editorChanged(); });
+}
+
+void MainWindow::buildToolBar() {
+  QToolBar* bar = addToolBar(tr("Simulation"));
+  bar->setObjectName("simulation");
+  play_ = bar->addAction(tr("Pause"));
+  play_->setCheckable(true);
+  play_->setShortcut(Qt::Key_Space);
+  QAction* step = bar->addAction(tr("Step"));
+  step->setShortcut(Qt::Key_Period);
+  QAction* reset = bar->addAction(tr("Reset"));
+  reset->setShortcut(QKeySequence(QStringLiteral("Ctrl+R")));
+  QAction* walk = bar->addAction(tr("Walk"));
+  walk->setCheckable(true);
+  walk->setChecked(true);
+  bar->addSeparator();
+  auto* speed = new QComboBox(bar);
+  for (double f : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0}) {
+    speed->addItem(QString("×%1").arg(f), f);
+  }
+  speed->setCurrentIndex(2);
+  bar->addWidget(new QLabel(tr(" Speed "), bar));
+  bar->addWidget(speed);
+  surface_ = new QComboBox(bar);
+  for (const Surface& s : surfacePresets()) {
+    surface_->addItem(QString::fromStdString(s.name));
+  }
+  bar->addWidget(new QLabel(tr(" Surface "), bar));
+  bar->addWidget(surface_);
+  voltage_ = new QDoubleSpinBox(bar);
+  voltage_->setRange(10.0, 16.0);
+  voltage_->setSingleStep(0.1);
+  voltage_->setValue(14.8);
+  voltage_->setSuffix(" V");
+  bar->addWidget(new QLabel(tr(" Voltage "), bar));
+  bar->addWidget(voltage_);
+  bar->addSeparator();
+  QAction* follow = bar->addAction(tr("Follow"));
+  follow->setCheckable(true);
+  follow->setChecked(true);
+  QAction* reset_view = bar->addAction(tr("Reset view"));
+
+  connect(follow, &QAction::toggled, this, [this](bool on) { view_->setFollowRobot(on); });
+  connect(reset_view, &QAction::triggered, view_, &RobotView::resetView);
+  connect(voltage_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this] { editorChanged(); });
+  // The worker exists after startSimulation(); connect through lambdas that look it up then.
+  connect(play_, &QAction::toggled, this, [this](bool paused) {
+    play_->setText(paused ? tr("Play") : tr("Pause"));
+    QMetaObject::invokeMethod(worker_, "setPaused", Qt::QueuedConnection, Q_ARG(bool, paused));
+  });
+  connect(step, &QAction::triggered, this,
+          [this] { QMetaObject::invokeMethod(worker_, "stepOnce", Qt::QueuedConnection); });
+  connect(reset, &QAction::triggered, this,
+          [this] { QMetaObject::invokeMethod(worker_, "reset", Qt::QueuedConnection); });
+  connect(walk, &QAction::toggled, this, [this](bool on) {
+    QMetaObject::invokeMethod(worker_, "setWalking", Qt::QueuedConnection, Q_ARG(bool, on));
+  });
+  connect(speed, qOverload<int>(&QComboBox::activated), this, [this, speed](int index) {
+    QMetaObject::invokeMethod(worker_, "setSpeedFactor", Qt::QueuedConnection,
+                              Q_ARG(double, speed->itemData(index).toDouble()));
+  });
+  connect(surface_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    const Surface surface = surfacePresets()[static_cast<std::size_t>(index)];
+    QMetaObject::invokeMethod(worker_, "setSurface", Qt::QueuedConnection,
+                              Q_ARG(dyret::Surface, surface));
+    statusBar()->showMessage(tr("Surface: %1").arg(QString::fromStdString(surface.name)));
+  });
+}
+
+void MainWindow::startSimulation() {
+  const Candidate candidate{gait_panel_->gait(), morphology_panel_->morphology(),
+                            GroundHeightRule{}};
+  worker_ = new SimulationWorker(*robot_, candidate);
+  worker_->moveToThread(&simulation_thread_);
+  connect(&simulation_thread_, &QThread::started, worker_, &SimulationWorker::start);
+  connect(&simulation_thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  connect(worker_, &SimulationWorker::frame, view_, &RobotView::showScene);
+  connect(worker_, &SimulationWorker::frame, this,
+          [this](const SceneSnapshot&, const LiveReadout& readout) {
+            morphology_panel_->setMeasured(readout.extensions);
+          });
+  connect(worker_, &SimulationWorker::failed, this,
+          [this](const QString& message) { statusBar()->showMessage(message); });
+  simulation_thread_.start();
+}
+
+void MainWindow::editorChanged() {
+  const GaitParams gait = gait_panel_->gait();
+  const Morphology morphology = morphology_panel_->morphology();
+  // Feasibility, shown in place: the sliders of what is wrong turn red.
+  const GaitPlanner planner(gait, morphology);
+  const GaitAnalysis analysis = analyzeGait(planner, legGeometries(*robot_, morphology),
+                                            voltage_ ? voltage_->value() : 14.8, 400);
+  feasibility_->showAnalysis(analysis);
+  std::set<std::string> problems;
+  if (!analysis.within_speed_cap) {
+    problems.insert(std::holds_alternative<HighLevelGait>(gait) ? "step_length_mm"
+                                                                : "ground_front_y_mm");
+    problems.insert("frequency_hz");
+  }
+  if (!analysis.within_servo_limits) {
+    problems.insert("frequency_hz");
+  }
+  if (!analysis.reachable) {
+    problems.insert(std::holds_alternative<HighLevelGait>(gait) ? "step_height_mm" : "air2_mm");
+  }
+  gait_panel_->markProblems(problems);
+  if (worker_) {
+    QMetaObject::invokeMethod(worker_, "setGait", Qt::QueuedConnection,
+                              Q_ARG(dyret::GaitParams, gait));
+    QMetaObject::invokeMethod(worker_, "setMorphology", Qt::QueuedConnection,
+                              Q_ARG(dyret::Morphology, morphology));
+    QMetaObject::invokeMethod(worker_, "setVoltage", Qt::QueuedConnection,
+                              Q_ARG(double, voltage_ ? voltage_->value() : 14.8));
   }
 }
 
-MainWindow::~MainWindow() = default;
+void MainWindow::loadCandidate(const GaitParams& gait, const Morphology& morphology) {
+  gait_panel_->setGait(gait);
+  morphology_panel_->setMorphology(morphology);
+  QMetaObject::invokeMethod(worker_, "load", Qt::QueuedConnection, Q_ARG(dyret::GaitParams, gait),
+                            Q_ARG(dyret::Morphology, morphology));
+  editorChanged();
+}
+
+bool MainWindow::openGaitFile(const QString& path) {
+  if (!robot_) {
+    return false;
+  }
+  try {
+    const GaitFile file = loadGaitFile(path.toStdString(), MorphologyLimits::fromModel(*robot_));
+    loadCandidate(file.gait, file.morphology);
+    statusBar()->showMessage(tr("Loaded %1").arg(path));
+    return true;
+  } catch (const Error& e) {
+    statusBar()->showMessage(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::saveGait() {
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export gait"), "gait.yaml",
+                                   tr("Gait file (*.yaml);;JSON (*.json);;DyRET ROS (*.ros.yaml)"));
+  if (path.isEmpty()) {
+    return;
+  }
+  GaitFile file;
+  file.gait = gait_panel_->gait();
+  file.morphology = morphology_panel_->morphology();
+  file.provenance = Provenance{"", std::nullopt, std::nullopt, {}, "", "dyret-workbench editor"};
+  const GaitFormat format = path.endsWith(".ros.yaml") ? GaitFormat::kDyretRos
+                            : path.endsWith(".json")   ? GaitFormat::kJson
+                                                       : GaitFormat::kYaml;
+  try {
+    saveGaitFile(file, path.toStdString(), format);
+    statusBar()->showMessage(tr("Exported %1").arg(path));
+  } catch (const Error& e) {
+    statusBar()->showMessage(QString::fromStdString(e.what()));
+  }
+}
 
 }  // namespace dyret

@@ -2,13 +2,28 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <QThread>
 #include <memory>
+
+#include "engine/gait/gait_params.h"
+#include "engine/model/morphology.h"
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
 
 namespace dyret {
 class RobotModel;
 class RobotSummaryWidget;
+class RobotView;
+class GaitPanel;
+class MorphologyPanel;
+class FeasibilityPanel;
+class SimulationWorker;
+struct GaitFile;
 
-/// The workbench window: wiring only; behaviour lives in the engine and the widgets.
+/// The workbench window: wiring only; behaviour lives in the engine and the widgets. The live
+/// simulation runs in a SimulationWorker on its own thread.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -17,13 +32,41 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(const QString& urdf_path, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /// The loaded robot, or null when loading failed.
   const RobotModel* robot() const { return robot_.get(); }
   RobotSummaryWidget* robotSummary() const { return summary_; }
+  RobotView* robotView() const { return view_; }
+  GaitPanel* gaitPanel() const { return gait_panel_; }
+  MorphologyPanel* morphologyPanel() const { return morphology_panel_; }
+  FeasibilityPanel* feasibilityPanel() const { return feasibility_; }
+  QAction* playAction() const { return play_; }
+
+  /// Loads a gait file into the editor and the live simulation. @return false (and says why in
+  /// the status bar) when the file is bad.
+  bool openGaitFile(const QString& path);
+  /// Gait and morphology into the editor and the 3D view (a clicked individual, a file).
+  void loadCandidate(const GaitParams& gait, const Morphology& morphology);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
+  void buildToolBar();
+  void buildDocks();
+  void startSimulation();
+  void editorChanged();
+  void saveGait();
+
   std::unique_ptr<RobotModel> robot_;
   RobotSummaryWidget* summary_;
+  RobotView* view_{nullptr};
+  GaitPanel* gait_panel_{nullptr};
+  MorphologyPanel* morphology_panel_{nullptr};
+  FeasibilityPanel* feasibility_{nullptr};
+  QAction* play_{nullptr};
+  QComboBox* surface_{nullptr};
+  QDoubleSpinBox* voltage_{nullptr};
+  QThread simulation_thread_;
+  SimulationWorker* worker_{nullptr};
 };
 
 }  // namespace dyret

@@ -1,27 +1,55 @@
-// The main window starts on the bundled robot, shows its name and closes cleanly.
+// The main window on the bundled robot: it shows the robot's name, the live simulation draws
+// into the 3D view, the editor steers it, and it closes cleanly.
+#include <QAction>
 #include <QLabel>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QtTest>
 
 #include "app/workbench/main_window.h"
 #include "engine/model/robot_model.h"
+#include "widgets/gait_panel.h"
+#include "widgets/morphology_panel.h"
 #include "widgets/robot_summary_widget.h"
+#include "widgets/robot_view.h"
 
 class MainWindowTest : public QObject {
   Q_OBJECT
 
  private slots:
-  void showsTheBundledRobot() {
+  void showsTheBundledRobotWalking() {
     dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.robot() != nullptr);
     QCOMPARE(window.robotSummary()->robotName(), QString("dyret"));
     QVERIFY(window.windowTitle().contains("dyret"));
-    auto* name = window.findChild<QLabel*>("robotName");
-    QVERIFY(name != nullptr);
-    QVERIFY(name->isVisible());
+    // Frames arrive from the simulation thread and are drawn.
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene() != nullptr, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->framesDrawn() > 5, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->readout().time_s > 1.0, 10000);
+    QVERIFY(!window.robotView()->scene()->shapes.empty());
     QVERIFY(window.close());
+  }
+
+  void morphologySliderChangesTheLegsInTheScene() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene() != nullptr, 10000);
+    window.morphologyPanel()->slider(0, 1)->setValue(950);  // tibia +95 mm on every leg
+    // The actuators move at about 1 mm/s: after a few seconds the legs are measurably longer.
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->readout().extensions[0].tibia_mm > 1.5, 15000);
+    QVERIFY(window.robotView()->readout().extensions[3].tibia_mm > 1.0);
+  }
+
+  void gaitSliderReachesTheFeasibilityPanel() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSlider* frequency = window.gaitPanel()->slider("frequency_hz");
+    frequency->setValue(frequency->maximum());  // 2 Hz: beyond the servos and the speed cap
+    QVERIFY(frequency->styleSheet().contains("#d03030"));
   }
 
   void reportsAnUnreadableRobotInTheWindow() {

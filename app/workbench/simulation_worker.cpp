@@ -1,0 +1,132 @@
+#include "app/workbench/simulation_worker.h"
+
+namespace dyret {
+
+void registerEngineMetaTypes() {
+  qRegisterMetaType<SceneSnapshot>();
+  qRegisterMetaType<LiveReadout>();
+  qRegisterMetaType<GaitParams>();
+  qRegisterMetaType<Morphology>();
+  qRegisterMetaType<Surface>();
+}
+
+SimulationWorker::SimulationWorker(const RobotModel& model, const Candidate& candidate)
+    : model_(model), candidate_(candidate) {}
+
+SimulationWorker::~SimulationWorker() = default;
+
+void SimulationWorker::start() {
+  // No exception may leave a slot: report it instead.
+  try {
+    simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_);
+  } catch (const std::exception& e) {
+    emit failed(QString::fromStdString(e.what()));
+    return;
+  }
+  timer_ = new QTimer(this);
+  timer_->setTimerType(Qt::PreciseTimer);
+  connect(timer_, &QTimer::timeout, this, &SimulationWorker::tick);
+  timer_->start(10);
+  clock_.start();
+  publish();
+}
+
+void SimulationWorker::tick() {
+  static constexpr qint64 kFrameMs = 33;  // about 30 snapshots per second
+  if (!simulation_) {
+    return;
+  }
+  const double elapsed = clock_.restart() / 1000.0;
+  try {
+    simulation_->advance(elapsed);
+  } catch (const std::exception& e) {
+    emit failed(QString::fromStdString(e.what()));
+  }
+  last_frame_ms_ += static_cast<qint64>(elapsed * 1000);
+  if (last_frame_ms_ >= kFrameMs) {
+    last_frame_ms_ = 0;
+    publish();
+  }
+}
+
+void SimulationWorker::publish() {
+  emit frame(simulation_->snapshot(), simulation_->readout());
+}
+
+void SimulationWorker::setGait(const GaitParams& gait) {
+  if (simulation_) {
+    simulation_->setGait(gait);
+  }
+}
+
+void SimulationWorker::setMorphology(const Morphology& morphology) {
+  if (simulation_) {
+    simulation_->setMorphology(morphology);
+  }
+}
+
+void SimulationWorker::setSurface(const Surface& surface) {
+  surface_ = surface;
+  if (simulation_) {
+    simulation_->setSurface(surface);
+    publish();
+  }
+}
+
+void SimulationWorker::setVoltage(double voltage_v) {
+  voltage_v_ = voltage_v;
+  if (simulation_) {
+    simulation_->setVoltage(voltage_v);
+  }
+}
+
+void SimulationWorker::setPaused(bool paused) {
+  if (simulation_) {
+    simulation_->setPaused(paused);
+    clock_.restart();
+  }
+}
+
+void SimulationWorker::setSpeedFactor(double factor) {
+  if (simulation_) {
+    simulation_->setSpeedFactor(factor);
+  }
+}
+
+void SimulationWorker::setWalking(bool walking) {
+  if (simulation_) {
+    simulation_->setWalking(walking);
+  }
+}
+
+void SimulationWorker::stepOnce() {
+  if (simulation_) {
+    simulation_->stepTick();
+    publish();
+  }
+}
+
+void SimulationWorker::reset() {
+  if (simulation_) {
+    simulation_->reset();
+    publish();
+  }
+}
+
+void SimulationWorker::load(const GaitParams& gait, const Morphology& morphology) {
+  candidate_.gait = gait;
+  candidate_.morphology = morphology;
+  if (!simulation_) {
+    return;
+  }
+  // A fresh robot with the new legs, at once (as an evaluation would have it).
+  const bool paused = simulation_->paused();
+  const double speed = simulation_->speedFactor();
+  simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_);
+  simulation_->setVoltage(voltage_v_);
+  simulation_->setPaused(paused);
+  simulation_->setSpeedFactor(speed);
+  publish();
+}
+
+}  // namespace dyret

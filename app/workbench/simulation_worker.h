@@ -1,0 +1,54 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+#include <memory>
+
+#include "app/workbench/metatypes.h"
+#include "engine/model/robot_model.h"
+
+namespace dyret {
+
+/// Runs the live Simulation on its own thread at real time (times the speed factor) and sends
+/// value snapshots back; every control arrives as a queued call.
+class SimulationWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  SimulationWorker(const RobotModel& model, const Candidate& candidate);
+  ~SimulationWorker() override;
+
+ public slots:
+  void start();
+  void setGait(const dyret::GaitParams& gait);
+  void setMorphology(const dyret::Morphology& morphology);
+  void setSurface(const dyret::Surface& surface);
+  void setVoltage(double voltage_v);
+  void setPaused(bool paused);
+  void setSpeedFactor(double factor);
+  void setWalking(bool walking);
+  void stepOnce();
+  void reset();
+  /// Restarts the simulation on a new candidate (a clicked individual), walking.
+  void load(const dyret::GaitParams& gait, const dyret::Morphology& morphology);
+
+ signals:
+  void frame(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);
+  void failed(const QString& message);
+
+ private:
+  void tick();
+  void publish();
+
+  const RobotModel& model_;
+  Candidate candidate_;
+  Surface surface_{*findSurfacePreset("lab-carpet")};
+  double voltage_v_{14.8};
+  std::unique_ptr<Simulation> simulation_;
+  QTimer* timer_{nullptr};
+  QElapsedTimer clock_;
+  qint64 last_frame_ms_{0};
+};
+
+}  // namespace dyret

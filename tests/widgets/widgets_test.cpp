@@ -1,0 +1,87 @@
+// The editor widgets: sliders change the gait and the morphology they show and emit it.
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QtTest>
+
+#include "widgets/gait_panel.h"
+#include "widgets/morphology_panel.h"
+#include "widgets/orbit_camera.h"
+
+Q_DECLARE_METATYPE(dyret::GaitParams)
+Q_DECLARE_METATYPE(dyret::Morphology)
+
+class WidgetsTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    qRegisterMetaType<dyret::GaitParams>();
+    qRegisterMetaType<dyret::Morphology>();
+  }
+
+  void gaitSliderChangesTheGait() {
+    dyret::GaitPanel panel;
+    panel.show();
+    QSignalSpy changed(&panel, &dyret::GaitPanel::gaitChanged);
+    QSlider* frequency = panel.slider("frequency_hz");
+    QVERIFY(frequency != nullptr);
+    frequency->setValue(frequency->maximum());
+    QCOMPARE(changed.count(), 1);
+    const auto gait = qvariant_cast<dyret::GaitParams>(changed.at(0).at(0));
+    QCOMPARE(std::get<dyret::HighLevelGait>(gait).frequency_hz, 2.0);
+    QCOMPARE(panel.spinBox("frequency_hz")->value(), 2.0);
+    // Typing in the spin box moves the slider too.
+    panel.spinBox("step_length_mm")->setValue(150.0);
+    QCOMPARE(std::get<dyret::HighLevelGait>(panel.gait()).step_length_mm, 150.0);
+    QCOMPARE(panel.slider("step_length_mm")->value(), 500);
+    // setGait shows without emitting.
+    panel.setGait(dyret::HighLevelGait{});
+    QCOMPARE(changed.count(), 2);
+    // Problems show in place.
+    panel.markProblems({"frequency_hz"});
+    QVERIFY(panel.slider("frequency_hz")->styleSheet().contains("#d03030"));
+    QVERIFY(panel.slider("step_length_mm")->styleSheet().isEmpty());
+  }
+
+  void controllerChoiceRebuildsTheFields() {
+    dyret::GaitPanel panel;
+    panel.setGait(dyret::VariableComplexityGait{});
+    QVERIFY(panel.slider("air2_mm[2]") != nullptr);
+    QVERIFY(panel.slider("step_length_mm") == nullptr);
+  }
+
+  void morphologySlidersMoveAllLegsOrOne() {
+    dyret::MorphologyPanel panel;
+    panel.show();
+    QSignalSpy changed(&panel, &dyret::MorphologyPanel::morphologyChanged);
+    panel.slider(0, 0)->setValue(250);  // femur 25 mm, all legs
+    QCOMPARE(changed.count(), 1);
+    for (dyret::Leg leg : dyret::kAllLegs) {
+      QCOMPARE(panel.morphology().leg(leg).femur_mm, 25.0);
+    }
+    panel.perLegBox()->setChecked(true);
+    panel.slider(2, 1)->setValue(600);  // BR tibia only
+    QCOMPARE(panel.morphology().leg(dyret::Leg::kBackRight).tibia_mm, 60.0);
+    QCOMPARE(panel.morphology().leg(dyret::Leg::kFrontLeft).tibia_mm, 0.0);
+  }
+
+  void orbitCameraMaths() {
+    dyret::OrbitCamera camera;
+    const float d = camera.distance();
+    QVERIFY(std::abs((camera.eye() - camera.target()).length() - d) < 1e-4F);
+    camera.zoom(2);
+    QVERIFY(camera.distance() < d);
+    const QVector3D before = camera.target();
+    camera.pan(100, 0, 500);
+    QVERIFY((camera.target() - before).length() > 0.01F);
+    camera.rotate(0, 1000);  // pitch is clamped below the zenith
+    QVERIFY(camera.eye().z() > camera.target().z());
+    camera.reset();
+    QCOMPARE(camera.distance(), d);
+  }
+};
+
+QTEST_MAIN(WidgetsTest)
+#include "widgets_test.moc"

@@ -1,0 +1,167 @@
+#include "widgets/gait_panel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include "engine/gait/gait_fields.h"
+
+namespace dyret {
+
+namespace {
+constexpr int kSteps = 1000;
+
+int toSlider(const GaitField& f, double v) {
+  return int(std::lround((v - f.min) / (f.max - f.min) * kSteps));
+}
+double fromSlider(const GaitField& f, int s) {
+  return f.min + (f.max - f.min) * s / kSteps;
+}
+}  // namespace
+
+GaitPanel::GaitPanel(QWidget* parent)
+    : QWidget(parent),
+      controller_(new QComboBox(this)),
+      complexity_(new QSlider(Qt::Horizontal, this)) {
+  controller_->addItem(tr("High-level (P1-P3)"), "high_level");
+  controller_->addItem(tr("Variable complexity (P4)"), "variable_complexity");
+  complexity_->setRange(0, 100);
+  complexity_->setValue(50);
+  complexity_->setObjectName("complexity");
+  auto* layout = new QVBoxLayout(this);
+  auto* top = new QFormLayout;
+  top->addRow(tr("Controller"), controller_);
+  top->addRow(tr("Complexity"), complexity_);
+  layout->addLayout(top);
+  fields_widget_ = new QWidget(this);
+  fields_layout_ = new QFormLayout(fields_widget_);
+  fields_layout_->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(fields_widget_);
+  layout->addStretch(1);
+
+  connect(controller_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    const bool high = controller_->itemData(index).toString() == "high_level";
+    if (high == std::holds_alternative<HighLevelGait>(gait_)) {
+      return;
+    }
+    gait_ = high ? GaitParams{HighLevelGait{}} : GaitParams{VariableComplexityGait{}};
+    rebuild();
+    emit gaitChanged(gait_);
+  });
+  connect(complexity_, &QSlider::valueChanged, this,
+          [this](int v) { emit complexityChanged(v / 100.0); });
+  rebuild();
+}
+
+double GaitPanel::complexity() const {
+  return complexity_->value() / 100.0;
+}
+
+void GaitPanel::setGait(const GaitParams& gait) {
+  const bool controller_changed = gait.index() != gait_.index();
+  gait_ = gait;
+  if (controller_changed) {
+    rebuild();
+    return;
+  }
+  updating_ = true;
+  const auto& fields = gaitFields(gait_);
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    sliders_[i]->setValue(toSlider(fields[i], gaitFieldValue(gait_, i)));
+    spins_[i]->setValue(gaitFieldValue(gait_, i));
+  }
+  updating_ = false;
+}
+
+void GaitPanel::rebuild() {
+  updating_ = true;
+  controller_->setCurrentIndex(std::holds_alternative<HighLevelGait>(gait_) ? 0 : 1);
+  complexity_->setEnabled(std::holds_alternative<VariableComplexityGait>(gait_));
+  while (fields_layout_->rowCount() > 0) {
+    fields_layout_->removeRow(0);
+  }
+  sliders_.clear();
+  spins_.clear();
+  const auto& fields = gaitFields(gait_);
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const GaitField& f = fields[i];
+    auto* row = new QWidget(fields_widget_);
+    auto* h = new QHBoxLayout(row);
+    h->setContentsMargins(0, 0, 0, 0);
+    auto* slider = new QSlider(Qt::Horizontal, row);
+    slider->setRange(0, kSteps);
+    slider->setObjectName(QString::fromStdString(f.path()));
+    auto* spin = new QDoubleSpinBox(row);
+    spin->setRange(f.min, f.max);
+    spin->setDecimals(f.unit == "mm" ? 1 : 3);
+    spin->setSingleStep((f.max - f.min) / 100.0);
+    spin->setSuffix(f.unit.empty() ? QString()
+                                   : " " + QString::fromUtf8(f.unit.data(), int(f.unit.size())));
+    spin->setMinimumWidth(105);
+    slider->setValue(toSlider(f, gaitFieldValue(gait_, i)));
+    spin->setValue(gaitFieldValue(gait_, i));
+    h->addWidget(slider, 1);
+    h->addWidget(spin);
+    fields_layout_->addRow(QString::fromUtf8(f.label.data(), int(f.label.size())), row);
+    connect(slider, &QSlider::valueChanged, this, [this, i](int s) {
+      if (!updating_) {
+        fieldEdited(i, fromSlider(gaitFields(gait_)[i], s));
+      }
+    });
+    connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i](double v) {
+      if (!updating_) {
+        fieldEdited(i, v);
+      }
+    });
+    sliders_.push_back(slider);
+    spins_.push_back(spin);
+  }
+  updating_ = false;
+}
+
+void GaitPanel::fieldEdited(std::size_t index, double value) {
+  setGaitFieldValue(gait_, index, value);
+  updating_ = true;
+  const GaitField& f = gaitFields(gait_)[index];
+  sliders_[index]->setValue(toSlider(f, value));
+  spins_[index]->setValue(value);
+  updating_ = false;
+  emit gaitChanged(gait_);
+}
+
+void GaitPanel::markProblems(const std::set<std::string>& paths) {
+  const auto& fields = gaitFields(gait_);
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const bool bad =
+        paths.count(fields[i].path()) > 0 || paths.count(std::string(fields[i].key)) > 0;
+    sliders_[i]->setStyleSheet(bad ? "QSlider::handle:horizontal { background: #d03030; }"
+                                   : QString());
+    spins_[i]->setStyleSheet(bad ? "color: #d03030;" : QString());
+  }
+}
+
+QSlider* GaitPanel::slider(const std::string& path) const {
+  const auto& fields = gaitFields(gait_);
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (fields[i].path() == path) {
+      return sliders_[i];
+    }
+  }
+  return nullptr;
+}
+
+QDoubleSpinBox* GaitPanel::spinBox(const std::string& path) const {
+  const auto& fields = gaitFields(gait_);
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (fields[i].path() == path) {
+      return spins_[i];
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace dyret

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <QWidget>
+#include <array>
+
+#include "engine/model/morphology.h"
+
+class QCheckBox;
+class QLabel;
+class QSlider;
+
+namespace dyret {
+
+/// Femur and tibia extension (mm) for all legs together or per leg, with the time the real
+/// robot would need to get there (about 1 mm/s).
+class MorphologyPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit MorphologyPanel(const MorphologyLimits& limits = {}, QWidget* parent = nullptr);
+
+  void setMorphology(const Morphology& morphology);
+  const Morphology& morphology() const { return morphology_; }
+  /// The leg lengths the robot has now (the transition time is counted from them).
+  void setMeasured(const std::array<LegExtension, 4>& measured);
+  /// Slider of leg (0-3) femur (0) or tibia (1); with "all legs", leg 0 moves all.
+  QSlider* slider(int leg, int part) const { return sliders_[leg][part]; }
+  QCheckBox* perLegBox() const { return per_leg_; }
+
+ signals:
+  void morphologyChanged(const dyret::Morphology& morphology);
+
+ private:
+  void edited(int leg, int part, int value);
+  void updateTransition();
+
+  MorphologyLimits limits_;
+  Morphology morphology_;
+  std::array<LegExtension, 4> measured_{};
+  QCheckBox* per_leg_;
+  std::array<std::array<QSlider*, 2>, 4> sliders_{};
+  std::array<std::array<QLabel*, 2>, 4> values_{};
+  std::array<QWidget*, 4> rows_{};
+  QLabel* transition_;
+  bool updating_{false};
+};
+
+}  // namespace dyret

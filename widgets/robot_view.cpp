@@ -1,0 +1,320 @@
+#include "widgets/robot_view.h"
+
+#include <GL/gl.h>
+
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <QtMath>
+#include <cmath>
+
+namespace dyret {
+
+namespace {
+
+const QColor kLegColours[4] = {QColor(220, 60, 60), QColor(60, 160, 60), QColor(60, 90, 220),
+                               QColor(220, 160, 30)};
+
+void loadMatrix(const QMatrix4x4& m) {
+  glLoadMatrixf(m.constData());
+}
+
+void multiply(const Eigen::Isometry3d& pose) {
+  float m[16];
+  const Eigen::Matrix4d matrix = pose.matrix();
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      m[c * 4 + r] = static_cast<float>(matrix(r, c));
+    }
+  }
+  glMultMatrixf(m);
+}
+
+void box(double sx, double sy, double sz) {
+  const float x = float(sx / 2), y = float(sy / 2), z = float(sz / 2);
+  const float faces[6][4][3] = {{{x, -y, -z}, {x, y, -z}, {x, y, z}, {x, -y, z}},
+                                {{-x, -y, -z}, {-x, -y, z}, {-x, y, z}, {-x, y, -z}},
+                                {{-x, y, -z}, {-x, y, z}, {x, y, z}, {x, y, -z}},
+                                {{-x, -y, -z}, {x, -y, -z}, {x, -y, z}, {-x, -y, z}},
+                                {{-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z}},
+                                {{-x, -y, -z}, {-x, y, -z}, {x, y, -z}, {x, -y, -z}}};
+  const float normals[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  glBegin(GL_QUADS);
+  for (int f = 0; f < 6; ++f) {
+    glNormal3fv(normals[f]);
+    for (int v = 0; v < 4; ++v) {
+      glVertex3fv(faces[f][v]);
+    }
+  }
+  glEnd();
+}
+
+void cylinder(double radius, double length) {
+  const int n = 16;
+  const float r = float(radius), h = float(length / 2);
+  glBegin(GL_QUAD_STRIP);
+  for (int i = 0; i <= n; ++i) {
+    const float a = float(2 * M_PI * i / n);
+    glNormal3f(std::cos(a), std::sin(a), 0);
+    glVertex3f(r * std::cos(a), r * std::sin(a), -h);
+    glVertex3f(r * std::cos(a), r * std::sin(a), h);
+  }
+  glEnd();
+  for (float side : {-1.0F, 1.0F}) {
+    glBegin(GL_TRIANGLE_FAN);
+    glNormal3f(0, 0, side);
+    glVertex3f(0, 0, side * h);
+    for (int i = 0; i <= n; ++i) {
+      const float a = float(2 * M_PI * i / n) * side;
+      glVertex3f(r * std::cos(a), r * std::sin(a), side * h);
+    }
+    glEnd();
+  }
+}
+
+void sphere(double radius) {
+  const int stacks = 8, slices = 12;
+  const float r = float(radius);
+  for (int i = 0; i < stacks; ++i) {
+    const float a0 = float(M_PI * (-0.5 + double(i) / stacks));
+    const float a1 = float(M_PI * (-0.5 + double(i + 1) / stacks));
+    glBegin(GL_QUAD_STRIP);
+    for (int j = 0; j <= slices; ++j) {
+      const float b = float(2 * M_PI * j / slices);
+      for (float a : {a1, a0}) {
+        const float x = std::cos(a) * std::cos(b), y = std::cos(a) * std::sin(b), z = std::sin(a);
+        glNormal3f(x, y, z);
+        glVertex3f(r * x, r * y, r * z);
+      }
+    }
+    glEnd();
+  }
+}
+
+/// A colour for a surface: brown carpets, grey concrete, blue-white ice, sand, gravel.
+QColor surfaceColour(const Surface& s) {
+  if (s.name.find("ice") != std::string::npos)
+    return QColor(200, 225, 240);
+  if (s.name.find("sand") != std::string::npos)
+    return QColor(220, 200, 150);
+  if (s.name.find("gravel") != std::string::npos)
+    return QColor(150, 145, 140);
+  if (s.name.find("concrete") != std::string::npos)
+    return QColor(175, 175, 170);
+  if (s.name.find("soft") != std::string::npos)
+    return QColor(120, 95, 130);
+  return QColor(110, 120, 140);
+}
+
+}  // namespace
+
+RobotView::RobotView(QWidget* parent) : QOpenGLWidget(parent), readout_label_(new QLabel(this)) {
+  setMinimumSize(320, 240);
+  // The readout is a child widget over the GL picture (Qt composites it).
+  readout_label_->setObjectName("readout");
+  readout_label_->setStyleSheet(
+      "QLabel { background: rgba(0, 0, 0, 150); color: #eef2f5; padding: 8px; border-radius: 6px; "
+      "}");
+  readout_label_->move(10, 10);
+  updateReadout();
+  setFocusPolicy(Qt::StrongFocus);
+}
+
+void RobotView::showScene(const SceneSnapshot& scene, const LiveReadout& readout) {
+  scene_ = scene;
+  readout_ = readout;
+  updateReadout();
+  if (follow_) {
+    const auto p = scene.base_pose.translation();
+    camera_.setTarget(QVector3D(float(p.x()), float(p.y()), 0.3F));
+  }
+  update();
+}
+
+void RobotView::resetView() {
+  camera_.reset();
+  update();
+}
+
+void RobotView::initializeGL() {
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_NORMALIZE);
+  glShadeModel(GL_SMOOTH);
+  const GLfloat ambient[] = {0.35F, 0.35F, 0.38F, 1.0F};
+  const GLfloat diffuse[] = {0.8F, 0.8F, 0.78F, 1.0F};
+  glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+}
+
+void RobotView::resizeGL(int, int) {}
+
+void RobotView::drawGround() {
+  const Surface surface = scene_ ? scene_->surface : Surface{};
+  const QColor colour = surfaceColour(surface);
+  const QVector3D centre = camera_.target();
+  const float half = 3.0F;
+  const float cx = std::round(centre.x() * 10) / 10, cy = std::round(centre.y() * 10) / 10;
+  glColor3f(colour.redF(), colour.greenF(), colour.blueF());
+  if (scene_ && scene_->ground_samples_per_side > 0) {
+    // Rough ground: the heightfield around the robot, every other sample.
+    const int n = scene_->ground_samples_per_side;
+    const double spacing = scene_->ground_spacing_m;
+    const double offset = 0.5 * (n - 1) * spacing;
+    const int step = 2;
+    const auto h = [&](int i, int j) {
+      return scene_->ground_heights_m[static_cast<std::size_t>(j) * n + i];
+    };
+    const int i0 = std::max(0, int((cx - half + offset) / spacing)),
+              i1 = std::min(n - 1 - step, int((cx + half + offset) / spacing));
+    const int j0 = std::max(0, int((cy - half + offset) / spacing)),
+              j1 = std::min(n - 1 - step, int((cy + half + offset) / spacing));
+    for (int j = j0; j < j1; j += step) {
+      glBegin(GL_TRIANGLE_STRIP);
+      for (int i = i0; i <= i1; i += step) {
+        for (int jj : {j, j + step}) {
+          const float dx =
+              float((h(std::min(i + 1, n - 1), jj) - h(std::max(i - 1, 0), jj)) / (2 * spacing));
+          const float dy =
+              float((h(i, std::min(jj + 1, n - 1)) - h(i, std::max(jj - 1, 0))) / (2 * spacing));
+          glNormal3f(-dx, -dy, 1);
+          glVertex3f(float(i * spacing - offset), float(jj * spacing - offset), h(i, jj));
+        }
+      }
+      glEnd();
+    }
+  } else {
+    glNormal3f(0, 0, 1);
+    glBegin(GL_QUADS);
+    glVertex3f(cx - half, cy - half, 0);
+    glVertex3f(cx + half, cy - half, 0);
+    glVertex3f(cx + half, cy + half, 0);
+    glVertex3f(cx - half, cy + half, 0);
+    glEnd();
+  }
+  // Grid lines every 10 cm, stronger every metre.
+  glDisable(GL_LIGHTING);
+  glBegin(GL_LINES);
+  for (int k = -30; k <= 30; ++k) {
+    const float shade = (k % 10 == 0) ? 0.25F : 0.12F;
+    glColor4f(1, 1, 1, shade);
+    const float v = k * 0.1F;
+    glVertex3f(cx + v, cy - half, 0.001F);
+    glVertex3f(cx + v, cy + half, 0.001F);
+    glVertex3f(cx - half, cy + v, 0.001F);
+    glVertex3f(cx + half, cy + v, 0.001F);
+  }
+  glEnd();
+  glEnable(GL_LIGHTING);
+}
+
+void RobotView::drawShape(const SceneShape& shape) {
+  glPushMatrix();
+  multiply(shape.pose);
+  glColor4f(shape.rgba[0], shape.rgba[1], shape.rgba[2], shape.rgba[3]);
+  switch (shape.type) {
+    case Shape::Type::kBox:
+      box(shape.size.x(), shape.size.y(), shape.size.z());
+      break;
+    case Shape::Type::kCylinder:
+      cylinder(shape.size.x(), shape.size.y());
+      break;
+    case Shape::Type::kSphere:
+      sphere(shape.size.x());
+      break;
+  }
+  glPopMatrix();
+}
+
+void RobotView::paintGL() {
+  QPainter painter(this);
+  painter.beginNativePainting();
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glClearColor(0.16F, 0.18F, 0.22F, 1.0F);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const qreal ratio = devicePixelRatioF();
+  glViewport(0, 0, int(width() * ratio), int(height() * ratio));
+  glMatrixMode(GL_PROJECTION);
+  loadMatrix(camera_.projection(float(width()) / std::max(height(), 1)));
+  glMatrixMode(GL_MODELVIEW);
+  loadMatrix(camera_.view());
+  const GLfloat light[] = {0.4F, -0.6F, 1.0F, 0.0F};
+  glLightfv(GL_LIGHT0, GL_POSITION, light);
+
+  drawGround();
+  if (scene_) {
+    for (const SceneShape& shape : scene_->shapes) {
+      drawShape(shape);
+    }
+    glDisable(GL_LIGHTING);
+    glLineWidth(2.0F);
+    for (int leg = 0; leg < 4; ++leg) {
+      const QColor c = kLegColours[leg];
+      glBegin(GL_LINE_STRIP);
+      const auto& trace = scene_->foot_traces[leg];
+      for (std::size_t i = 0; i < trace.size(); ++i) {
+        glColor4f(c.redF(), c.greenF(), c.blueF(), float(i + 1) / trace.size());
+        glVertex3d(trace[i].x(), trace[i].y(), trace[i].z() - 0.012);
+      }
+      glEnd();
+    }
+    glPointSize(7.0F);
+    glBegin(GL_POINTS);
+    glColor3f(1.0F, 0.25F, 0.2F);
+    for (const auto& p : scene_->contact_points) {
+      glVertex3d(p.x(), p.y(), p.z() + 0.002);
+    }
+    glEnd();
+    glEnable(GL_LIGHTING);
+  }
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  painter.endNativePainting();
+  ++frames_;
+}
+
+void RobotView::updateReadout() {
+  const QString cot =
+      readout_.cost_of_transport ? QString::number(*readout_.cost_of_transport, 'f', 1) : "-";
+  const QString state = readout_.fallen    ? tr("<b style='color:#ff7864'>FALLEN</b>")
+                        : readout_.walking ? tr("walking")
+                                           : tr("standing");
+  readout_label_->setText(
+      tr("t %1 s &nbsp; %2<br>speed %3 m/min<br>stability %4<br>cost of transport %5<br>power %6 W")
+          .arg(readout_.time_s, 0, 'f', 1)
+          .arg(state)
+          .arg(readout_.speed_m_per_min, 0, 'f', 2)
+          .arg(readout_.stability, 0, 'f', 3)
+          .arg(cot)
+          .arg(readout_.power_w, 0, 'f', 0));
+  readout_label_->adjustSize();
+}
+
+void RobotView::mousePressEvent(QMouseEvent* event) {
+  last_mouse_ = event->pos();
+}
+
+void RobotView::mouseMoveEvent(QMouseEvent* event) {
+  const QPoint delta = event->pos() - last_mouse_;
+  last_mouse_ = event->pos();
+  if (event->buttons() & Qt::LeftButton) {
+    camera_.rotate(float(delta.x()), float(delta.y()));
+  } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
+    follow_ = false;
+    camera_.pan(float(delta.x()), float(delta.y()), height());
+  }
+  update();
+}
+
+void RobotView::wheelEvent(QWheelEvent* event) {
+  camera_.zoom(float(event->angleDelta().y()) / 120.0F);
+  update();
+}
+
+}  // namespace dyret
