@@ -10,6 +10,7 @@ add_library(dyret_widgets STATIC
   orbit_camera.cpp
   robot_summary_widget.cpp
   robot_view.cpp
+  spline_editor.cpp
 )
 add_library(dyret::widgets ALIAS dyret_widgets)
 dyret_configure_target(dyret_widgets)

@@ -1,4 +1,6 @@
 add_library(dyret_workbench_app STATIC
+  gait_edit_command.cpp
+  gait_edit_command.h
   main_window.cpp
   main_window.h
   metatypes.h

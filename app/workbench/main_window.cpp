@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "app/workbench/gait_edit_command.h"
 #include "app/workbench/simulation_worker.h"
 #include "engine/core/error.h"
 #include "engine/gait/gait_fields.h"
@@ -26,6 +27,9 @@
 #include "widgets/morphology_panel.h"
 #include "widgets/robot_summary_widget.h"
 #include "widgets/robot_view.h"
+#include "widgets/spline_editor.h"
+
+#include <QUndoStack>
 
 namespace dyret {
 
@@ -43,6 +47,14 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
       openGaitFile(path);
     }
   });
+  undo_ = new QUndoStack(this);
+  QMenu* edit_menu = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit_menu->addAction(undo);
+  edit_menu->addAction(redo);
   QAction* save_gait = file_menu->addAction(tr("&Export gait..."));
   save_gait->setShortcut(QKeySequence::Save);
   connect(save_gait, &QAction::triggered, this, &MainWindow::saveGait);
@@ -100,12 +112,33 @@ void MainWindow::buildDocks() {
   gait_panel_ = new GaitPanel;
   morphology_panel_ = new MorphologyPanel(MorphologyLimits::fromModel(*robot_));
   feasibility_ = new FeasibilityPanel;
+  spline_ = new SplineEditor;
   auto* gait_dock = dock(tr("Gait"), gait_panel_, Qt::RightDockWidgetArea);
   gait_dock->setMinimumWidth(420);
   dock(tr("Morphology"), morphology_panel_, Qt::RightDockWidgetArea);
+  dock(tr("Foot path"), spline_, Qt::LeftDockWidgetArea)->setMinimumWidth(430);
   dock(tr("Feasibility"), feasibility_, Qt::BottomDockWidgetArea);
   dock(tr("Robot"), summary_, Qt::BottomDockWidgetArea);
-  connect(gait_panel_, &GaitPanel::gaitChanged, this, [this] { editorChanged(); });
+  const auto apply = [this](const GaitParams& gait) {
+    showGait(gait);
+    editorChanged();
+  };
+  connect(gait_panel_, &GaitPanel::gaitChanged, this, [this, apply](const GaitParams& gait) {
+    undo_->push(new GaitEditCommand(shown_gait_, gait, GaitEditCommand::kSlider, apply));
+    shown_gait_ = gait;
+    spline_->setGait(gait);
+    editorChanged();
+  });
+  connect(gait_panel_, &GaitPanel::complexityChanged, spline_, &SplineEditor::setComplexity);
+  connect(spline_, &SplineEditor::gaitEdited, this, [this](const GaitParams& gait) {
+    shown_gait_ = gait;
+    gait_panel_->setGait(gait);
+    editorChanged();
+  });
+  connect(spline_, &SplineEditor::editFinished, this,
+          [this, apply](const GaitParams& before, const GaitParams& after) {
+            undo_->push(new GaitEditCommand(before, after, GaitEditCommand::kDrag, apply));
+          });
   connect(morphology_panel_, &MorphologyPanel::morphologyChanged, this,
           [this] { editorChanged(); });
 }
@@ -216,6 +249,22 @@ void MainWindow::editorChanged() {
     problems.insert(std::holds_alternative<HighLevelGait>(gait) ? "step_height_mm" : "air2_mm");
   }
   gait_panel_->markProblems(problems);
+  // The control point nearest to the first unreachable foot target turns red.
+  std::vector<int> bad_points;
+  if (analysis.first_unreachable) {
+    const auto& u = *analysis.first_unreachable;
+    const double ground = planner.groundHeightMm(u.leg);
+    const QPointF target(u.target_mm.y(), u.target_mm.z() - ground);
+    const auto points = spline_->sidePoints();
+    int nearest = 0;
+    for (int i = 1; i < static_cast<int>(points.size()); ++i) {
+      if (QLineF(points[i], target).length() < QLineF(points[nearest], target).length()) {
+        nearest = i;
+      }
+    }
+    bad_points.push_back(nearest);
+  }
+  spline_->markProblemPoints(bad_points);
   if (worker_) {
     QMetaObject::invokeMethod(worker_, "setGait", Qt::QueuedConnection,
                               Q_ARG(dyret::GaitParams, gait));
@@ -226,8 +275,15 @@ void MainWindow::editorChanged() {
   }
 }
 
-void MainWindow::loadCandidate(const GaitParams& gait, const Morphology& morphology) {
+void MainWindow::showGait(const GaitParams& gait) {
+  shown_gait_ = gait;
   gait_panel_->setGait(gait);
+  spline_->setGait(gait);
+}
+
+void MainWindow::loadCandidate(const GaitParams& gait, const Morphology& morphology) {
+  showGait(gait);
+  undo_->clear();
   morphology_panel_->setMorphology(morphology);
   QMetaObject::invokeMethod(worker_, "load", Qt::QueuedConnection, Q_ARG(dyret::GaitParams, gait),
                             Q_ARG(dyret::Morphology, morphology));

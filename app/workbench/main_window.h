@@ -11,6 +11,7 @@
 class QAction;
 class QComboBox;
 class QDoubleSpinBox;
+class QUndoStack;
 
 namespace dyret {
 class RobotModel;
@@ -19,6 +20,7 @@ class RobotView;
 class GaitPanel;
 class MorphologyPanel;
 class FeasibilityPanel;
+class SplineEditor;
 class SimulationWorker;
 struct GaitFile;
 
@@ -38,6 +40,8 @@ class MainWindow : public QMainWindow {
   GaitPanel* gaitPanel() const { return gait_panel_; }
   MorphologyPanel* morphologyPanel() const { return morphology_panel_; }
   FeasibilityPanel* feasibilityPanel() const { return feasibility_; }
+  SplineEditor* splineEditor() const { return spline_; }
+  QUndoStack* undoStack() const { return undo_; }
   QAction* playAction() const { return play_; }
 
   /// Loads a gait file into the editor and the live simulation. @return false (and says why in
@@ -54,6 +58,8 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void startSimulation();
   void editorChanged();
+  /// Shows a gait in the panel and the spline editor (undo, redo, loading).
+  void showGait(const GaitParams& gait);
   void saveGait();
 
   std::unique_ptr<RobotModel> robot_;
@@ -62,6 +68,9 @@ class MainWindow : public QMainWindow {
   GaitPanel* gait_panel_{nullptr};
   MorphologyPanel* morphology_panel_{nullptr};
   FeasibilityPanel* feasibility_{nullptr};
+  SplineEditor* spline_{nullptr};
+  QUndoStack* undo_{nullptr};
+  GaitParams shown_gait_{HighLevelGait{}};
   QAction* play_{nullptr};
   QComboBox* surface_{nullptr};
   QDoubleSpinBox* voltage_{nullptr};

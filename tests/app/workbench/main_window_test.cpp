@@ -12,6 +12,10 @@
 #include "widgets/morphology_panel.h"
 #include "widgets/robot_summary_widget.h"
 #include "widgets/robot_view.h"
+#include "widgets/spline_editor.h"
+
+#include <QApplication>
+#include <QUndoStack>
 
 class MainWindowTest : public QObject {
   Q_OBJECT
@@ -50,6 +54,35 @@ class MainWindowTest : public QObject {
     QSlider* frequency = window.gaitPanel()->slider("frequency_hz");
     frequency->setValue(frequency->maximum());  // 2 Hz: beyond the servos and the speed cap
     QVERIFY(frequency->styleSheet().contains("#d03030"));
+  }
+
+  void draggingAControlPointChangesTheGaitAndUndoRestoresIt() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    dyret::SplineEditor* editor = window.splineEditor();
+    const double height_before =
+        std::get<dyret::HighLevelGait>(window.gaitPanel()->gait()).step_height_mm;
+    // Drag the top point (P3) 30 px up.
+    const QPoint from = editor->sideViewPosition(3).toPoint();
+    QTest::mousePress(editor, Qt::LeftButton, Qt::NoModifier, from);
+    QMouseEvent move(QEvent::MouseMove, from - QPoint(0, 30), Qt::LeftButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(editor, &move);
+    QTest::mouseRelease(editor, Qt::LeftButton, Qt::NoModifier, from - QPoint(0, 30));
+    const double height_after =
+        std::get<dyret::HighLevelGait>(window.gaitPanel()->gait()).step_height_mm;
+    QVERIFY2(height_after > height_before + 5,
+             qPrintable(QString("%1 -> %2").arg(height_before).arg(height_after)));
+    QCOMPARE(std::get<dyret::HighLevelGait>(editor->gait()).step_height_mm, height_after);
+    QCOMPARE(window.undoStack()->count(), 1);
+    window.undoStack()->undo();
+    QCOMPARE(std::get<dyret::HighLevelGait>(window.gaitPanel()->gait()).step_height_mm,
+             height_before);
+    QCOMPARE(std::get<dyret::HighLevelGait>(editor->gait()).step_height_mm, height_before);
+    window.undoStack()->redo();
+    QCOMPARE(std::get<dyret::HighLevelGait>(window.gaitPanel()->gait()).step_height_mm,
+             height_after);
   }
 
   void reportsAnUnreadableRobotInTheWindow() {
