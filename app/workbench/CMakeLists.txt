@@ -1,4 +1,8 @@
 add_library(dyret_workbench_app STATIC
+  evolution_dock.cpp
+  evolution_dock.h
+  evolution_worker.cpp
+  evolution_worker.h
   gait_edit_command.cpp
   gait_edit_command.h
   main_window.cpp

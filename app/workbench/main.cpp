@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   QCommandLineOption urdf_option("urdf", "Robot description (default: the bundled DyRET).", "FILE");
   QCommandLineOption quit_option("quit-after-ms", "Close the window after N ms (scripts, tests).",
                                  "N");
+  QCommandLineOption open_option("open", "Open a run file (it refreshes while a CLI writes it).",
+                                 "RUN.db");
+  parser.addOption(open_option);
   QCommandLineOption gait_option("gait", "Open a gait file in the editor.", "FILE");
   QCommandLineOption screenshot_option("screenshot",
                                        "Save a picture of the whole window, then exit.", "PNG");
@@ -63,6 +66,9 @@ int main(int argc, char** argv) {
   if (parser.isSet(gait_option) && !window.openGaitFile(parser.value(gait_option))) {
     std::cerr << "dyret-workbench: " << window.statusBar()->currentMessage().toStdString() << "\n";
     return 2;
+  }
+  if (parser.isSet(open_option)) {
+    window.openRun(parser.value(open_option));
   }
   window.show();
   if (parser.isSet(screenshot_option)) {

@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "app/workbench/evolution_dock.h"
 #include "app/workbench/gait_edit_command.h"
 #include "app/workbench/simulation_worker.h"
 #include "engine/core/error.h"
@@ -55,6 +56,14 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
   redo->setShortcut(QKeySequence::Redo);
   edit_menu->addAction(undo);
   edit_menu->addAction(redo);
+  QAction* open_run = file_menu->addAction(tr("Open &run..."));
+  connect(open_run, &QAction::triggered, this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open run"), QString(), tr("Runs (*.db)"));
+    if (!path.isEmpty()) {
+      openRun(path);
+    }
+  });
   QAction* save_gait = file_menu->addAction(tr("&Export gait..."));
   save_gait->setShortcut(QKeySequence::Save);
   connect(save_gait, &QAction::triggered, this, &MainWindow::saveGait);
@@ -117,8 +126,14 @@ void MainWindow::buildDocks() {
   gait_dock->setMinimumWidth(420);
   dock(tr("Morphology"), morphology_panel_, Qt::RightDockWidgetArea);
   dock(tr("Foot path"), spline_, Qt::LeftDockWidgetArea)->setMinimumWidth(430);
-  dock(tr("Feasibility"), feasibility_, Qt::BottomDockWidgetArea);
-  dock(tr("Robot"), summary_, Qt::BottomDockWidgetArea);
+  evolution_ = new EvolutionDock;
+  auto* feasibility_dock = dock(tr("Feasibility"), feasibility_, Qt::BottomDockWidgetArea);
+  auto* robot_dock = dock(tr("Robot"), summary_, Qt::BottomDockWidgetArea);
+  auto* evolution_dock = dock(tr("Evolution"), evolution_, Qt::BottomDockWidgetArea);
+  evolution_dock->setMinimumHeight(330);
+  tabifyDockWidget(feasibility_dock, robot_dock);
+  feasibility_dock->raise();
+  resizeDocks({feasibility_dock, evolution_dock}, {420, 980}, Qt::Horizontal);
   const auto apply = [this](const GaitParams& gait) {
     showGait(gait);
     editorChanged();
@@ -129,6 +144,13 @@ void MainWindow::buildDocks() {
     spline_->setGait(gait);
     editorChanged();
   });
+  connect(evolution_, &EvolutionDock::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
+  connect(evolution_, &EvolutionDock::candidateSelected, this,
+          [this](const GaitParams& gait, const Morphology& morphology, const QString& label) {
+            loadCandidate(gait, morphology);
+            statusBar()->showMessage(tr("Playing %1").arg(label));
+          });
   connect(gait_panel_, &GaitPanel::complexityChanged, spline_, &SplineEditor::setComplexity);
   connect(spline_, &SplineEditor::gaitEdited, this, [this](const GaitParams& gait) {
     shown_gait_ = gait;
@@ -272,6 +294,13 @@ void MainWindow::editorChanged() {
                               Q_ARG(dyret::Morphology, morphology));
     QMetaObject::invokeMethod(worker_, "setVoltage", Qt::QueuedConnection,
                               Q_ARG(double, voltage_ ? voltage_->value() : 14.8));
+  }
+}
+
+void MainWindow::openRun(const QString& path) {
+  if (evolution_ != nullptr) {
+    evolution_->openRun(path);
+    statusBar()->showMessage(tr("Run %1").arg(path));
   }
 }
 

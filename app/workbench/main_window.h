@@ -21,6 +21,7 @@ class GaitPanel;
 class MorphologyPanel;
 class FeasibilityPanel;
 class SplineEditor;
+class EvolutionDock;
 class SimulationWorker;
 struct GaitFile;
 
@@ -42,6 +43,9 @@ class MainWindow : public QMainWindow {
   FeasibilityPanel* feasibilityPanel() const { return feasibility_; }
   SplineEditor* splineEditor() const { return spline_; }
   QUndoStack* undoStack() const { return undo_; }
+  EvolutionDock* evolutionDock() const { return evolution_; }
+  /// Shows a run file in the evolution dock (and keeps refreshing it).
+  void openRun(const QString& path);
   QAction* playAction() const { return play_; }
 
   /// Loads a gait file into the editor and the live simulation. @return false (and says why in
@@ -69,6 +73,7 @@ class MainWindow : public QMainWindow {
   MorphologyPanel* morphology_panel_{nullptr};
   FeasibilityPanel* feasibility_{nullptr};
   SplineEditor* spline_{nullptr};
+  EvolutionDock* evolution_{nullptr};
   QUndoStack* undo_{nullptr};
   GaitParams shown_gait_{HighLevelGait{}};
   QAction* play_{nullptr};

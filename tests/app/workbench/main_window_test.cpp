@@ -15,7 +15,14 @@
 #include "widgets/spline_editor.h"
 
 #include <QApplication>
+#include <QDir>
+#include <QFile>
+
 #include <QUndoStack>
+#include "app/workbench/evolution_dock.h"
+#include "engine/store/run_report_builder.h"
+#include "engine/store/run_session.h"
+#include "widgets/pareto_plot.h"
 
 class MainWindowTest : public QObject {
   Q_OBJECT
@@ -83,6 +90,45 @@ class MainWindowTest : public QObject {
     window.undoStack()->redo();
     QCOMPARE(std::get<dyret::HighLevelGait>(window.gaitPanel()->gait()).step_height_mm,
              height_after);
+  }
+
+  // A tiny evolution from the window: the plot, the 3D view and the store agree, and clicking a
+  // point of the front loads that individual into the editor.
+  void tinyEvolutionAndClickingAPointLoadsTheIndividual() {
+    const QString dir = QDir::tempPath() + "/dyret-test-gui-evolution";
+    QDir(dir).removeRecursively();
+    QDir().mkpath(dir);
+    QFile config(dir + "/tiny.yaml");
+    QVERIFY(config.open(QIODevice::WriteOnly));
+    config.write(
+        "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: "
+        "2\nseed: 5\nthreads: 1\n");
+    config.close();
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    dyret::EvolutionDock* evolution = window.evolutionDock();
+    evolution->startRun(config.fileName(), dir + "/tiny.db");
+    QTRY_VERIFY_WITH_TIMEOUT(!evolution->running(), 60000);
+    evolution->refresh();
+    const auto store = dyret::RunStore::open((dir + "/tiny.db").toStdString(), true);
+    const dyret::RunReport report = dyret::buildRunReport(*store);
+    QCOMPARE(report.evaluations.size(), std::size_t(8));
+    QCOMPARE(evolution->plot()->pointCount(), report.evaluations.size());
+
+    QSignalSpy selected(evolution->plot(), &dyret::ParetoPlot::individualSelected);
+    const std::int64_t id = report.front.front().id;
+    const auto position = evolution->plot()->canvasPosition(id);
+    QVERIFY(position.has_value());
+    QTest::mouseClick(evolution->plot()->canvas(), Qt::LeftButton, Qt::NoModifier, *position);
+    QCOMPARE(selected.count(), 1);
+    // The editor shows the decoded individual; the 3D view plays it.
+    const dyret::ExperimentConfig run_config = dyret::runConfig(*store);
+    const dyret::Candidate expected =
+        run_config.genome.decode(store->individual(selected.at(0).at(0).toLongLong())->genes);
+    QVERIFY(window.gaitPanel()->gait() == expected.gait);
+    QVERIFY(window.morphologyPanel()->morphology() == expected.morphology);
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->readout().time_s > 0.5, 10000);
   }
 
   void reportsAnUnreadableRobotInTheWindow() {

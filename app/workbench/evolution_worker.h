@@ -1,0 +1,34 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <atomic>
+
+namespace dyret {
+
+/// Runs an evolution (a RunSession) on its own thread. Stopping is an atomic flag set directly
+/// by the GUI; progress comes back as queued signals.
+class EvolutionWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  /// Asks the running evolution to stop after the evaluations in flight (any thread).
+  void requestStop() { stop_ = true; }
+
+ public slots:
+  /// Creates a run from a config file and evolves it.
+  void start(const QString& config_path, const QString& run_path);
+  /// Continues a run where it stopped.
+  void resume(const QString& run_path);
+
+ signals:
+  void progress(int generation, int generations, qint64 evaluations, qint64 total,
+                double hypervolume);
+  void stopped(const QString& run_path, bool finished);
+  void failed(const QString& message);
+
+ private:
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace dyret

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <QWidget>
+#include <memory>
+#include <optional>
+
+#include "widgets/plot_data.h"
+
+namespace dyret {
+
+/// The live Pareto plot of a run (Qwt, hidden behind a pimpl): every evaluation as a faint point,
+/// the last population coloured by its generation, the front of all evaluations highlighted; a
+/// choice of axes when there are three objectives; hovering shows an individual's values,
+/// clicking selects it. Also a hypervolume-over-evaluations curve.
+class ParetoPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ParetoPlot(QWidget* parent = nullptr);
+  ~ParetoPlot() override;
+
+  void showData(const PlotData& data);
+  /// Objective indices on the axes.
+  void setAxes(int x_objective, int y_objective);
+  /// The individual nearest to a canvas position (pixels), if within a few pixels.
+  std::optional<std::int64_t> individualAt(const QPoint& canvas_position) const;
+  /// Canvas position of an individual's point (for tests and scripts).
+  std::optional<QPoint> canvasPosition(std::int64_t id) const;
+  QWidget* canvas() const;
+  std::size_t pointCount() const;
+  /// Saves the plots as PNG or SVG (by the extension). @return false when it cannot.
+  bool exportTo(const QString& path) const;
+
+ signals:
+  void individualSelected(qint64 id);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dyret

@@ -1,0 +1,30 @@
+#pragma once
+
+// Plain data for the Qwt plots. Kept to C++17 on purpose: Qwt 6.1's headers do not compile as
+// C++20, so the one file that includes them (pareto_plot.cpp) is built as C++17 and sees only
+// this header, not the engine's.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dyret {
+
+struct PlotPoint {
+  std::int64_t id{0};
+  int generation{0};
+  std::vector<double> values;  ///< objective values
+};
+
+struct PlotData {
+  std::vector<std::string> objective_names;
+  std::vector<PlotPoint> evaluations;
+  std::vector<PlotPoint> population;                   ///< the last population
+  std::vector<PlotPoint> front;                        ///< the front of all evaluations
+  std::vector<std::pair<double, double>> hypervolume;  ///< (evaluations, hypervolume)
+  int last_generation{0};
+  int generations_done{0};
+  int generations_planned{0};
+};
+
+}  // namespace dyret
