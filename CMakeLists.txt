@@ -56,4 +56,9 @@ if(DYRET_BUILD_TESTS)
 endif()
 
 install(DIRECTORY resources/ DESTINATION "${DYRET_INSTALL_RESOURCE_DIR}")
+if(DYRET_BUILD_GUI)
+  install(FILES resources/desktop/dyret-workbench.desktop DESTINATION "${CMAKE_INSTALL_DATADIR}/applications")
+  install(FILES resources/desktop/dyret-workbench.svg
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps")
+endif()
 add_subdirectory(packaging)

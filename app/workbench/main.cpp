@@ -6,7 +6,14 @@
 
 #include <iostream>
 
+#include "app/workbench/evolution_dock.h"
 #include "app/workbench/main_window.h"
+#include "app/workbench/responsiveness_probe.h"
+
+#include <QDir>
+#include <QFile>
+#include <QIcon>
+#include <algorithm>
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
 
@@ -26,6 +33,12 @@ int main(int argc, char** argv) {
   QCommandLineOption open_option("open", "Open a run file (it refreshes while a CLI writes it).",
                                  "RUN.db");
   parser.addOption(open_option);
+  QCommandLineOption measure_option(
+      "measure-responsiveness",
+      "Benchmark: evolve an experiment on another thread for N seconds while measuring "
+      "the UI thread's stalls and the 3D view's frame rate; print JSON and exit.",
+      "N");
+  parser.addOption(measure_option);
   QCommandLineOption gait_option("gait", "Open a gait file in the editor.", "FILE");
   QCommandLineOption screenshot_option("screenshot",
                                        "Save a picture of the whole window, then exit.", "PNG");
@@ -62,10 +75,51 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  try {
+    QApplication::setWindowIcon(QIcon(QString::fromStdString(
+        (dyret::resourceDir() / "desktop" / "dyret-workbench.svg").string())));
+  } catch (const dyret::Error&) {
+  }
   dyret::MainWindow window(urdf);
   if (parser.isSet(gait_option) && !window.openGaitFile(parser.value(gait_option))) {
     std::cerr << "dyret-workbench: " << window.statusBar()->currentMessage().toStdString() << "\n";
     return 2;
+  }
+  if (parser.isSet(measure_option)) {
+    const int seconds = parser.value(measure_option).toInt(&ok);
+    if (!ok || seconds < 2 || seconds > 600) {
+      std::cerr << "dyret-workbench: --measure-responsiveness: '"
+                << parser.value(measure_option).toStdString()
+                << "' is not a number of seconds in 2..600\n";
+      return 2;
+    }
+    window.show();
+    auto* probe = new dyret::ResponsivenessProbe(window.robotView(), &window);
+    const QString config =
+        QString::fromStdString((dyret::resourceDir() / "experiments" / "p3-14v8.yaml").string());
+    const QString run =
+        QDir::tempPath() +
+        QString("/dyret-responsiveness-%1.db").arg(QCoreApplication::applicationPid());
+    QFile::remove(run);
+    QTimer::singleShot(1000, &window, [&window, probe, config, run] {
+      window.evolutionDock()->startRun(config, run);  // the evolution takes the other core
+      probe->start();
+    });
+    QTimer::singleShot(1000 + seconds * 1000, &window, [probe, run] {
+      auto fps = probe->framesPerSecond();
+      std::sort(fps.begin(), fps.end());
+      const double median_fps = fps.empty() ? 0.0 : fps[fps.size() / 2];
+      const double min_fps = fps.empty() ? 0.0 : fps.front();
+      std::cout << "{\"ui_max_stall_ms\": " << probe->maxStallMs()
+                << ", \"ui_median_stall_ms\": " << probe->medianStallMs()
+                << ", \"view_fps_median\": " << median_fps << ", \"view_fps_min\": " << min_fps
+                << "}" << std::endl;
+      QFile::remove(run);
+      QFile::remove(run + "-wal");
+      QFile::remove(run + "-shm");
+      QApplication::exit(0);
+    });
+    return app.exec();
   }
   if (parser.isSet(open_option)) {
     window.openRun(parser.value(open_option));

@@ -30,7 +30,13 @@
 #include "widgets/robot_view.h"
 #include "widgets/spline_editor.h"
 
+#include <LinearMath/btScalar.h>
+#include <sqlite3.h>
+#include <QMessageBox>
 #include <QUndoStack>
+
+#include "engine/store/run_session.h"
+#include "widgets/pareto_plot.h"
 
 namespace dyret {
 
@@ -67,11 +73,42 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
   QAction* save_gait = file_menu->addAction(tr("&Export gait..."));
   save_gait->setShortcut(QKeySequence::Save);
   connect(save_gait, &QAction::triggered, this, &MainWindow::saveGait);
+  QAction* save_view = file_menu->addAction(tr("Save 3D &view..."));
+  connect(save_view, &QAction::triggered, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save 3D view"), "view.png", tr("PNG (*.png)"));
+    if (!path.isEmpty() && view_ != nullptr) {
+      statusBar()->showMessage(view_->grabFramebuffer().save(path)
+                                   ? tr("Saved %1").arg(path)
+                                   : tr("Cannot write %1").arg(path));
+    }
+  });
+  QAction* save_plots = file_menu->addAction(tr("Export &plots..."));
+  connect(save_plots, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export plots"), "front.svg",
+                                                      tr("SVG (*.svg);;PNG (*.png)"));
+    if (!path.isEmpty() && evolution_ != nullptr) {
+      statusBar()->showMessage(evolution_->plot()->exportTo(path)
+                                   ? tr("Exported %1").arg(path)
+                                   : tr("Cannot export %1").arg(path));
+    }
+  });
+  recent_menu_ = file_menu->addMenu(tr("Recent runs"));
+  updateRecentRuns();
   file_menu->addSeparator();
   QAction* quit = file_menu->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
+  QMenu* help_menu = menuBar()->addMenu(tr("&Help"));
+  connect(help_menu->addAction(tr("&About")), &QAction::triggered, this, [this] {
+    QMessageBox::about(this, tr("About DyRET Workbench"),
+                       tr("<b>DyRET Workbench %1</b><p>Design, evolve and supervise gaits and leg "
+                          "lengths of the DyRET "
+                          "quadruped.</p><p>Qt %2, Bullet %3, SQLite %4, %5</p>")
+                           .arg(DYRET_VERSION, qVersion(), QString::number(btGetVersion()),
+                                sqlite3_libversion(), QString::fromStdString(programVersion())));
+  });
   try {
     robot_ = std::make_unique<RobotModel>(loadRobotModel(urdf_path.toStdString()));
   } catch (const Error& e) {
@@ -297,7 +334,22 @@ void MainWindow::editorChanged() {
   }
 }
 
+void MainWindow::updateRecentRuns() {
+  recent_menu_->clear();
+  const QStringList runs = QSettings().value("recent/runs").toStringList();
+  for (const QString& run : runs) {
+    connect(recent_menu_->addAction(run), &QAction::triggered, this, [this, run] { openRun(run); });
+  }
+  recent_menu_->setEnabled(!runs.isEmpty());
+}
+
 void MainWindow::openRun(const QString& path) {
+  QSettings settings;
+  QStringList runs = settings.value("recent/runs").toStringList();
+  runs.removeAll(path);
+  runs.prepend(path);
+  settings.setValue("recent/runs", QStringList(runs.mid(0, 8)));
+  updateRecentRuns();
   if (evolution_ != nullptr) {
     evolution_->openRun(path);
     statusBar()->showMessage(tr("Run %1").arg(path));

@@ -12,6 +12,7 @@ class QAction;
 class QComboBox;
 class QDoubleSpinBox;
 class QUndoStack;
+class QMenu;
 
 namespace dyret {
 class RobotModel;
@@ -64,6 +65,7 @@ class MainWindow : public QMainWindow {
   void editorChanged();
   /// Shows a gait in the panel and the spline editor (undo, redo, loading).
   void showGait(const GaitParams& gait);
+  void updateRecentRuns();
   void saveGait();
 
   std::unique_ptr<RobotModel> robot_;
@@ -74,6 +76,7 @@ class MainWindow : public QMainWindow {
   FeasibilityPanel* feasibility_{nullptr};
   SplineEditor* spline_{nullptr};
   EvolutionDock* evolution_{nullptr};
+  QMenu* recent_menu_{nullptr};
   QUndoStack* undo_{nullptr};
   GaitParams shown_gait_{HighLevelGait{}};
   QAction* play_{nullptr};

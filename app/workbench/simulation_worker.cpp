@@ -32,7 +32,7 @@ void SimulationWorker::start() {
 }
 
 void SimulationWorker::tick() {
-  static constexpr qint64 kFrameMs = 33;  // about 30 snapshots per second
+  static constexpr qint64 kFrameMs = 25;  // with the 10 ms tick: a snapshot every 30 ms
   if (!simulation_) {
     return;
   }
