@@ -6,6 +6,7 @@ dyret_configure_target(dyret_engine)
 target_sources(dyret_engine PRIVATE
   core/format.cpp
   core/leg.cpp
+  core/parallel_for.cpp
   core/process_memory.cpp
   core/resource_paths.cpp
   core/text_file.cpp

@@ -1,12 +1,11 @@
 #include "engine/evo/evaluation_backend.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <mutex>
-#include <thread>
 
 #include "engine/core/error.h"
+#include "engine/core/parallel_for.h"
 #include "engine/evo/test_problems.h"
 
 namespace dyret {
@@ -30,43 +29,17 @@ std::vector<double> dyretObjectives(const EvaluationResult& result,
 
 namespace {
 
-/// Runs `work(i)` for every request on a pool of threads, reporting each as it finishes.
+/// Runs `work(i)` for every request on a pool of threads, reporting each as it finishes (the
+/// reports never overlap).
 void runPool(std::size_t count, int threads,
              const std::function<EvaluationOutcome(std::size_t)>& work,
              const std::function<void(std::size_t, const EvaluationOutcome&)>& done) {
-  std::atomic<std::size_t> next{0};
   std::mutex report;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    try {
-      for (std::size_t i = next++; i < count; i = next++) {
-        const EvaluationOutcome outcome = work(i);
-        std::lock_guard lock(report);
-        done(i, outcome);
-      }
-    } catch (...) {
-      std::lock_guard lock(report);
-      if (!failure) {
-        failure = std::current_exception();
-      }
-      next = count;
-    }
-  };
-  const int n = std::clamp(threads, 1, static_cast<int>(std::max<std::size_t>(count, 1)));
-  if (n == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n; ++t) {
-      pool.emplace_back(worker);
-    }
-    for (auto& thread : pool) {
-      thread.join();
-    }
-  }
-  if (failure) {
-    std::rethrow_exception(failure);
-  }
+  parallelFor(count, threads, [&](std::size_t i) {
+    const EvaluationOutcome outcome = work(i);
+    std::lock_guard lock(report);
+    done(i, outcome);
+  });
 }
 
 class TestProblemBackend : public EvaluationBackend {

@@ -8,34 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 
 namespace dyret {
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-CliRun cli(const std::string& args) {
-  // Tests run in parallel processes: each gets its own scratch folder.
-  static const auto dir = test::scratchDir("cli-" + std::to_string(getpid()));
-  const auto out = dir / "out.txt";
-  const auto err = dir / "err.txt";
-  const std::string command = std::string(DYRET_CLI_PATH) + " " + args + " >" + out.string() +
-                              " 2>" + err.string() + " </dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+using test::cli;
+using test::CliRun;
+using test::slurp;
 
 std::string preset(const std::string& name) {
   return test::gaitPreset(name).string();

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/cli_runner.h"
 #include "tests/support/test_paths.h"
 
 extern char** environ;
@@ -20,27 +21,9 @@ extern char** environ;
 namespace dyret {
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-CliRun cli(const std::string& args) {
-  static const auto dir = test::scratchDir("run-cli-" + std::to_string(getpid()));
-  const std::string command = std::string(DYRET_CLI_PATH) + " " + args + " >" +
-                              (dir / "out").string() + " 2>" + (dir / "err").string() +
-                              " </dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
-}
+using test::cli;
+using test::CliRun;
+using test::slurp;
 
 std::filesystem::path writeConfig(const std::filesystem::path& dir, const std::string& name,
                                   const std::string& body) {
