@@ -11,9 +11,12 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QMouseEvent>
+#include <QTabWidget>
 #include <QToolTip>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace dyret {
@@ -25,6 +28,10 @@ struct ParetoPlot::Impl {
   QwtPlotCurve* population{nullptr};
   QwtPlotCurve* front{nullptr};
   QwtPlotCurve* hypervolume{nullptr};
+  QwtPlot* gene_plot{nullptr};
+  QwtPlotCurve* gene_values{nullptr};
+  QwtPlotCurve* gene_medians{nullptr};
+  QComboBox* gene{nullptr};
   QComboBox* x_axis{nullptr};
   QComboBox* y_axis{nullptr};
   PlotData report;
@@ -60,6 +67,28 @@ struct ParetoPlot::Impl {
     for (const auto& [evaluations, hv] : report.hypervolume) {
       hv_points.push_back({evaluations, hv});
     }
+    // Gene values of each generation's population as a strip plot, medians joined.
+    QVector<QPointF> gene_points, median_points;
+    const int g = gene->currentIndex();
+    for (std::size_t generation = 0; generation < report.population_genes.size(); ++generation) {
+      std::vector<double> values;
+      const auto& members = report.population_genes[generation];
+      for (std::size_t m = 0; m < members.size(); ++m) {
+        if (g >= 0 && g < static_cast<int>(members[m].size())) {
+          const double jitter =
+              members.size() > 1 ? 0.3 * (double(m) / (members.size() - 1) - 0.5) : 0.0;
+          gene_points.push_back({double(generation) + jitter, members[m][g]});
+          values.push_back(members[m][g]);
+        }
+      }
+      if (!values.empty()) {
+        std::sort(values.begin(), values.end());
+        median_points.push_back({double(generation), values[values.size() / 2]});
+      }
+    }
+    gene_values->setSamples(gene_points);
+    gene_medians->setSamples(median_points);
+    gene_plot->replot();
     all->setSamples(all_points);
     population->setSamples(population_points);
     front->setSamples(front_points);
@@ -111,8 +140,25 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   d.hypervolume->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(40, 100, 220)),
                                          QPen(Qt::NoPen), QSize(6, 6)));
   d.hypervolume->attach(d.hv_plot);
+  d.gene_plot = new QwtPlot(this);
+  d.gene_plot->setTitle(tr("Genes per generation"));
+  d.gene_plot->setCanvasBackground(Qt::white);
+  d.gene_plot->setAxisTitle(QwtPlot::xBottom, tr("generation"));
+  d.gene_plot->setAxisScale(QwtPlot::yLeft, 0.0, 1.0);
+  (new QwtPlotGrid)->attach(d.gene_plot);
+  d.gene_values = Impl::scatter(d.gene_plot, tr("population"), QColor(40, 100, 220, 150), 6, true);
+  d.gene_medians = new QwtPlotCurve(tr("median"));
+  d.gene_medians->setPen(QPen(QColor(210, 30, 30), 2));
+  d.gene_medians->attach(d.gene_plot);
+  d.gene = new QComboBox(this);
+  axes->insertWidget(0, new QLabel(tr("Gene"), this));
+  axes->insertWidget(1, d.gene);
+  // The front on the left; hypervolume and gene distributions share the right side.
+  auto* tabs = new QTabWidget(this);
+  tabs->addTab(d.hv_plot, tr("Hypervolume"));
+  tabs->addTab(d.gene_plot, tr("Genes"));
   plots->addWidget(d.front_plot, 3);
-  plots->addWidget(d.hv_plot, 2);
+  plots->addWidget(tabs, 2);
   layout->addLayout(plots, 1);
   d.front_plot->canvas()->installEventFilter(this);
   d.front_plot->canvas()->setMouseTracking(true);
@@ -120,6 +166,7 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
     setAxes(impl_->x_axis->currentIndex(), impl_->y_axis->currentIndex());
   };
   connect(d.x_axis, qOverload<int>(&QComboBox::activated), this, axes_changed);
+  connect(d.gene, qOverload<int>(&QComboBox::activated), this, [this] { impl_->redraw(); });
   connect(d.y_axis, qOverload<int>(&QComboBox::activated), this, axes_changed);
 }
 
@@ -135,6 +182,12 @@ std::size_t ParetoPlot::pointCount() const {
 void ParetoPlot::showData(const PlotData& report) {
   Impl& d = *impl_;
   const bool objectives_changed = report.objective_names != d.report.objective_names;
+  if (report.gene_names != d.report.gene_names) {
+    d.gene->clear();
+    for (const auto& name : report.gene_names) {
+      d.gene->addItem(QString::fromStdString(name));
+    }
+  }
   d.report = report;
   if (objectives_changed) {
     d.x_axis->clear();
@@ -223,6 +276,8 @@ bool ParetoPlot::exportTo(const QString& path) const {
   }
   renderer.renderDocument(impl_->front_plot, path, extension, QSizeF(160, 120), 110);
   renderer.renderDocument(impl_->hv_plot, base + "-hypervolume." + extension, extension,
+                          QSizeF(160, 120), 110);
+  renderer.renderDocument(impl_->gene_plot, base + "-genes." + extension, extension,
                           QSizeF(160, 120), 110);
   return true;
 }

@@ -24,6 +24,17 @@ PlotData plotDataFromReport(const RunReport& report) {
   }
   for (const auto& g : report.generations) {
     data.hypervolume.emplace_back(double(g.evaluations), g.hypervolume);
+    std::vector<std::vector<double>> genes;
+    for (const auto& ind : g.population) {
+      genes.push_back(ind.genes);
+    }
+    data.population_genes.push_back(std::move(genes));
+  }
+  data.gene_names = report.gene_names;
+  if (data.gene_names.empty() && !report.evaluations.empty()) {
+    for (std::size_t i = 0; i < report.evaluations.front().genes.size(); ++i) {
+      data.gene_names.push_back("x" + std::to_string(i + 1));
+    }
   }
   data.generations_done = static_cast<int>(report.generations.size());
   data.generations_planned = report.generations_planned;

@@ -22,6 +22,9 @@ struct PlotData {
   std::vector<PlotPoint> population;                   ///< the last population
   std::vector<PlotPoint> front;                        ///< the front of all evaluations
   std::vector<std::pair<double, double>> hypervolume;  ///< (evaluations, hypervolume)
+  /// Gene values (in [0, 1]) of each generation's surviving population, and the genes' names.
+  std::vector<std::vector<std::vector<double>>> population_genes;
+  std::vector<std::string> gene_names;
   int last_generation{0};
   int generations_done{0};
   int generations_planned{0};

@@ -29,6 +29,7 @@ EvolutionDock::EvolutionDock(QWidget* parent)
       start_(new QPushButton(tr("New run"), this)),
       pause_(new QPushButton(tr("Pause"), this)),
       resume_(new QPushButton(tr("Resume"), this)),
+      stop_(new QPushButton(tr("Stop"), this)),
       progress_(new QProgressBar(this)),
       status_(new QLabel(tr("No run"), this)),
       plot_(new ParetoPlot(this)),
@@ -48,6 +49,7 @@ EvolutionDock::EvolutionDock(QWidget* parent)
   controls->addWidget(start_);
   controls->addWidget(pause_);
   controls->addWidget(resume_);
+  controls->addWidget(stop_);
   layout->addLayout(controls);
   auto* line = new QHBoxLayout;
   line->addWidget(progress_, 1);
@@ -80,6 +82,10 @@ EvolutionDock::EvolutionDock(QWidget* parent)
           });
   connect(worker_, &EvolutionWorker::stopped, this, [this](const QString&, bool finished) {
     setRunning(false);
+    if (stopped_for_good_) {
+      resume_->setEnabled(false);
+      stopped_for_good_ = false;
+    }
     refresh();
     emit message(finished ? tr("Run finished: %1").arg(run_path_)
                           : tr("Run paused: %1").arg(run_path_));
@@ -105,6 +111,11 @@ EvolutionDock::EvolutionDock(QWidget* parent)
     startRun(config, run);
   });
   connect(pause_, &QPushButton::clicked, this, [this] { worker_->requestStop(); });
+  // Stop: end the run here (the file stays resumable from the CLI or File > Open run).
+  connect(stop_, &QPushButton::clicked, this, [this] {
+    stopped_for_good_ = true;
+    worker_->requestStop();
+  });
   connect(resume_, &QPushButton::clicked, this, [this] {
     if (!run_path_.isEmpty()) {
       setRunning(true);
@@ -126,6 +137,7 @@ void EvolutionDock::setRunning(bool running) {
   running_ = running;
   start_->setEnabled(!running);
   pause_->setEnabled(running);
+  stop_->setEnabled(running);
   resume_->setEnabled(!running && !run_path_.isEmpty());
   if (running) {
     evaluations_at_start_ = -1;

@@ -53,6 +53,7 @@ class EvolutionDock : public QWidget {
   QPushButton* start_;
   QPushButton* pause_;
   QPushButton* resume_;
+  QPushButton* stop_;
   QProgressBar* progress_;
   QLabel* status_;
   ParetoPlot* plot_;
@@ -61,6 +62,7 @@ class EvolutionDock : public QWidget {
   EvolutionWorker* worker_;
   QString run_path_;
   bool running_{false};
+  bool stopped_for_good_{false};
   QElapsedTimer clock_;
   qint64 evaluations_at_start_{-1};
 };

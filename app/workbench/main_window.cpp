@@ -40,10 +40,15 @@
 
 namespace dyret {
 
+namespace {
+/// Bump when the docks change, so an old saved layout is not restored onto new widgets.
+constexpr int kLayoutVersion = 2;
+}  // namespace
+
 MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
     : QMainWindow(parent), summary_(new RobotSummaryWidget(this)) {
   registerEngineMetaTypes();
-  resize(1400, 860);
+  resize(1600, 1000);
   QMenu* file_menu = menuBar()->addMenu(tr("&File"));
   QAction* open_gait = file_menu->addAction(tr("&Open gait file..."));
   open_gait->setShortcut(QKeySequence::Open);
@@ -129,7 +134,7 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
       tr("Simulation: %1 on lab-carpet").arg(QString::fromStdString(robot_->name())));
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  restoreState(settings.value("window/state").toByteArray(), kLayoutVersion);
 }
 
 MainWindow::~MainWindow() {
@@ -140,7 +145,7 @@ MainWindow::~MainWindow() {
 void MainWindow::closeEvent(QCloseEvent* event) {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  settings.setValue("window/state", saveState(kLayoutVersion));
   event->accept();
 }
 
