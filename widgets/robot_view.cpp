@@ -160,14 +160,14 @@ void RobotView::drawGround() {
   const float half = 3.0F;
   const float cx = std::round(centre.x() * 10) / 10, cy = std::round(centre.y() * 10) / 10;
   glColor3f(colour.redF(), colour.greenF(), colour.blueF());
-  if (scene_ && scene_->ground_samples_per_side > 0) {
+  if (scene_ && scene_->ground_samples_per_side > 0 && scene_->ground_heights_m) {
     // Rough ground: the heightfield around the robot, every other sample.
     const int n = scene_->ground_samples_per_side;
     const double spacing = scene_->ground_spacing_m;
     const double offset = 0.5 * (n - 1) * spacing;
     const int step = 2;
     const auto h = [&](int i, int j) {
-      return scene_->ground_heights_m[static_cast<std::size_t>(j) * n + i];
+      return (*scene_->ground_heights_m)[static_cast<std::size_t>(j) * n + i];
     };
     const int i0 = std::max(0, int((cx - half + offset) / spacing)),
               i1 = std::min(n - 1 - step, int((cx + half + offset) / spacing));

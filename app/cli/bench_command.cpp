@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
+#include "engine/eval/evaluation.h"
 #include "engine/eval/simulation_benchmark.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/json_reports.h"
@@ -71,8 +72,10 @@ void registerBenchCommand(CLI::App& app) {
     const SimulationBenchmark b = runSimulationBenchmark(
         model, o->bench, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
     const double overhead_s = engineOverheadSPerEvaluation();
-    // Against one simulated P3 evaluation (1.5 m there and back) on one core.
-    const double p3_evaluation_s = 2.0 / std::max(b.evaluations_per_s_1_thread, 1e-9);
+    // Against one simulated P3 evaluation (1.5 m there and back) of the base gait, timed here.
+    const EvaluationResult p3 =
+        evaluateInSimulation(model, Candidate{}, *findProtocol("p3"), EvaluationEnvironment{}, 1);
+    const double p3_evaluation_s = p3.wall_s;
     const double overhead_rel = overhead_s / p3_evaluation_s;
     std::cerr << "bench: engine overhead " << overhead_s * 1000 << " ms per evaluation\n";
     if (o->json) {

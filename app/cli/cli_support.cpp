@@ -49,4 +49,20 @@ MorphologyLimits dyretLimits() {
   return MorphologyLimits{};
 }
 
+GaitFormat requireGaitFormat(const std::string& text) {
+  const auto format = parseGaitFormat(text);
+  if (!format) {
+    throw ConfigError("--to: '" + text + "' is not yaml, json or dyret-ros");
+  }
+  return *format;
+}
+
+StoredIndividual requireIndividual(const RunStore& store, const std::string& run, std::int64_t id) {
+  const auto individual = store.individual(id);
+  if (!individual) {
+    throw ConfigError("--individual: run " + run + " has no individual " + std::to_string(id));
+  }
+  return *individual;
+}
+
 }  // namespace dyret::cli

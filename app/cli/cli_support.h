@@ -4,7 +4,9 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "engine/io/gait_file.h"
 #include "engine/model/morphology.h"
+#include "engine/store/run_store.h"
 
 namespace dyret::cli {
 
@@ -17,5 +19,11 @@ void checkRange(double value, double min, double max, const std::string& option_
 
 /// The bundled robot's morphology limits (50 / 95 mm).
 MorphologyLimits dyretLimits();
+
+/// A --to value: yaml, json or dyret-ros. @throws ConfigError naming --to.
+GaitFormat requireGaitFormat(const std::string& text);
+
+/// An individual of a run. @throws ConfigError naming --individual when the run has none.
+StoredIndividual requireIndividual(const RunStore& store, const std::string& run, std::int64_t id);
 
 }  // namespace dyret::cli

@@ -194,15 +194,12 @@ void registerGaitCommands(CLI::App& app) {
   convert->add_option("--to", convert_options->to, "yaml, json or dyret-ros")->required();
   convert->add_option("--out", convert_options->out, "write here instead of standard output");
   convert->callback([convert_options] {
-    const auto format = parseGaitFormat(convert_options->to);
-    if (!format) {
-      throw ConfigError("--to: '" + convert_options->to + "' is not yaml, json or dyret-ros");
-    }
+    const GaitFormat format = requireGaitFormat(convert_options->to);
     const GaitFile file = loadGaitFile(convert_options->file, dyretLimits());
     if (convert_options->out.empty()) {
-      std::cout << formatGaitFile(file, *format);
+      std::cout << formatGaitFile(file, format);
     } else {
-      saveGaitFile(file, convert_options->out, *format);
+      saveGaitFile(file, convert_options->out, format);
     }
   });
 }

@@ -233,33 +233,25 @@ void registerRunCommands(CLI::App& app) {
   exporter->add_option("--out", x->out, "gait file to write")->required();
   exporter->add_option("--to", x->to, "yaml, json or dyret-ros");
   exporter->callback([x] {
-    const auto format = parseGaitFormat(x->to);
-    if (!format) {
-      throw ConfigError("--to: '" + x->to + "' is not yaml, json or dyret-ros");
-    }
+    const GaitFormat format = requireGaitFormat(x->to);
     const auto store = RunStore::open(x->run, true);
     const ExperimentConfig config = runConfig(*store);
     if (config.isTestProblem()) {
       throw ConfigError(x->run + ": a " + config.problem + " run has no gaits to export");
     }
-    const auto individual = store->individual(x->individual);
-    if (!individual) {
-      throw ConfigError("--individual: run " + x->run + " has no individual " +
-                        std::to_string(x->individual));
-    }
-    const Candidate candidate = config.genome.decode(individual->genes);
+    const auto individual = requireIndividual(*store, x->run, x->individual);
+    const Candidate candidate = config.genome.decode(individual.genes);
     GaitFile file{candidate.gait, candidate.morphology, candidate.ground, Provenance{}};
     if (candidate.ground == GroundHeightRule{}) {
       file.ground_height.reset();
     }
     Provenance provenance;
     provenance.run = x->run;
-    provenance.individual = individual->id;
-    provenance.generation = individual->generation;
+    provenance.individual = individual.id;
+    provenance.generation = individual.generation;
     const auto specs = config.resolvedObjectives();
     for (const StoredEvaluation& ev : store->evaluations()) {
-      if (ev.individual_id == individual->id && ev.kind == "evolution" &&
-          ev.disposition == "told") {
+      if (ev.individual_id == individual.id && ev.kind == "evolution" && ev.disposition == "told") {
         for (std::size_t k = 0; k < specs.size(); ++k) {
           provenance.objectives[specs[k].name] = ev.objectives[k];
         }
@@ -268,7 +260,7 @@ void registerRunCommands(CLI::App& app) {
     provenance.date = store->manifest()["created_at"];
     provenance.tool = "dyret-workbench " + programVersion();
     file.provenance = provenance;
-    saveGaitFile(file, x->out, *format);
+    saveGaitFile(file, x->out, format);
   });
 }
 

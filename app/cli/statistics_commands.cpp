@@ -128,11 +128,7 @@ void registerStatisticsCommands(CLI::App& app) {
       throw ConfigError(o->run + ": re-evaluation is for DyRET runs (a " + config.problem +
                         " run is exact)");
     }
-    const auto individual = store->individual(o->individual);
-    if (!individual) {
-      throw ConfigError("--individual: run " + o->run + " has no individual " +
-                        std::to_string(o->individual));
-    }
+    const auto individual = requireIndividual(*store, o->run, o->individual);
     EvaluationEnvironment environment;
     environment.surface = o->surface.empty() ? config.surface : resolveSurface(o->surface);
     environment.voltage_v = o->voltage_v == 0 ? config.voltage_v : o->voltage_v;
@@ -144,7 +140,7 @@ void registerStatisticsCommands(CLI::App& app) {
       throw ConfigError("--protocol: '" + protocol_name + "' is not p1, p3, p4 or final");
     }
     const RobotModel model = loadRobotModel(bundledRobotUrdf());
-    const Candidate candidate = config.genome.decode(individual->genes);
+    const Candidate candidate = config.genome.decode(individual.genes);
     const nlohmann::json env = {{"surface", environment.surface.name},
                                 {"voltage_v", environment.voltage_v},
                                 {"protocol", protocol_name}};

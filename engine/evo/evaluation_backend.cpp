@@ -45,7 +45,7 @@ void runPool(std::size_t count, int threads,
 class TestProblemBackend : public EvaluationBackend {
  public:
   explicit TestProblemBackend(const ExperimentConfig& config)
-      : problem_(*TestProblem::named(config.problem, config.genes)), threads_(config.threads) {}
+      : problem_(*TestProblem::named(config.problem, config.genes)) {}
   std::string name() const override { return "function:" + problem_.name(); }
   void evaluate(const std::vector<EvaluationRequest>& requests,
                 const std::function<void(std::size_t, const EvaluationOutcome&)>& done) override {
@@ -61,7 +61,6 @@ class TestProblemBackend : public EvaluationBackend {
 
  private:
   TestProblem problem_;
-  int threads_;
 };
 
 class SimulationBackend : public EvaluationBackend {

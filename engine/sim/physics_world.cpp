@@ -162,6 +162,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btRigidBody> ground;
   std::unique_ptr<btDefaultMotionState> ground_motion;
   Heightfield heightfield;
+  std::shared_ptr<const std::vector<float>> ground_heights;  ///< the same heights, for snapshots
 
   std::vector<Body> bodies;
   std::vector<int> body_of_link;
@@ -192,6 +193,7 @@ void PhysicsWorld::Impl::buildGround() {
     const double spacing = std::clamp(surface.roughness_wavelength_m / 4.0, 0.01, 0.05);
     heightfield = makeHeightfield(kRoughGroundSizeM, spacing, surface.roughness_rms_m,
                                   surface.roughness_wavelength_m, terrain_seed);
+    ground_heights = std::make_shared<const std::vector<float>>(heightfield.heights_m);
     auto field = std::make_unique<btHeightfieldTerrainShape>(
         heightfield.samples_per_side, heightfield.samples_per_side, heightfield.heights_m.data(),
         heightfield.min_height_m, heightfield.max_height_m, 2, false);
@@ -545,6 +547,26 @@ const SimConfig& PhysicsWorld::config() const {
   return impl_->config;
 }
 
+std::array<Eigen::Vector3d, 4> PhysicsWorld::footPositions() const {
+  const Impl& d = *impl_;
+  std::array<Eigen::Vector3d, 4> feet;
+  for (int l = 0; l < 4; ++l) {
+    const int b = d.foot_body[l];
+    const btCollisionObject* collider =
+        b == 0 ? d.multibody->getBaseCollider() : d.multibody->getLink(b - 1).m_collider;
+    // The collider sits at the body's centre of mass; the foot link is a member of the body.
+    const Eigen::Isometry3d body =
+        toEigen(collider->getWorldTransform()) * Eigen::Translation3d(-d.bodies[b].com_m);
+    const int foot_link = d.model->legs()[l].foot_link;
+    for (const auto& [link, pose] : d.bodies[b].members) {
+      if (link == foot_link) {
+        feet[l] = body * pose.translation();
+      }
+    }
+  }
+  return feet;
+}
+
 double PhysicsWorld::groundHeightAt(double x_m, double y_m) const {
   const Heightfield& field = impl_->heightfield;
   if (field.samples_per_side == 0) {
@@ -574,7 +596,7 @@ SceneSnapshot PhysicsWorld::snapshot() const {
   scene.surface = d.surface;
   scene.ground_samples_per_side = d.heightfield.samples_per_side;
   scene.ground_spacing_m = d.heightfield.spacing_m;
-  scene.ground_heights_m = d.heightfield.heights_m;
+  scene.ground_heights_m = d.ground_heights;
 
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;

@@ -67,6 +67,8 @@ class PhysicsWorld {
   /// Advances one fixed time step.
   void step();
   const PhysicsState& state() const;
+  /// Centres of the four foot spheres (world, m), from the colliders Bullet updated this step.
+  std::array<Eigen::Vector3d, 4> footPositions() const;
   /// Shapes of the robot and the ground, in world coordinates.
   SceneSnapshot snapshot() const;
   /// Height of the ground surface under (x, y) (m).

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "engine/model/robot_model.h"
@@ -29,7 +30,9 @@ struct SceneSnapshot {
   /// Ground heights for drawing rough ground: a grid around the origin (empty when flat).
   int ground_samples_per_side{0};
   double ground_spacing_m{0.0};
-  std::vector<float> ground_heights_m;
+  /// Shared, not copied: the grid never changes during a world's life and a snapshot is made
+  /// 30 times a second for the GUI (a rough ground holds about 360 000 heights).
+  std::shared_ptr<const std::vector<float>> ground_heights_m;
 };
 
 }  // namespace dyret

@@ -12,7 +12,7 @@ namespace dyret {
 /// electrical power it draws for a torque, a first-order temperature estimate.
 class ServoModel {
  public:
-  /// Idle (standby) current of one servo, A.
+  /// Idle (standby) current of one servo, A: an estimate, not a datasheet value.
   static constexpr double kIdleCurrentA = 0.1;
 
   ServoModel(const ServoSpec& spec, double voltage_v);

@@ -196,15 +196,12 @@ void Simulation::stepTick() {
   while (imu_window_.size() > static_cast<std::size_t>(kWindowS * config_.control_rate_hz)) {
     imu_window_.pop_front();
   }
-  const SceneSnapshot scene = world_->snapshot();
-  int foot = 0;
-  for (const SceneShape& shape : scene.shapes) {
-    if (shape.type == Shape::Type::kSphere && foot < 4) {
-      auto& trace = traces_[foot++];
-      trace.push_back(shape.pose.translation());
-      if (trace.size() > kTraceLength) {
-        trace.pop_front();
-      }
+  const auto feet = world_->footPositions();
+  for (int leg = 0; leg < 4; ++leg) {
+    auto& trace = traces_[leg];
+    trace.push_back(feet[leg]);
+    if (trace.size() > kTraceLength) {
+      trace.pop_front();
     }
   }
 }
