@@ -59,10 +59,10 @@ export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 case "$action" in
   run)
     if [[ -n "${DISPLAY:-}" ]]; then
-      exec "$build_dir/app/dyret-workbench" "${@:2}"
+      exec "$build_dir/app/workbench/dyret-workbench" "${@:2}"
     fi
     echo "setup: no DISPLAY; starting the workbench under xvfb-run" >&2
-    exec xvfb-run -a -s "-screen 0 1600x1000x24" "$build_dir/app/dyret-workbench" "${@:2}"
+    exec xvfb-run -a -s "-screen 0 1600x1000x24" "$build_dir/app/workbench/dyret-workbench" "${@:2}"
     ;;
   test)
     cd "$build_dir"

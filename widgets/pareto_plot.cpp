@@ -160,6 +160,9 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   plots->addWidget(d.front_plot, 3);
   plots->addWidget(tabs, 2);
   layout->addLayout(plots, 1);
+  // Axis choice only matters with three objectives (shown once a run with three is loaded).
+  d.x_axis->setVisible(false);
+  d.y_axis->setVisible(false);
   d.front_plot->canvas()->installEventFilter(this);
   d.front_plot->canvas()->setMouseTracking(true);
   const auto axes_changed = [this] {
