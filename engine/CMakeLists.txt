@@ -54,6 +54,7 @@ target_sources(dyret_engine PRIVATE
   evo/objectives_space.cpp
   evo/test_problems.cpp
   io/experiment_config.cpp
+  io/experiment_overrides.cpp
   io/run_json.cpp
   stats/nonparametric.cpp
   store/run_report_builder.cpp

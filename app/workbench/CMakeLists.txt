@@ -6,6 +6,10 @@ add_library(dyret_workbench_app STATIC
   gait_edit_command.cpp
   gait_edit_command.h
   main_window.cpp
+  new_run_dialog.cpp
+  new_run_dialog.h
+  run_reader.cpp
+  run_reader.h
   responsiveness_probe.cpp
   responsiveness_probe.h
   main_window.h

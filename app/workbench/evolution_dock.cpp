@@ -1,9 +1,5 @@
 #include "app/workbench/evolution_dock.h"
 
-#include <QComboBox>
-#include <QDateTime>
-#include <QDir>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -14,42 +10,36 @@
 
 #include "app/workbench/evolution_worker.h"
 #include "app/workbench/metatypes.h"
+#include "app/workbench/new_run_dialog.h"
+#include "app/workbench/run_reader.h"
 #include "engine/core/error.h"
-#include "engine/core/resource_paths.h"
-#include "engine/store/run_report_builder.h"
+#include "engine/core/text_file.h"
 #include "engine/store/run_session.h"
 #include "widgets/pareto_plot.h"
-#include "widgets/pareto_plot_data.h"
 
 namespace dyret {
 
 EvolutionDock::EvolutionDock(QWidget* parent)
     : QWidget(parent),
-      preset_(new QComboBox(this)),
-      start_(new QPushButton(tr("New run"), this)),
+      start_(new QPushButton(tr("New run..."), this)),
       pause_(new QPushButton(tr("Pause"), this)),
       resume_(new QPushButton(tr("Resume"), this)),
       stop_(new QPushButton(tr("Stop"), this)),
       progress_(new QProgressBar(this)),
       status_(new QLabel(tr("No run"), this)),
       plot_(new ParetoPlot(this)),
-      worker_(new EvolutionWorker) {
+      worker_(new EvolutionWorker),
+      reader_(new RunReader) {
+  qRegisterMetaType<PlotData>();
+  qRegisterMetaType<RunFileSummary>();
   auto* layout = new QVBoxLayout(this);
   auto* controls = new QHBoxLayout;
-  try {
-    for (const auto& entry : QDir(QString::fromStdString((resourceDir() / "experiments").string()))
-                                 .entryInfoList({"*.yaml"}, QDir::Files, QDir::Name)) {
-      preset_->addItem(entry.baseName(), entry.absoluteFilePath());
-    }
-  } catch (const Error&) {
-  }
-  preset_->addItem(tr("Config file..."), QString());
-  controls->addWidget(new QLabel(tr("Experiment"), this));
-  controls->addWidget(preset_, 1);
+  start_->setToolTip(tr("A preset or a config file, with its common fields in a form"));
   controls->addWidget(start_);
   controls->addWidget(pause_);
   controls->addWidget(resume_);
   controls->addWidget(stop_);
+  controls->addStretch(1);
   layout->addLayout(controls);
   auto* line = new QHBoxLayout;
   line->addWidget(progress_, 1);
@@ -61,6 +51,15 @@ EvolutionDock::EvolutionDock(QWidget* parent)
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
   thread_.start();
+  reader_->moveToThread(&reader_thread_);
+  connect(&reader_thread_, &QThread::finished, reader_, &QObject::deleteLater);
+  reader_thread_.start();
+  connect(reader_, &RunReader::loaded, this, &EvolutionDock::showLoaded);
+  connect(reader_, &RunReader::failed, this, [this](const QString& path, const QString& text) {
+    if (path == run_path_) {
+      status_->setText(text);
+    }
+  });
   connect(worker_, &EvolutionWorker::progress, this,
           [this](int generation, int generations, qint64 evaluations, qint64 total, double hv) {
             if (evaluations_at_start_ < 0) {
@@ -94,22 +93,7 @@ EvolutionDock::EvolutionDock(QWidget* parent)
     setRunning(false);
     emit message(text);
   });
-  connect(start_, &QPushButton::clicked, this, [this] {
-    QString config = preset_->currentData().toString();
-    if (config.isEmpty()) {
-      config = QFileDialog::getOpenFileName(this, tr("Experiment config"), QString(),
-                                            tr("Experiments (*.yaml)"));
-      if (config.isEmpty()) {
-        return;
-      }
-    }
-    const QString folder =
-        QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/runs";
-    QDir().mkpath(folder);
-    const QString run = folder + "/" + QFileInfo(config).baseName() + "-" +
-                        QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss") + ".db";
-    startRun(config, run);
-  });
+  connect(start_, &QPushButton::clicked, this, &EvolutionDock::showNewRunForm);
   connect(pause_, &QPushButton::clicked, this, [this] { worker_->requestStop(); });
   // Stop: end the run here (the file stays resumable from the CLI or File > Open run).
   connect(stop_, &QPushButton::clicked, this, [this] {
@@ -130,7 +114,18 @@ EvolutionDock::EvolutionDock(QWidget* parent)
 EvolutionDock::~EvolutionDock() {
   worker_->requestStop();
   thread_.quit();
+  reader_thread_.quit();
   thread_.wait();
+  reader_thread_.wait();
+}
+
+void EvolutionDock::showNewRunForm() {
+  const QString folder =
+      QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/runs";
+  NewRunDialog form(folder, this);
+  if (form.exec() == QDialog::Accepted) {
+    startRunFromText(form.configText(), form.configSource(), form.runPath());
+  }
 }
 
 void EvolutionDock::setRunning(bool running) {
@@ -145,16 +140,28 @@ void EvolutionDock::setRunning(bool running) {
 }
 
 void EvolutionDock::startRun(const QString& config_path, const QString& run_path) {
+  const auto text = readWholeFile(config_path.toStdString());
+  if (!text) {
+    emit message(tr("%1: no such file or not readable").arg(config_path));
+    return;
+  }
+  startRunFromText(QString::fromStdString(*text), config_path, run_path);
+}
+
+void EvolutionDock::startRunFromText(const QString& config_text, const QString& source,
+                                     const QString& run_path) {
   run_path_ = run_path;
+  shown_evaluations_ = -1;
   setRunning(true);
-  QMetaObject::invokeMethod(worker_, "start", Qt::QueuedConnection, Q_ARG(QString, config_path),
-                            Q_ARG(QString, run_path));
+  QMetaObject::invokeMethod(worker_, "start", Qt::QueuedConnection, Q_ARG(QString, config_text),
+                            Q_ARG(QString, source), Q_ARG(QString, run_path));
   refresh_timer_.start();
   emit message(tr("Evolving into %1").arg(run_path));
 }
 
 void EvolutionDock::openRun(const QString& path) {
   run_path_ = path;
+  shown_evaluations_ = -1;
   setRunning(false);
   refresh();
   refresh_timer_.start();
@@ -164,21 +171,35 @@ void EvolutionDock::refresh() {
   if (run_path_.isEmpty() || !QFileInfo::exists(run_path_)) {
     return;
   }
-  // Read-only, beside whoever writes (WAL): a short read on the GUI thread.
-  try {
-    const auto store = RunStore::open(run_path_.toStdString(), true);
-    const RunReport report = buildRunReport(*store);
-    plot_->showData(plotDataFromReport(report));
-    if (!running_) {
-      status_->setText(tr("%1: %2 evaluations, %3/%4 generations, hypervolume %5")
-                           .arg(QFileInfo(run_path_).fileName())
-                           .arg(report.evaluations.size())
-                           .arg(report.generations.size())
-                           .arg(report.generations_planned)
-                           .arg(report.final_hypervolume, 0, 'f', 4));
-    }
-  } catch (const Error& e) {
-    status_->setText(QString::fromStdString(e.what()));
+  // A read already in flight may predate the latest writes: read once more after it.
+  if (!reader_->request(run_path_)) {
+    refresh_again_ = true;
+  }
+}
+
+void EvolutionDock::showLoaded(const QString& path, const PlotData& plot_data,
+                               const RunFileSummary& summary) {
+  if (path != run_path_) {
+    return;  // a read of the run shown before
+  }
+  // Redrawing the plots is the costly part on this thread: only when the file changed.
+  if (summary.evaluations != shown_evaluations_ || summary.generations_done != shown_generations_) {
+    plot_->showData(plot_data);
+    shown_evaluations_ = summary.evaluations;
+    shown_generations_ = summary.generations_done;
+  }
+  if (!running_) {
+    status_->setText(tr("%1: %2 evaluations, %3/%4 generations, hypervolume %5")
+                         .arg(summary.file_name)
+                         .arg(summary.evaluations)
+                         .arg(summary.generations_done)
+                         .arg(summary.generations_planned)
+                         .arg(summary.final_hypervolume, 0, 'f', 4));
+  }
+  ++refresh_count_;
+  if (refresh_again_) {
+    refresh_again_ = false;
+    refresh();
   }
 }
 

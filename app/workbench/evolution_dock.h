@@ -9,7 +9,6 @@
 #include "engine/gait/gait_params.h"
 #include "engine/model/morphology.h"
 
-class QComboBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -18,10 +17,14 @@ namespace dyret {
 
 class EvolutionWorker;
 class ParetoPlot;
+class RunReader;
+struct PlotData;
+struct RunFileSummary;
 
-/// Evolution in the workbench: start a run from a preset or a config file, pause, resume,
-/// stop; progress, evaluations per second and ETA; the live Pareto and hypervolume plots of the
-/// run file, refreshed every second (so a run the CLI is writing can be watched too).
+/// Evolution in the workbench: start a run from a preset or a config file (through the new-run
+/// form), pause, resume, stop; progress, evaluations per second and ETA; the live Pareto and
+/// hypervolume plots of the run file, re-read every second on a reader thread (so a run the CLI
+/// is writing can be watched too, and the UI thread never waits for the file).
 class EvolutionDock : public QWidget {
   Q_OBJECT
 
@@ -33,11 +36,17 @@ class EvolutionDock : public QWidget {
   void openRun(const QString& path);
   /// Starts a new run of a config file into `run_path`.
   void startRun(const QString& config_path, const QString& run_path);
+  /// Starts a new run of a config text (`source` names it in messages) into `run_path`.
+  void startRunFromText(const QString& config_text, const QString& source, const QString& run_path);
+  /// Opens the new-run form; starts the run it describes.
+  void showNewRunForm();
   ParetoPlot* plot() const { return plot_; }
   QString runPath() const { return run_path_; }
   bool running() const { return running_; }
-  /// Re-reads the run file now.
+  /// Asks the reader thread to re-read the run file; the plots update when it is read.
   void refresh();
+  /// How many reads of the run file have reached the plots (tests wait on it).
+  int refreshCount() const { return refresh_count_; }
 
  signals:
   /// A clicked individual, decoded: load it into the editor and the 3D view.
@@ -47,9 +56,9 @@ class EvolutionDock : public QWidget {
 
  private:
   void selectIndividual(qint64 id);
+  void showLoaded(const QString& path, const PlotData& data, const RunFileSummary& summary);
   void setRunning(bool running);
 
-  QComboBox* preset_;
   QPushButton* start_;
   QPushButton* pause_;
   QPushButton* resume_;
@@ -60,6 +69,12 @@ class EvolutionDock : public QWidget {
   QTimer refresh_timer_;
   QThread thread_;
   EvolutionWorker* worker_;
+  QThread reader_thread_;
+  RunReader* reader_;
+  bool refresh_again_{false};
+  int refresh_count_{0};
+  qint64 shown_evaluations_{-1};
+  int shown_generations_{-1};
   QString run_path_;
   bool running_{false};
   bool stopped_for_good_{false};

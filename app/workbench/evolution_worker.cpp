@@ -1,7 +1,6 @@
 #include "app/workbench/evolution_worker.h"
 
 #include "engine/core/error.h"
-#include "engine/core/text_file.h"
 #include "engine/io/experiment_config.h"
 #include "engine/store/run_session.h"
 
@@ -23,16 +22,14 @@ void runSession(RunSession& session, std::atomic<bool>& stop, EvolutionWorker& w
 
 }  // namespace
 
-void EvolutionWorker::start(const QString& config_path, const QString& run_path) {
+void EvolutionWorker::start(const QString& config_text, const QString& source,
+                            const QString& run_path) {
   stop_ = false;
   // No exception may leave a slot.
   try {
-    const auto text = readWholeFile(config_path.toStdString());
-    if (!text) {
-      throw ConfigError(config_path.toStdString() + ": no such file or not readable");
-    }
+    const std::string text = config_text.toStdString();
     auto session = startRun(run_path.toStdString(),
-                            parseExperimentConfig(*text, config_path.toStdString()), *text, false);
+                            parseExperimentConfig(text, source.toStdString()), text, false);
     runSession(*session, stop_, *this);
     emit stopped(run_path, session->run->finished());
   } catch (const std::exception& e) {

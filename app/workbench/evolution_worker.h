@@ -16,8 +16,9 @@ class EvolutionWorker : public QObject {
   void requestStop() { stop_ = true; }
 
  public slots:
-  /// Creates a run from a config file and evolves it.
-  void start(const QString& config_path, const QString& run_path);
+  /// Creates a run from a config text (`source`: the file it came from, for messages) and
+  /// evolves it.
+  void start(const QString& config_text, const QString& source, const QString& run_path);
   /// Continues a run where it stopped.
   void resume(const QString& run_path);
 

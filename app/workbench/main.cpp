@@ -16,8 +16,17 @@
 #include <algorithm>
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
+#include "engine/core/text_file.h"
+#include "engine/io/experiment_overrides.h"
 
 int main(int argc, char** argv) {
+  // Without a display Qt would abort; say what is missing instead.
+  if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+      qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    std::cerr << "dyret-workbench: no display (DISPLAY is not set); start it under a desktop "
+                 "session or xvfb-run, or set QT_QPA_PLATFORM=offscreen\n";
+    return 2;
+  }
   QApplication app(argc, argv);
   QApplication::setApplicationName("DyRET Workbench");
   QApplication::setOrganizationName("dyret-workbench");
@@ -95,14 +104,22 @@ int main(int argc, char** argv) {
     }
     window.show();
     auto* probe = new dyret::ResponsivenessProbe(window.robotView(), &window);
-    const QString config =
-        QString::fromStdString((dyret::resourceDir() / "experiments" / "p3-14v8.yaml").string());
+    // The P3 preset on one evolution thread: the evolution has the other core to itself.
+    QString config;
+    try {
+      const auto preset = dyret::resourceDir() / "experiments" / "p3-14v8.yaml";
+      config = QString::fromStdString(dyret::overrideExperimentKeys(
+          dyret::readWholeFile(preset).value_or(""), preset.string(), {{"threads", "1"}}));
+    } catch (const dyret::Error& e) {
+      std::cerr << "dyret-workbench: " << e.what() << "\n";
+      return 2;
+    }
     const QString run =
         QDir::tempPath() +
         QString("/dyret-responsiveness-%1.db").arg(QCoreApplication::applicationPid());
     QFile::remove(run);
     QTimer::singleShot(1000, &window, [&window, probe, config, run] {
-      window.evolutionDock()->startRun(config, run);  // the evolution takes the other core
+      window.evolutionDock()->startRunFromText(config, "p3-14v8.yaml", run);
       probe->start();
     });
     QTimer::singleShot(1000 + seconds * 1000, &window, [probe, run] {

@@ -60,4 +60,5 @@ dyret_add_gtest(engine_stats_tests SOURCES
 
 dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
   store/run_store_test.cpp
-  io/experiment_config_test.cpp)
+  io/experiment_config_test.cpp
+  io/experiment_overrides_test.cpp)

@@ -1,4 +1,5 @@
 dyret_add_qtest(main_window_test SOURCES main_window_test.cpp LIBS dyret_workbench_app)
+dyret_add_qtest(new_run_dialog_test SOURCES new_run_dialog_test.cpp LIBS dyret_workbench_app)
 
 # The real executable starts, shows the bundled robot and closes by itself with exit code 0.
 add_test(NAME workbench_starts_and_quits
@@ -10,6 +11,8 @@ add_test(NAME workbench_screenshot
          COMMAND dyret-workbench --gait ${DYRET_SOURCE_RESOURCE_DIR}/gaits/p2-base.yaml
                  --screenshot ${CMAKE_CURRENT_BINARY_DIR}/workbench.png --after-ms 1500)
 set_tests_properties(workbench_screenshot PROPERTIES TIMEOUT 60)
+# A bad gait file: exit code 2 and a message that names the file.
 add_test(NAME workbench_rejects_a_bad_gait_file
-         COMMAND dyret-workbench --gait /nonexistent.yaml --screenshot x.png)
-set_tests_properties(workbench_rejects_a_bad_gait_file PROPERTIES WILL_FAIL TRUE TIMEOUT 60)
+         COMMAND sh -c "out=$(\"$1\" --gait /nonexistent.yaml --screenshot x.png 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q '/nonexistent.yaml: no such file'"
+                 sh $<TARGET_FILE:dyret-workbench>)
+set_tests_properties(workbench_rejects_a_bad_gait_file PROPERTIES TIMEOUT 60)

@@ -114,7 +114,8 @@ class MainWindowTest : public QObject {
     const auto store = dyret::RunStore::open((dir + "/tiny.db").toStdString(), true);
     const dyret::RunReport report = dyret::buildRunReport(*store);
     QCOMPARE(report.evaluations.size(), std::size_t(8));
-    QCOMPARE(evolution->plot()->pointCount(), report.evaluations.size());
+    // The file is read on the reader thread; the plot follows.
+    QTRY_COMPARE_WITH_TIMEOUT(evolution->plot()->pointCount(), report.evaluations.size(), 10000);
 
     QSignalSpy selected(evolution->plot(), &dyret::ParetoPlot::individualSelected);
     const std::int64_t id = report.front.front().id;
