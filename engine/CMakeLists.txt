@@ -55,6 +55,11 @@ target_sources(dyret_engine PRIVATE
   evo/test_problems.cpp
   io/experiment_config.cpp
   io/experiment_overrides.cpp
+  hw/dynamixel_protocol.cpp
+  hw/mx_control_table.cpp
+  hw/pose_stream.cpp
+  hw/rosserial_protocol.cpp
+  hw/xsens_protocol.cpp
   io/run_json.cpp
   stats/nonparametric.cpp
   store/run_report_builder.cpp

@@ -62,3 +62,10 @@ dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
   store/run_store_test.cpp
   io/experiment_config_test.cpp
   io/experiment_overrides_test.cpp)
+
+dyret_add_gtest(engine_hw_protocol_tests SOURCES
+  hw/dynamixel_protocol_test.cpp
+  hw/pose_stream_test.cpp
+  hw/protocol_fuzz_test.cpp
+  hw/rosserial_protocol_test.cpp
+  hw/xsens_protocol_test.cpp)
