@@ -54,11 +54,24 @@ target_sources(dyret_engine PRIVATE
   evo/objectives_space.cpp
   evo/test_problems.cpp
   io/experiment_config.cpp
+  io/emulator_faults_file.cpp
   io/experiment_overrides.cpp
+  io/operator_script.cpp
+  hw/actuator_board.cpp
+  hw/byte_link.cpp
   hw/dynamixel_protocol.cpp
+  hw/hardware_backend.cpp
+  hw/hardware_robot.cpp
+  hw/imu_client.cpp
   hw/mx_control_table.cpp
   hw/pose_stream.cpp
+  hw/pseudo_terminal.cpp
+  hw/robot_emulator.cpp
   hw/rosserial_protocol.cpp
+  hw/safety_gates.cpp
+  hw/servo_bus.cpp
+  hw/simulated_robot.cpp
+  hw/supervisor.cpp
   hw/xsens_protocol.cpp
   io/run_json.cpp
   stats/nonparametric.cpp

@@ -177,6 +177,7 @@ struct PhysicsWorld::Impl {
   std::array<ServoModel, 3> servos{ServoModel(kMx64at, 14.8), ServoModel(kMx106, 14.8),
                                    ServoModel(kMx106, 14.8)};
   bool torque_enabled{true};
+  Eigen::Vector3d base_push_n{Eigen::Vector3d::Zero()};  ///< external force on the body (world)
   bool stepped{false};
   PhysicsState state;
 
@@ -421,6 +422,10 @@ void PhysicsWorld::setTorqueEnabled(bool enabled) {
   impl_->torque_enabled = enabled;
 }
 
+void PhysicsWorld::setBasePush(const Eigen::Vector3d& force_n) {
+  impl_->base_push_n = force_n;
+}
+
 void PhysicsWorld::step() {
   Impl& d = *impl_;
   const double dt = d.config.time_step_s;
@@ -464,6 +469,10 @@ void PhysicsWorld::step() {
       motor.setPositionTarget(btScalar(d.extension_sign[l][k] * setpoint), btScalar(0.5));
       motor.setVelocityTarget(0, 1);
     }
+  }
+  if (!d.base_push_n.isZero()) {
+    d.multibody->addBaseForce(btVector3(btScalar(d.base_push_n.x()), btScalar(d.base_push_n.y()),
+                                        btScalar(d.base_push_n.z())));
   }
   d.world->stepSimulation(btScalar(dt), 0, btScalar(dt));
   d.stepped = true;

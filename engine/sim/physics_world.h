@@ -63,6 +63,9 @@ class PhysicsWorld {
   void setVoltage(double voltage_v);
   /// Turns every servo off (limp) or on again.
   void setTorqueEnabled(bool enabled);
+  /// An external force on the body (world frame, N), applied every step until changed: a shove
+  /// (the emulator's scripted falls).
+  void setBasePush(const Eigen::Vector3d& force_n);
 
   /// Advances one fixed time step.
   void step();

@@ -69,3 +69,6 @@ dyret_add_gtest(engine_hw_protocol_tests SOURCES
   hw/protocol_fuzz_test.cpp
   hw/rosserial_protocol_test.cpp
   hw/xsens_protocol_test.cpp)
+
+dyret_add_gtest(engine_hw_robot_tests SOURCES
+  hw/emulated_robot_test.cpp)

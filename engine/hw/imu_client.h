@@ -1,0 +1,34 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "engine/hw/byte_link.h"
+#include "engine/hw/xsens_protocol.h"
+
+namespace dyret::hw {
+
+/// The host side of the Xsens MTi: configures the outputs it needs (it does not trust what the
+/// device has stored), then reads MTData2.
+class ImuClient {
+ public:
+  explicit ImuClient(ByteLink& link) : link_(link) {}
+
+  /// GoToConfig, SetOutputConfiguration at `rate_hz`, GoToMeasurement, each acknowledged.
+  /// @throws HardwareError when an acknowledgement does not come or the device reports an error
+  void configure(std::uint16_t rate_hz, int timeout_ms = 2000);
+
+  /// Reads what has arrived; returns the MTData2 samples in it (oldest first).
+  std::vector<xsens::ImuData> poll(int timeout_ms = 0);
+  std::size_t checksumErrors() const { return parser_.checksumErrors(); }
+  std::size_t malformedSamples() const { return malformed_; }
+
+ private:
+  void request(std::uint8_t mid, const Bytes& data, std::uint8_t ack, int timeout_ms);
+
+  ByteLink& link_;
+  xsens::MessageParser parser_;
+  std::size_t malformed_{0};
+};
+
+}  // namespace dyret::hw

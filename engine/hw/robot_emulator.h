@@ -1,0 +1,118 @@
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/hw/dynamixel_protocol.h"
+#include "engine/hw/emulator_faults.h"
+#include "engine/hw/pseudo_terminal.h"
+#include "engine/hw/rosserial_protocol.h"
+#include "engine/hw/simulated_robot.h"
+#include "engine/hw/xsens_protocol.h"
+#include "engine/model/robot_model.h"
+
+namespace dyret::hw {
+
+struct EmulatorOptions {
+  Surface surface;
+  double voltage_v{14.8};
+  /// Leg-length actuator speed (mm/s): the robot's is about 1; faster rehearsals may raise it.
+  double actuator_speed_mm_per_s{1.0};
+  std::vector<EmulatorFault> faults;
+  int pose_port{0};  ///< TCP port of the pose stream on 127.0.0.1 (0: any free one)
+  std::uint64_t noise_seed{1};
+};
+
+/// What the emulator saw: the commands it checked and what it did.
+struct EmulatorStats {
+  long evaluations{0};  ///< leg-length commands (every attempt starts with one)
+  long placements{0};   ///< torque switched on: the robot stood up at the start line
+  long goal_writes{0};
+  long joint_goals_outside_limits{0};
+  long joint_goals_too_fast{0};
+  long leg_lengths_out_of_range{0};
+  long corrupt_servo_packets{0};
+  long corrupt_board_frames{0};
+  long corrupt_imu_messages{0};
+  std::vector<std::string> faults_fired;
+  std::string toJson() const;
+};
+
+/// An emulated DyRET for rehearsing hardware runs: the Bullet robot behind the same byte
+/// protocols as the real one, on pseudo-terminals (servo bus, actuator board, IMU) and a TCP pose
+/// stream. Lockstep: each goal-position sync write advances the robot by one control period, so
+/// a run against it is deterministic. Every command is checked against the joint limits, the
+/// servo speed limit and the leg-length range, and counted.
+class RobotEmulator {
+ public:
+  RobotEmulator(const RobotModel& model, EmulatorOptions options);
+  ~RobotEmulator();
+
+  const std::string& servoPort() const { return servo_pty_->devicePath(); }
+  const std::string& boardPort() const { return board_pty_->devicePath(); }
+  const std::string& imuPort() const { return imu_pty_->devicePath(); }
+  int posePort() const { return pose_port_; }
+
+  /// Serves the devices until `stop` is set. `on_change` is called after each placement and
+  /// each fault (to save the stats).
+  void run(const std::atomic<bool>& stop, const std::function<void()>& on_change = {});
+  const EmulatorStats& stats() const { return stats_; }
+
+ private:
+  struct Servo {
+    bool torque{false};
+    std::uint8_t return_level{2};
+    std::int32_t goal_raw{2048};
+    std::uint8_t hardware_error{0};
+    std::optional<double> forced_temperature_c;  ///< an overheat fault
+  };
+
+  void serveServoBus();
+  void handleServoPacket(const dxl::Packet& packet);
+  void reply(std::uint8_t id, const Bytes& parameters);
+  Bytes controlTable(std::uint8_t id) const;
+  void applyGoals(const std::vector<std::int32_t>& raw);
+  void place();
+  void advancePeriod();
+  void serveBoard();
+  void publishBoardState();
+  void serveImu();
+  void servePose();
+  void fire(const EmulatorFault& fault);
+  void checkFaults();
+  double servoTemperature(std::size_t id) const;
+
+  std::unique_ptr<RobotModel> model_;  ///< with the chosen actuator speed
+  EmulatorOptions options_;
+  std::unique_ptr<SimulatedRobot> robot_;
+  std::unique_ptr<PseudoTerminal> servo_pty_, board_pty_, imu_pty_;
+  int pose_listen_fd_{-1};
+  int pose_port_{0};
+  std::vector<int> pose_clients_;
+  dxl::PacketParser servo_parser_;
+  rosserial::FrameParser board_parser_;
+  xsens::MessageParser imu_parser_;
+  std::array<Servo, 12> servos_{};
+  std::array<std::array<std::pair<double, double>, 3>, 4> joint_limits_{};
+  std::array<double, 3> max_step_rad_{};
+  RobotReading reading_;
+  long period_index_{0};  ///< control periods since the start: the emulator's clock
+  std::uint16_t imu_counter_{0};
+  bool imu_measuring_{false};
+  bool board_configured_{false};
+  std::array<float, 8> leg_goal_mm_{};
+  std::optional<int> stuck_actuator_;
+  long periods_since_placement_{0};
+  std::vector<bool> fault_fired_;
+  std::chrono::steady_clock::time_point link_down_until_{};
+  std::chrono::steady_clock::time_point next_board_state_{}, next_time_request_{};
+  EmulatorStats stats_;
+  std::function<void()> on_change_;
+};
+
+}  // namespace dyret::hw

@@ -1,0 +1,398 @@
+#include "engine/hw/supervisor.h"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "engine/core/format.h"
+#include "engine/eval/objectives.h"
+#include "engine/gait/gait_planner.h"
+#include "engine/gait/start_pose_adjuster.h"
+#include "engine/kinematics/robot_ik.h"
+
+namespace dyret::hw {
+
+std::string_view stepName(SupervisorStep step) {
+  switch (step) {
+    case SupervisorStep::kSetLegLengths:
+      return "set leg lengths";
+    case SupervisorStep::kStartPose:
+      return "start pose";
+    case SupervisorStep::kWaitReady:
+      return "wait for ready";
+    case SupervisorStep::kWalk:
+      return "walk";
+    case SupervisorStep::kScore:
+      return "score";
+    case SupervisorStep::kPausedAfterFall:
+      return "paused: fall";
+    case SupervisorStep::kPausedAfterProblem:
+      return "paused: problem";
+    case SupervisorStep::kCooldown:
+      return "cooldown";
+  }
+  return "?";
+}
+
+namespace {
+
+double tiltOfImu(const ImuSample& s) {
+  return std::acos(
+      std::clamp(std::cos(s.attitude.roll_rad) * std::cos(s.attitude.pitch_rad), -1.0, 1.0));
+}
+
+bool lengthsReached(const RobotReading& r, const Morphology& goal, double tolerance_mm) {
+  for (std::size_t l = 0; l < 4; ++l) {
+    if (std::abs(r.leg_length_mm[l].femur_mm - goal.legs()[l].femur_mm) > tolerance_mm ||
+        std::abs(r.leg_length_mm[l].tibia_mm - goal.legs()[l].tibia_mm) > tolerance_mm) {
+      return false;
+    }
+  }
+  for (std::uint8_t status : r.actuator_status) {
+    if (status == 1)
+      return false;
+  }
+  return true;
+}
+
+std::string individualName(std::int64_t id) {
+  return "individual " + std::to_string(id);
+}
+
+}  // namespace
+
+Supervisor::Supervisor(RobotBackend& robot, const RobotModel& model, Operator& op,
+                       SupervisorOptions options, SupervisorEventSink events,
+                       const std::atomic<bool>* emergency_stop)
+    : robot_(robot),
+      model_(model),
+      operator_(op),
+      options_(std::move(options)),
+      events_(std::move(events)),
+      emergency_stop_(emergency_stop),
+      gate_(model, options_.voltage_v, robot.controlPeriodS()) {}
+
+void Supervisor::record(const std::string& kind, std::int64_t individual, const std::string& text) {
+  if (events_) {
+    events_(kind, individual, text);
+  }
+}
+
+void Supervisor::setStep(SupervisorStep step, const std::string& instruction) {
+  step_ = step;
+  operator_.show(std::string(stepName(step)), instruction);
+}
+
+void Supervisor::checkEmergencyStop() {
+  if (emergency_stop_ != nullptr && emergency_stop_->load()) {
+    torqueOffQuietly();
+    throw Stop{};
+  }
+}
+
+void Supervisor::torqueOffQuietly() {
+  try {
+    robot_.setTorque(false);
+  } catch (const Error&) {
+    // The link may be what failed; the servos' own watchdog is the last resort then.
+  }
+}
+
+RobotReading Supervisor::tick(const Morphology& morphology,
+                              const std::array<Eigen::Vector3d, 4>& feet) {
+  checkEmergencyStop();
+  const int unreachable = solveRobotIk(model_, morphology, feet, ik_angles_);
+  gate_.holdUnreachable(unreachable);
+  robot_.commandJoints(gate_.filter(ik_angles_));
+  return robot_.read();
+}
+
+std::optional<Supervisor::Attempt> Supervisor::checkProblems(const RobotReading& reading,
+                                                             std::int64_t individual) {
+  if (auto warning = voltageWarning(reading, options_.limits)) {
+    if (*warning != last_voltage_warning_) {
+      record("voltage_warning", individual, *warning);
+      last_voltage_warning_ = *warning;
+    }
+  }
+  const auto problem = checkReading(reading, options_.limits);
+  if (!problem) {
+    return std::nullopt;
+  }
+  Attempt a;
+  a.end = problem->kind == GateProblem::Kind::kOverheat ? End::kOverheated : End::kProblem;
+  a.reason = problem->reason;
+  return a;
+}
+
+Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t individual) {
+  const double period = robot_.controlPeriodS();
+  const EvaluationProtocol& protocol = options_.protocol;
+  const GaitPlanner rest(candidate.gait, candidate.morphology, candidate.ground);
+  std::array<Eigen::Vector3d, 4> feet;
+  for (Leg leg : kAllLegs) {
+    feet[legIndex(leg)] = rest.restTarget(leg);
+  }
+  try {
+    if (!gate_started_) {
+      gate_.start(robot_.read().joint_angles);
+      ik_angles_ = gate_.lastGoals();
+      gate_started_ = true;
+    }
+    // 1. Leg lengths, holding the rest pose meanwhile.
+    setStep(SupervisorStep::kSetLegLengths,
+            "moving the legs to femur/tibia " +
+                formatFixed(candidate.morphology.legs()[0].femur_mm, 1) + "/" +
+                formatFixed(candidate.morphology.legs()[0].tibia_mm, 1) + " mm (about 1 mm/s)");
+    robot_.commandLegLengths(candidate.morphology);
+    for (double waited = 0.0;; waited += period) {
+      const RobotReading r = tick(candidate.morphology, feet);
+      if (auto p = checkProblems(r, individual))
+        return *p;
+      // Done when the lengths are there and the joints have reached the rest pose.
+      if (!gate_.ramping() &&
+          lengthsReached(r, candidate.morphology, options_.limits.leg_length_tolerance_mm)) {
+        break;
+      }
+      if (waited > options_.limits.leg_length_timeout_s) {
+        return {End::kProblem,
+                "leg lengths not reached within " +
+                    formatFixed(options_.limits.leg_length_timeout_s, 0) + " s",
+                {}};
+      }
+    }
+    // 2. Torque on at the start of the track (the operator has put the robot there), settle.
+    robot_.setTorque(true);
+    gate_.start(robot_.read().joint_angles);
+    const int settle_ticks = int(std::lround(protocol.settle_s / period));
+    for (int t = 0; t < settle_ticks; ++t) {
+      const RobotReading r = tick(candidate.morphology, feet);
+      if (auto p = checkProblems(r, individual))
+        return *p;
+    }
+
+    std::vector<WalkDirection> directions = {WalkDirection::kForward};
+    if (protocol.walk_back)
+      directions.push_back(WalkDirection::kReverse);
+    EvaluationResult result;
+    for (WalkDirection direction : directions) {
+      const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.ground, direction);
+      // 3. One leg at a time to the start pose.
+      setStep(SupervisorStep::kStartPose, "moving the legs one at a time to the start pose");
+      StartPoseAdjuster adjuster(feet, planner.footTargets(0.0));
+      std::array<Eigen::Vector3d, 4> targets;
+      while (adjuster.next(targets)) {
+        feet = targets;
+        const RobotReading r = tick(candidate.morphology, feet);
+        if (auto p = checkProblems(r, individual))
+          return *p;
+      }
+      // 4. The operator's go.
+      if (direction == WalkDirection::kForward) {
+        setStep(SupervisorStep::kWaitReady, "robot at the start line? press Ready");
+        if (!operator_.ready(individualName(individual))) {
+          throw SupervisorStopped("the operator stopped the run before " +
+                                  individualName(individual));
+        }
+      }
+      // 5. Walk.
+      setStep(
+          SupervisorStep::kWalk,
+          std::string("walking ") + (direction == WalkDirection::kForward ? "forward" : "back"));
+      WalkMeasurement m;
+      m.direction = direction;
+      m.ended_by = WalkEnd::kTimeout;
+      std::vector<ImuSample> imu;
+      std::optional<Eigen::Vector3d> start;
+      double phase = 0.0;
+      double elapsed = 0.0;
+      const double forward_sign = direction == WalkDirection::kForward ? 1.0 : -1.0;
+      while (true) {
+        feet = planner.footTargets(phase);
+        const RobotReading r = tick(candidate.morphology, feet);
+        phase += planner.frequencyHz() * period;
+        elapsed += period;
+        m.energy_j += r.power_w * period;
+        for (const ImuSample& s : r.imu) {
+          imu.push_back(s);
+          m.max_tilt_rad = std::max(m.max_tilt_rad, tiltOfImu(s));
+        }
+        if (!r.imu.empty() && tiltOfImu(r.imu.back()) > options_.limits.fall_tilt_rad) {
+          return {End::kFell,
+                  "the IMU tilted " + formatFixed(tiltOfImu(r.imu.back()), 2) + " rad (limit " +
+                      formatFixed(options_.limits.fall_tilt_rad, 2) + ") after " +
+                      formatFixed(elapsed, 1) + " s of walking",
+                  {}};
+        }
+        if (auto p = checkProblems(r, individual))
+          return *p;
+        if (r.position_m) {
+          if (!start)
+            start = *r.position_m;
+          const Eigen::Vector3d moved = *r.position_m - *start;
+          m.distance_m = protocol.forward_axis_only ? forward_sign * moved.y()
+                                                    : std::hypot(moved.x(), moved.y());
+          if (m.distance_m >= protocol.distance_m) {
+            m.ended_by = WalkEnd::kDistance;
+            break;
+          }
+        }
+        if (elapsed >= protocol.timeout_s - 1e-9)
+          break;
+      }
+      m.duration_s = elapsed;
+      m.imu_samples = int(imu.size());
+      if (!start) {
+        // No pose source: the operator measures the distance.
+        setStep(SupervisorStep::kScore, "measure the distance walked");
+        const auto d = operator_.measuredDistanceM(individualName(individual));
+        if (!d)
+          return {End::kUnscored, "no distance measured", {}};
+        m.distance_m = *d;
+      }
+      m.stability = stabilityObjective(imu);
+      m.speed_m_per_min = speedMPerMin(m.distance_m, m.duration_s);
+      result.walks.push_back(m);
+    }
+    // 6. Score as the simulation does.
+    setStep(SupervisorStep::kScore, "scoring");
+    result.status = EvaluationStatus::kOk;
+    result.ended_by = WalkEnd::kDistance;
+    double speed = 0.0;
+    double stability = 0.0;
+    for (const WalkMeasurement& w : result.walks) {
+      speed += w.speed_m_per_min;
+      stability += w.stability;
+      result.distance_m += w.distance_m;
+      result.duration_s += w.duration_s;
+      result.energy_j += w.energy_j;
+      result.max_tilt_rad = std::max(result.max_tilt_rad, w.max_tilt_rad);
+      if (w.ended_by == WalkEnd::kTimeout)
+        result.ended_by = WalkEnd::kTimeout;
+    }
+    const double n = double(std::max<std::size_t>(result.walks.size(), 1));
+    result.speed_m_per_min = speed / n;
+    result.stability = stability / n;
+    result.cost_of_transport =
+        costOfTransport(result.energy_j, model_.totalMassKg(), result.distance_m);
+    return {End::kScored, "", result};
+  } catch (const HardwareError& e) {
+    return {End::kProblem, std::string("link lost: ") + e.what(), {}};
+  }
+}
+
+void Supervisor::cooldown(std::int64_t individual) {
+  setStep(SupervisorStep::kCooldown,
+          "servos resting limp until " + formatFixed(options_.limits.cooldown_to_c, 0) + " C");
+  torqueOffQuietly();
+  double hottest = 0.0;
+  for (;;) {
+    if (emergency_stop_ != nullptr && emergency_stop_->load())
+      throw Stop{};
+    const RobotReading r = robot_.read();
+    hottest = hottestServoC(r);
+    if (hottest <= options_.limits.cooldown_to_c)
+      break;
+    std::this_thread::sleep_for(std::chrono::duration<double>(options_.cooldown_poll_s));
+  }
+  record("cooldown", individual,
+         "servos cooled to " + formatFixed(hottest, 0) + " C; torque on again");
+}
+
+void Supervisor::recover(const Attempt& problem, std::int64_t individual) {
+  if (problem.reason.rfind("link lost", 0) == 0) {
+    int tries = 0;
+    while (!robot_.reconnect()) {
+      if (emergency_stop_ != nullptr && emergency_stop_->load())
+        throw Stop{};
+      if (++tries % 10 == 0 &&
+          operator_.afterProblem("the link is still down after " + std::to_string(tries) +
+                                 " tries") == ProblemChoice::kStop) {
+        throw SupervisorStopped("the operator stopped the run: link down");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    record("link_restored", individual, "every device answers again");
+  } else if (problem.reason.find("hardware error") != std::string::npos) {
+    robot_.rebootServos();
+    record("servos_rebooted", individual, "servos rebooted after: " + problem.reason);
+  }
+  gate_started_ = false;  // the joints may have moved while the run was paused
+}
+
+EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t individual,
+                                      int* attempts_made) {
+  try {
+    for (int n = 1;; ++n) {
+      if (attempts_made != nullptr)
+        *attempts_made = n;
+      record("attempt", individual, "attempt " + std::to_string(n) + " started");
+      const Attempt a = attempt(candidate, individual);
+      if (a.end == End::kScored) {
+        record("scored", individual,
+               "speed " + formatFixed(a.result.speed_m_per_min, 2) + " m/min, stability " +
+                   formatFixed(a.result.stability, 3));
+        return a.result;
+      }
+      EvaluationResult unscored;
+      unscored.ended_by = WalkEnd::kFall;
+      unscored.stability = kFallenStability;
+      if (n >= options_.max_attempts) {
+        record("discarded", individual, "gave up after " + std::to_string(n) + " attempts");
+        unscored.status = EvaluationStatus::kInvalid;
+        unscored.reason = "no valid attempt in " + std::to_string(n) + " (last: " + a.reason + ")";
+        return unscored;
+      }
+      switch (a.end) {
+        case End::kFell: {
+          record("fall", individual, a.reason);
+          if (options_.limp_after_fall)
+            torqueOffQuietly();
+          setStep(SupervisorStep::kPausedAfterFall,
+                  "the robot fell: reset it, then Retry, Score as fallen or Discard");
+          const FallChoice choice = operator_.afterFall(a.reason);
+          if (choice == FallChoice::kScoreAsFallen) {
+            record("scored_fallen", individual, a.reason);
+            unscored.status = EvaluationStatus::kFell;
+            unscored.reason = a.reason;
+            return unscored;
+          }
+          if (choice == FallChoice::kDiscard) {
+            record("discarded", individual, "the operator discarded the attempt: " + a.reason);
+            unscored.status = EvaluationStatus::kInvalid;
+            unscored.reason = "discarded by the operator after: " + a.reason;
+            return unscored;
+          }
+          record("retry", individual, "the operator reset the robot after the fall");
+          gate_started_ = false;
+          break;
+        }
+        case End::kOverheated:
+          record("invalid", individual, "overheated: " + a.reason);
+          cooldown(individual);
+          record("retry", individual, "evaluated again after the cooldown");
+          break;
+        case End::kProblem:
+        case End::kUnscored: {
+          record("pause", individual, a.reason);
+          torqueOffQuietly();
+          setStep(SupervisorStep::kPausedAfterProblem, a.reason + ": fix it, then Resume");
+          if (operator_.afterProblem(a.reason) == ProblemChoice::kStop) {
+            throw SupervisorStopped("the operator stopped the run after: " + a.reason);
+          }
+          recover(a, individual);
+          record("retry", individual, "resumed after: " + a.reason);
+          break;
+        }
+        case End::kScored:
+          break;
+      }
+    }
+  } catch (const Stop&) {
+    record("emergency_stop", individual,
+           "torque off; the run stops (resume evaluates " + individualName(individual) + " again)");
+    throw SupervisorStopped("emergency stop");
+  }
+}
+
+}  // namespace dyret::hw

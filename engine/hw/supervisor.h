@@ -1,0 +1,99 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "engine/core/error.h"
+#include "engine/eval/evaluation.h"
+#include "engine/eval/protocol.h"
+#include "engine/hw/operator.h"
+#include "engine/hw/robot_backend.h"
+#include "engine/hw/safety_gates.h"
+
+namespace dyret::hw {
+
+/// The visible steps of one supervised evaluation.
+enum class SupervisorStep {
+  kSetLegLengths,
+  kStartPose,
+  kWaitReady,
+  kWalk,
+  kScore,
+  kPausedAfterFall,
+  kPausedAfterProblem,
+  kCooldown,
+};
+std::string_view stepName(SupervisorStep step);
+
+struct SupervisorOptions {
+  EvaluationProtocol protocol;
+  SafetyLimits limits;
+  double voltage_v{14.8};
+  bool limp_after_fall{true};    ///< false: hold the last pose
+  double cooldown_poll_s{10.0};  ///< how often temperatures are read while cooling down
+  int max_attempts{10};          ///< per individual, whatever the operator says
+};
+
+/// Where the supervisor's records go (the run store's events): kind, individual, message.
+using SupervisorEventSink =
+    std::function<void(const std::string& kind, std::int64_t individual, const std::string& text)>;
+
+/// The run stops here (operator's choice, emergency stop); the in-flight individual stays
+/// unevaluated, so resuming evaluates it again.
+class SupervisorStopped : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Runs evaluations on a robot with a person watching: set the leg lengths, move the legs one at
+/// a time to the start pose, wait for ready, walk (and back where the protocol says), score;
+/// pauses on falls and problems and asks the operator; every gate event is recorded.
+class Supervisor {
+ public:
+  Supervisor(RobotBackend& robot, const RobotModel& model, Operator& op, SupervisorOptions options,
+             SupervisorEventSink events, const std::atomic<bool>* emergency_stop = nullptr);
+
+  /// Evaluates a candidate to a result (fallen, discarded and invalid results included).
+  /// @throws SupervisorStopped when the operator stops or the emergency stop is pressed
+  EvaluationResult evaluate(const Candidate& candidate, std::int64_t individual,
+                            int* attempts_made = nullptr);
+
+  SupervisorStep step() const { return step_; }
+  const CommandGate& gate() const { return gate_; }
+
+ private:
+  enum class End { kScored, kFell, kOverheated, kProblem, kUnscored };
+  struct Attempt {
+    End end{End::kScored};
+    std::string reason;
+    EvaluationResult result;
+  };
+  struct Stop {};  // thrown inside an attempt when the emergency stop is pressed
+
+  Attempt attempt(const Candidate& candidate, std::int64_t individual);
+  /// One control period towards foot targets; returns the reading.
+  RobotReading tick(const Morphology& morphology, const std::array<Eigen::Vector3d, 4>& feet);
+  std::optional<Attempt> checkProblems(const RobotReading& reading, std::int64_t individual);
+  void setStep(SupervisorStep step, const std::string& instruction);
+  void cooldown(std::int64_t individual);
+  void recover(const Attempt& problem, std::int64_t individual);
+  void torqueOffQuietly();
+  void checkEmergencyStop();
+  void record(const std::string& kind, std::int64_t individual, const std::string& text);
+
+  RobotBackend& robot_;
+  const RobotModel& model_;
+  Operator& operator_;
+  SupervisorOptions options_;
+  SupervisorEventSink events_;
+  const std::atomic<bool>* emergency_stop_;
+  CommandGate gate_;
+  bool gate_started_{false};
+  std::array<LegAngles, 4> ik_angles_{};
+  SupervisorStep step_{SupervisorStep::kSetLegLengths};
+  std::string last_voltage_warning_;
+};
+
+}  // namespace dyret::hw
