@@ -32,6 +32,7 @@ void ActuatorBoard::connect(int timeout_ms) {
 
 void ActuatorBoard::command(const std::vector<float>& lengths_mm) {
   link_.write(encodeFrame(kCommandTopic, encodeCommand(lengths_mm)));
+  command_time_ = std::chrono::steady_clock::now();
 }
 
 void ActuatorBoard::home() {

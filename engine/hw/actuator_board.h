@@ -31,6 +31,8 @@ class ActuatorBoard {
   const std::optional<rosserial::BoardState>& state() const { return state_; }
   /// Seconds since the last state arrived (infinity before the first).
   double stateAgeS() const;
+  /// True when the last state arrived after the last command (older states say nothing about it).
+  bool stateIsAfterCommand() const { return state_ && state_time_ > command_time_; }
   std::size_t checksumErrors() const { return parser_.checksumErrors(); }
   /// Sends TX stop so the board drops its configuration (as rosserial does on shutdown).
   void disconnect();
@@ -42,6 +44,7 @@ class ActuatorBoard {
   rosserial::FrameParser parser_;
   std::optional<rosserial::BoardState> state_;
   std::chrono::steady_clock::time_point state_time_{};
+  std::chrono::steady_clock::time_point command_time_{};
   bool command_topic_ok_{false};
   bool state_topic_ok_{false};
   std::string topic_problem_;

@@ -193,8 +193,9 @@ RobotReading HardwareRobot::read() {
     }
     for (std::size_t i = 0; i < 8; ++i)
       r.actuator_status[i] = s.status[i];
-  } else {
-    r.actuator_status.fill(1);  // unknown: not reached
+  }
+  if (!board_->stateIsAfterCommand()) {
+    r.actuator_status.fill(1);  // not known since the last command: as if still moving
   }
   if (board_->stateAgeS() > 2.0 && board_->state()) {
     throw HardwareError(ports_.board + ": the actuator board has been silent for " +

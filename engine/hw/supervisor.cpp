@@ -135,6 +135,9 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
   }
   try {
     if (!gate_started_) {
+      // First attempt, or after a fall or a pause: the operator has set the robot upright, so
+      // torque goes on and the joints are ramped from where they are.
+      robot_.setTorque(true);
       gate_.start(robot_.read().joint_angles);
       ik_angles_ = gate_.lastGoals();
       gate_started_ = true;

@@ -86,8 +86,128 @@ TEST(EmulatedRobot, ASupervisedEvaluationWalksScoresAndRepeatsExactly) {
   EXPECT_EQ(emulator.stats().joint_goals_outside_limits, 0);
   EXPECT_EQ(emulator.stats().joint_goals_too_fast, 0);
   EXPECT_EQ(emulator.stats().leg_lengths_out_of_range, 0);
-  EXPECT_EQ(emulator.stats().placements, 2);
+  // Torque on at the first attempt, then once per walk at the start line.
+  EXPECT_EQ(emulator.stats().placements, 3);
   EXPECT_GT(supervisor.gate().counts().clamped_to_limits, 0);  // the P2 gait bends past 1.57 rad
+}
+
+}  // namespace
+}  // namespace dyret::hw
+
+namespace dyret::hw {
+namespace {
+
+struct FaultCase {
+  const char* name;
+  EmulatorFault fault;
+  std::vector<std::string> expected_events;  ///< in this order, among the others
+};
+
+/// Runs one supervised evaluation against an emulator with `faults`; returns its result and the
+/// kinds of the events recorded.
+EvaluationResult superviseOnce(const std::vector<EmulatorFault>& faults,
+                               std::vector<std::string>& kinds, const char* script = nullptr,
+                               EmulatorStats* stats = nullptr) {
+  const RobotModel model = loadRobotModel(test::bundledUrdf());
+  EmulatorThread emulator(model, faults);
+  HardwareOptions options;
+  options.lockstep = true;
+  HardwareRobot robot(model, emulator.ports(), options);
+  ScriptedOperator op = script ? ScriptedOperator::parse(script, "script") : ScriptedOperator();
+  op.setEcho(false);
+  Supervisor supervisor(
+      robot, model, op, fastOptions(),
+      [&](const std::string& kind, std::int64_t, const std::string&) { kinds.push_back(kind); });
+  const EvaluationResult result = supervisor.evaluate(baseGait(), 1);
+  if (stats)
+    *stats = emulator.stats();
+  return result;
+}
+
+bool containsInOrder(const std::vector<std::string>& all, const std::vector<std::string>& want) {
+  std::size_t next = 0;
+  for (const auto& k : all) {
+    if (next < want.size() && k == want[next])
+      ++next;
+  }
+  return next == want.size();
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v)
+    s += x + " ";
+  return s;
+}
+
+TEST(EmulatedRobot, EveryFaultPausesRecoversAndTheRetryEqualsAFaultFreeWalk) {
+  std::vector<std::string> clean_events;
+  const EvaluationResult clean = superviseOnce({}, clean_events);
+  ASSERT_EQ(clean.status, EvaluationStatus::kOk);
+  using K = EmulatorFault::Kind;
+  const FaultCase cases[] = {
+      {"fall", {K::kFall, 1}, {"attempt", "fall", "retry", "attempt", "scored"}},
+      {"overheat",
+       {K::kOverheat, 1, 4, 75.0},
+       {"attempt", "invalid", "cooldown", "retry", "scored"}},
+      {"link drop",
+       {K::kLinkDrop, 1, 4, 75.0, 1.0},
+       {"attempt", "pause", "link_restored", "retry", "scored"}},
+      {"hardware error",
+       {K::kHardwareError, 1, 7, 75.0, 3.0, 1, 0x20},
+       {"attempt", "pause", "servos_rebooted", "retry", "scored"}},
+      {"stuck actuator",
+       {K::kStuckActuator, 1, 4, 75.0, 3.0, 3},
+       {"attempt", "pause", "retry", "scored"}},
+  };
+  for (const FaultCase& c : cases) {
+    std::vector<std::string> kinds;
+    EmulatorStats stats;
+    const EvaluationResult r = superviseOnce({c.fault}, kinds, nullptr, &stats);
+    EXPECT_EQ(stats.faults_fired.size(), 1U) << c.name;
+    EXPECT_TRUE(containsInOrder(kinds, c.expected_events)) << c.name << ": " << joined(kinds);
+    ASSERT_EQ(r.status, EvaluationStatus::kOk) << c.name << ": " << r.reason;
+    EXPECT_EQ(r.speed_m_per_min, clean.speed_m_per_min) << c.name;
+    EXPECT_EQ(r.stability, clean.stability) << c.name;
+    EXPECT_EQ(stats.joint_goals_outside_limits + stats.joint_goals_too_fast +
+                  stats.leg_lengths_out_of_range,
+              0)
+        << c.name;
+  }
+}
+
+TEST(EmulatedRobot, TheOperatorMayScoreAFallOrDiscardIt) {
+  std::vector<std::string> kinds;
+  const EvaluationResult fallen = superviseOnce({{EmulatorFault::Kind::kFall, 1}}, kinds,
+                                                "format: dyret-operator/1\nafter_fall: fallen\n");
+  EXPECT_EQ(fallen.status, EvaluationStatus::kFell);
+  EXPECT_EQ(fallen.stability, -1.0);
+  EXPECT_EQ(fallen.speed_m_per_min, 0.0);
+  EXPECT_TRUE(containsInOrder(kinds, {"fall", "scored_fallen"})) << joined(kinds);
+  kinds.clear();
+  const EvaluationResult discarded =
+      superviseOnce({{EmulatorFault::Kind::kFall, 1}}, kinds,
+                    "format: dyret-operator/1\nafter_fall: [discard]\n");
+  EXPECT_EQ(discarded.status, EvaluationStatus::kInvalid);
+  EXPECT_NE(discarded.reason.find("discarded by the operator"), std::string::npos);
+}
+
+TEST(EmulatedRobot, TheEmergencyStopTurnsTorqueOffAndStopsTheRun) {
+  const RobotModel model = loadRobotModel(test::bundledUrdf());
+  EmulatorThread emulator(model);
+  HardwareOptions options;
+  options.lockstep = true;
+  HardwareRobot robot(model, emulator.ports(), options);
+  ScriptedOperator op;
+  op.setEcho(false);
+  std::atomic<bool> estop{true};
+  std::vector<std::string> kinds;
+  Supervisor supervisor(
+      robot, model, op, fastOptions(),
+      [&](const std::string& kind, std::int64_t, const std::string&) { kinds.push_back(kind); },
+      &estop);
+  EXPECT_THROW(supervisor.evaluate(baseGait(), 1), SupervisorStopped);
+  EXPECT_EQ(kinds.back(), "emergency_stop");
 }
 
 }  // namespace
