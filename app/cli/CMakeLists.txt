@@ -6,7 +6,10 @@ add_executable(dyret-cli
   model_command.cpp
   evaluate_command.cpp
   bench_command.cpp
+  hardware_options.cpp
+  robot_emulator_command.cpp
   run_commands.cpp
+  terminal_operator.cpp
   statistics_commands.cpp
   run_plot.cpp
 )

@@ -22,5 +22,6 @@ void registerEvaluateCommand(CLI::App& app);
 void registerBenchCommand(CLI::App& app);
 void registerRunCommands(CLI::App& app);
 void registerStatisticsCommands(CLI::App& app);
+void registerRobotEmulatorCommand(CLI::App& app);
 
 }  // namespace dyret::cli

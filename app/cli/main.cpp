@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   dyret::cli::registerBenchCommand(app);
   dyret::cli::registerRunCommands(app);
   dyret::cli::registerStatisticsCommands(app);
+  dyret::cli::registerRobotEmulatorCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -9,6 +9,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/hardware_options.h"
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
@@ -23,9 +24,12 @@ namespace dyret::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
+/// On the robot a signal is an emergency stop: torque off at once, the run stops (resumable).
+std::atomic<bool> g_emergency_stop{false};
 
 void onSignal(int) {
   g_stop = true;
+  g_emergency_stop = true;
 }
 
 /// "[#####-----] 12/64 evaluations  generation 2/8  HV 3.21  ETA 0:45" on stderr.
@@ -68,16 +72,22 @@ class ProgressBar {
 };
 
 void runToEnd(RunSession& session) {
-  g_stop = false;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  {
+  std::string stopped_because;
+  try {
     ProgressBar bar;
     session.run->run(&g_stop, [&bar](const RunProgress& p) { bar(p); });
+  } catch (const hw::SupervisorStopped& e) {
+    stopped_because = e.what();
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (g_stop) {
+  if (!stopped_because.empty()) {
+    session.store->recordEvent("pause", 0, stopped_because + "; resume to continue");
+    std::fprintf(stderr, "dyret-cli: %s; the run is saved, resume it to continue\n",
+                 stopped_because.c_str());
+  } else if (g_stop) {
     session.store->recordEvent("pause", 0, "stopped by a signal; resume to continue");
   } else if (session.run->finished()) {
     session.store->recordEvent("finish", 0, "all generations evaluated");
@@ -137,6 +147,7 @@ void registerRunCommands(CLI::App& app) {
     int threads = 0;
     std::int64_t seed = -1;
     bool overwrite = false;
+    HardwareCliOptions hardware;
   };
   auto e = std::make_shared<EvolveOptions>();
   CLI::App* evolve = app.add_subcommand(
@@ -149,7 +160,11 @@ void registerRunCommands(CLI::App& app) {
                      "evaluation threads (1..256; results do not depend on it)");
   evolve->add_option("--seed", e->seed, "override the config's seed (0..2147483647)");
   evolve->add_flag("--overwrite", e->overwrite, "replace an existing run file");
+  e->hardware.addTo(*evolve);
   evolve->callback([e] {
+    g_stop = g_emergency_stop = false;
+    hw::SupervisedRobotBackend* robot_backend = nullptr;
+    const BackendFactory backend = e->hardware.factory(&g_emergency_stop, &robot_backend);
     const auto text = readWholeFile(e->config);
     if (!text) {
       throw ConfigError(e->config + ": no such file or not readable");
@@ -163,7 +178,17 @@ void registerRunCommands(CLI::App& app) {
       checkRange(double(e->seed), 0, 2147483647, "--seed", "");
       config.seed = static_cast<std::uint64_t>(e->seed);
     }
-    auto session = startRun(e->out, config, *text, e->overwrite);
+    if (e->hardware.hardware()) {
+      config.threads = 1;  // one robot
+    }
+    auto session = startRun(e->out, config, *text, e->overwrite, backend);
+    if (robot_backend) {
+      robot_backend->setEventSink([store = session->store.get()](const std::string& kind,
+                                                                 std::int64_t id,
+                                                                 const std::string& message) {
+        store->recordEvent(kind, id, message);
+      });
+    }
     runToEnd(*session);
   });
 
@@ -171,18 +196,42 @@ void registerRunCommands(CLI::App& app) {
   struct ResumeOptions {
     std::string run;
     int threads = 0;
+    HardwareCliOptions hardware;
   };
   auto r = std::make_shared<ResumeOptions>();
   CLI::App* resume = app.add_subcommand("resume", "Continue a stopped or killed run where it was");
   resume->add_option("run", r->run, "run file")->required();
   resume->add_option("--threads", r->threads, "evaluation threads (1..256)");
+  r->hardware.addTo(*resume);
   resume->callback([r] {
+    g_stop = g_emergency_stop = false;
+    hw::SupervisedRobotBackend* robot_backend = nullptr;
+    const BackendFactory backend = r->hardware.factory(&g_emergency_stop, &robot_backend);
+    {
+      // A run is resumed on the backend it was made with.
+      const std::string made_with = RunStore::open(r->run, true)->manifest()["backend"];
+      if ((made_with == "hardware") != r->hardware.hardware()) {
+        throw ConfigError(r->run + ": the run was made with the " + made_with +
+                          " backend; resume it with --backend " +
+                          (made_with == "hardware" ? "hardware" : "simulation"));
+      }
+    }
     std::optional<int> threads;
     if (r->threads != 0) {
       checkRange(r->threads, 1, 256, "--threads", "");
       threads = r->threads;
     }
-    auto session = resumeRun(r->run, threads);
+    if (r->hardware.hardware())
+      threads = 1;
+    auto session = resumeRun(r->run, threads, backend);
+    if (robot_backend) {
+      robot_backend->setEventSink([store = session->store.get()](const std::string& kind,
+                                                                 std::int64_t id,
+                                                                 const std::string& message) {
+        store->recordEvent(kind, id, message);
+      });
+      reportInterruptedAttempts(*session, robot_backend->supervisorOperator());
+    }
     if (!session->resumed_in_flight.empty()) {
       std::fprintf(stderr, "resume: %zu individuals of this generation still to evaluate\n",
                    session->resumed_in_flight.size());

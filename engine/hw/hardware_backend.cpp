@@ -4,7 +4,34 @@
 
 namespace dyret::hw {
 
-void RobotEvaluationBackend::evaluate(
+SupervisorOptions SupervisedRobotBackend::optionsFor(const ExperimentConfig& config) {
+  SupervisorOptions o;
+  if (auto p = findProtocol(config.protocol))
+    o.protocol = *p;
+  o.voltage_v = config.voltage_v;
+  o.limits.fall_tilt_rad = o.protocol.fall_tilt_rad;
+  return o;
+}
+
+SupervisedRobotBackend::SupervisedRobotBackend(const ExperimentConfig& config,
+                                               const RobotModel& model,
+                                               std::unique_ptr<RobotBackend> robot,
+                                               std::unique_ptr<Operator> op,
+                                               const std::atomic<bool>* emergency_stop)
+    : config_(config), robot_(std::move(robot)), operator_(std::move(op)) {
+  SupervisorOptions options = optionsFor(config);
+  if (!robot_->realTime())
+    options.cooldown_poll_s = 0.0;
+  supervisor_ = std::make_unique<Supervisor>(
+      *robot_, model, *operator_, options,
+      [this](const std::string& kind, std::int64_t id, const std::string& text) {
+        if (sink_)
+          sink_(kind, id, text);
+      },
+      emergency_stop);
+}
+
+void SupervisedRobotBackend::evaluate(
     const std::vector<EvaluationRequest>& requests,
     const std::function<void(std::size_t, const EvaluationOutcome&)>& done) {
   for (std::size_t i = 0; i < requests.size(); ++i) {
@@ -12,7 +39,7 @@ void RobotEvaluationBackend::evaluate(
     const Candidate candidate = config_.genome.decode(requests[i].genes);
     int attempts = 0;
     const EvaluationResult result =
-        supervisor_.evaluate(candidate, requests[i].individual_id, &attempts);
+        supervisor_->evaluate(candidate, requests[i].individual_id, &attempts);
     EvaluationOutcome outcome;
     outcome.status = result.status;
     outcome.reason = result.reason;

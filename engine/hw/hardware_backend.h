@@ -5,26 +5,39 @@
 
 #include "engine/evo/evaluation_backend.h"
 #include "engine/evo/experiment.h"
+#include "engine/hw/operator.h"
+#include "engine/hw/robot_backend.h"
 #include "engine/hw/supervisor.h"
 
 namespace dyret::hw {
 
 /// Evolution on a robot: each request is one supervised evaluation, one after the other (there
 /// is one robot). Leg-length changes are slow, so the run orders evaluations to keep them small.
-class RobotEvaluationBackend : public EvaluationBackend {
+/// Owns the robot connection, the operator and the supervisor.
+class SupervisedRobotBackend : public EvaluationBackend {
  public:
-  RobotEvaluationBackend(const ExperimentConfig& config, Supervisor& supervisor, std::string name)
-      : config_(config), supervisor_(supervisor), name_(std::move(name)) {}
+  SupervisedRobotBackend(const ExperimentConfig& config, const RobotModel& model,
+                         std::unique_ptr<RobotBackend> robot, std::unique_ptr<Operator> op,
+                         const std::atomic<bool>* emergency_stop);
 
-  std::string name() const override { return name_; }
+  std::string name() const override { return robot_->name(); }
   bool reconfigurationIsSlow() const override { return true; }
   void evaluate(const std::vector<EvaluationRequest>& requests,
                 const std::function<void(std::size_t, const EvaluationOutcome&)>& done) override;
 
+  /// Where gate events go (the run store, once it exists).
+  void setEventSink(SupervisorEventSink sink) { sink_ = std::move(sink); }
+  Operator& supervisorOperator() { return *operator_; }
+
+  /// The supervisor's settings for an experiment: its protocol and voltage, the default gates.
+  static SupervisorOptions optionsFor(const ExperimentConfig& config);
+
  private:
-  const ExperimentConfig& config_;
-  Supervisor& supervisor_;
-  std::string name_;
+  ExperimentConfig config_;
+  std::unique_ptr<RobotBackend> robot_;
+  std::unique_ptr<Operator> operator_;
+  SupervisorEventSink sink_;
+  std::unique_ptr<Supervisor> supervisor_;
 };
 
 }  // namespace dyret::hw

@@ -159,9 +159,13 @@ RobotReading HardwareRobot::read() {
   // every 0.1 s or so, as the robot's own software does.
   ++reads_;
   const bool sweep = reads_ % std::max(1L, long(std::lround(0.1 / options_.control_period_s))) == 0;
-  for (std::uint8_t id = 0; id < ServoBus::kServos; ++id) {
-    if (sweep || (r.servo_error[id] & dxl::kAlertBit) != 0) {
-      hardware_error_[id] = bus_->readHardwareError(id);
+  if (sweep) {
+    hardware_error_ = bus_->readHardwareErrors();
+  } else {
+    for (std::uint8_t id = 0; id < ServoBus::kServos; ++id) {
+      if ((r.servo_error[id] & dxl::kAlertBit) != 0) {
+        hardware_error_[id] = bus_->readHardwareError(id);
+      }
     }
   }
   r.hardware_error = hardware_error_;

@@ -50,6 +50,7 @@ class HardwareRobot : public RobotBackend {
   RobotReading read() override;
   void rebootServos() override;
   bool reconnect() override;
+  bool realTime() const override { return !options_.lockstep; }
 
  private:
   void openAll();

@@ -20,7 +20,8 @@ class Operator {
   virtual void show(const std::string& step, const std::string& instruction) = 0;
   /// "Robot on the track and ready?" false: stop the run (resumable).
   virtual bool ready(const std::string& what) = 0;
-  virtual FallChoice afterFall(const std::string& what) = 0;
+  /// `individual` falls for the `falls`-th time (1, 2, ...) in a row.
+  virtual FallChoice afterFall(const std::string& what, int falls) = 0;
   virtual ProblemChoice afterProblem(const std::string& what) = 0;
   /// With no pose source: the distance the operator measured at the end of a walk (m); nullopt
   /// means the walk is not scored.

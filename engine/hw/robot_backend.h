@@ -48,6 +48,9 @@ class RobotBackend {
   virtual void rebootServos() = 0;
   /// After a lost link: true once every device answers again.
   virtual bool reconnect() = 0;
+  /// True when time passes by itself (the physical robot); false when it advances only with the
+  /// commands (simulation, an emulator in lockstep), so waiting would only waste time.
+  virtual bool realTime() const = 0;
 };
 
 }  // namespace dyret::hw

@@ -165,6 +165,12 @@ void RobotEmulator::place() {
   robot_->setTorque(true);
   reading_ = robot_->read();
   periods_since_placement_ = 0;
+  placed_at_goal_ = true;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const LegExtension& e = reading_.leg_length_mm[i / 2];
+    placed_at_goal_ = placed_at_goal_ &&
+                      std::abs((i % 2 == 0 ? e.femur_mm : e.tibia_mm) - leg_goal_mm_[i]) <= 2.0;
+  }
   ++stats_.placements;
   if (on_change_)
     on_change_();
@@ -245,11 +251,11 @@ void RobotEmulator::checkFaults() {
     if (f.at_evaluation != stats_.evaluations)
       continue;
     if (f.kind == EmulatorFault::Kind::kFall) {
-      // A shove from the side once the robot walks (or 10 s after it stood up), for 0.5 s.
+      // A shove from the side once the robot walks (or 10 s after it stood up at the start line
+      // with its legs at their lengths), for 0.5 s.
       const bool walking = reading_.position_m &&
                            std::hypot(reading_.position_m->x(), reading_.position_m->y()) > 0.1;
-      if (!fault_fired_[i] && stats_.placements > 0 &&
-          (walking || periods_since_placement_ > 500)) {
+      if (!fault_fired_[i] && placed_at_goal_ && (walking || periods_since_placement_ > 500)) {
         fire(f);
         fault_fired_[i] = true;
         periods_since_placement_ = 0;
@@ -483,6 +489,7 @@ void RobotEmulator::serveBoard() {
             float(*stuck_actuator_ % 2 == 0 ? e.femur_mm : e.tibia_mm);
       }
       leg_goal_mm_ = goal;
+      placed_at_goal_ = false;  // the robot is set at the start line after the legs get there
       std::array<LegExtension, 4> legs{};
       for (std::size_t l = 0; l < 4; ++l)
         legs[l] = {goal[2 * l], goal[2 * l + 1]};

@@ -108,6 +108,7 @@ class RobotEmulator {
   std::array<float, 8> leg_goal_mm_{};
   std::optional<int> stuck_actuator_;
   long periods_since_placement_{0};
+  bool placed_at_goal_{false};  ///< the last placement had the legs at their commanded lengths
   std::vector<bool> fault_fired_;
   std::chrono::steady_clock::time_point link_down_until_{};
   std::chrono::steady_clock::time_point next_board_state_{}, next_time_request_{};

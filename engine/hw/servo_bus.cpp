@@ -117,6 +117,20 @@ std::uint8_t ServoBus::readHardwareError(std::uint8_t id) {
   return replies[0].parameters[0];
 }
 
+std::array<std::uint8_t, ServoBus::kServos> ServoBus::readHardwareErrors() {
+  const auto replies = exchange(dxl::syncRead(mx::kHardwareErrorStatus, 1, allIds()), allIds(),
+                                "sync read of the hardware error status");
+  std::array<std::uint8_t, kServos> errors{};
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (replies[i].parameters.size() != 1) {
+      throw HardwareError(link_.description() + ": hardware error status of servo " +
+                          std::to_string(i) + ": malformed reply");
+    }
+    errors[i] = replies[i].parameters[0];
+  }
+  return errors;
+}
+
 void ServoBus::reboot(std::uint8_t id) {
   link_.write(dxl::reboot(id));
 }

@@ -38,6 +38,8 @@ class ServoBus {
                   std::array<std::uint8_t, kServos>& errors);
   /// Hardware Error Status (70) of one servo.
   std::uint8_t readHardwareError(std::uint8_t id);
+  /// Hardware Error Status of all 12 in one sync read.
+  std::array<std::uint8_t, kServos> readHardwareErrors();
   void reboot(std::uint8_t id);
 
   std::size_t timeouts() const { return timeouts_; }

@@ -28,6 +28,7 @@ class SimulatedRobot : public RobotBackend {
   RobotReading read() override;
   void rebootServos() override {}
   bool reconnect() override { return true; }
+  bool realTime() const override { return false; }
 
   /// Puts the robot upright at the start of the track with its legs at the lengths they have,
   /// the joints at `angles` (what an operator does before a walk). The sensors start afresh.

@@ -167,9 +167,22 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
     // 2. Torque on at the start of the track (the operator has put the robot there), settle.
     robot_.setTorque(true);
     gate_.start(robot_.read().joint_angles);
+    // From here on the robot stands: tilting over is a fall in any step.
+    const auto fell = [&](const RobotReading& r,
+                          const std::string& when) -> std::optional<Attempt> {
+      if (r.imu.empty() || tiltOfImu(r.imu.back()) <= options_.limits.fall_tilt_rad) {
+        return std::nullopt;
+      }
+      return Attempt{End::kFell,
+                     "the IMU tilted " + formatFixed(tiltOfImu(r.imu.back()), 2) + " rad (limit " +
+                         formatFixed(options_.limits.fall_tilt_rad, 2) + ") " + when,
+                     {}};
+    };
     const int settle_ticks = int(std::lround(protocol.settle_s / period));
     for (int t = 0; t < settle_ticks; ++t) {
       const RobotReading r = tick(candidate.morphology, feet);
+      if (auto f = fell(r, "while settling"))
+        return *f;
       if (auto p = checkProblems(r, individual))
         return *p;
     }
@@ -187,6 +200,8 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
       while (adjuster.next(targets)) {
         feet = targets;
         const RobotReading r = tick(candidate.morphology, feet);
+        if (auto f = fell(r, "while moving to the start pose"))
+          return *f;
         if (auto p = checkProblems(r, individual))
           return *p;
       }
@@ -220,13 +235,8 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
           imu.push_back(s);
           m.max_tilt_rad = std::max(m.max_tilt_rad, tiltOfImu(s));
         }
-        if (!r.imu.empty() && tiltOfImu(r.imu.back()) > options_.limits.fall_tilt_rad) {
-          return {End::kFell,
-                  "the IMU tilted " + formatFixed(tiltOfImu(r.imu.back()), 2) + " rad (limit " +
-                      formatFixed(options_.limits.fall_tilt_rad, 2) + ") after " +
-                      formatFixed(elapsed, 1) + " s of walking",
-                  {}};
-        }
+        if (auto f = fell(r, "after " + formatFixed(elapsed, 1) + " s of walking"))
+          return *f;
         if (auto p = checkProblems(r, individual))
           return *p;
         if (r.position_m) {
@@ -325,6 +335,7 @@ void Supervisor::recover(const Attempt& problem, std::int64_t individual) {
 
 EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t individual,
                                       int* attempts_made) {
+  int falls = 0;
   try {
     for (int n = 1;; ++n) {
       if (attempts_made != nullptr)
@@ -353,7 +364,8 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
             torqueOffQuietly();
           setStep(SupervisorStep::kPausedAfterFall,
                   "the robot fell: reset it, then Retry, Score as fallen or Discard");
-          const FallChoice choice = operator_.afterFall(a.reason);
+          ++falls;
+          const FallChoice choice = operator_.afterFall(a.reason, falls);
           if (choice == FallChoice::kScoreAsFallen) {
             record("scored_fallen", individual, a.reason);
             unscored.status = EvaluationStatus::kFell;

@@ -59,7 +59,8 @@ ScriptedOperator ScriptedOperator::parse(const std::string& text, const std::str
   ScriptedOperator op;
   op.ready_ = words(root, "ready", {"auto", "stop"}, {"auto"});
   op.after_fall_.clear();
-  for (const auto& w : words(root, "after_fall", {"retry", "fallen", "discard"}, {"retry"})) {
+  for (const auto& w :
+       words(root, "after_fall", {"retry", "fallen", "discard"}, {"retry", "fallen"})) {
     op.after_fall_.push_back(w == "retry"    ? FallChoice::kRetry
                              : w == "fallen" ? FallChoice::kScoreAsFallen
                                              : FallChoice::kDiscard);
@@ -120,8 +121,9 @@ bool ScriptedOperator::ready(const std::string& what) {
   return a == "auto";
 }
 
-FallChoice ScriptedOperator::afterFall(const std::string& what) {
-  const FallChoice c = take(after_fall_, next_fall_);
+FallChoice ScriptedOperator::afterFall(const std::string& what, int falls) {
+  const FallChoice c =
+      after_fall_[std::min(std::size_t(std::max(falls, 1)) - 1, after_fall_.size() - 1)];
   transcript_.push_back(std::string("after_fall: ") +
                         (c == FallChoice::kRetry           ? "retry"
                          : c == FallChoice::kScoreAsFallen ? "fallen"

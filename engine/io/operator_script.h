@@ -12,7 +12,8 @@ namespace dyret::hw {
 ///
 ///     format: dyret-operator/1
 ///     ready: [auto]                 # auto | stop, one per prompt; the last repeats
-///     after_fall: [retry]           # retry | fallen | discard
+///     after_fall: [retry, fallen]   # retry | fallen | discard: the n-th answer for the n-th
+///                                   # fall of the same individual (the last repeats)
 ///     after_problem: [resume]       # resume | stop
 ///     distance_m: [1.0]             # measured distances, when there is no pose stream
 ///
@@ -25,7 +26,7 @@ class ScriptedOperator : public Operator {
 
   void show(const std::string& step, const std::string& instruction) override;
   bool ready(const std::string& what) override;
-  FallChoice afterFall(const std::string& what) override;
+  FallChoice afterFall(const std::string& what, int falls) override;
   ProblemChoice afterProblem(const std::string& what) override;
   std::optional<double> measuredDistanceM(const std::string& what) override;
 
@@ -39,10 +40,10 @@ class ScriptedOperator : public Operator {
   static const T& take(std::vector<T>& answers, std::size_t& next);
 
   std::vector<std::string> ready_{"auto"};
-  std::vector<FallChoice> after_fall_{FallChoice::kRetry};
+  std::vector<FallChoice> after_fall_{FallChoice::kRetry, FallChoice::kScoreAsFallen};
   std::vector<ProblemChoice> after_problem_{ProblemChoice::kResume};
   std::vector<double> distance_m_{};
-  std::size_t next_ready_{0}, next_fall_{0}, next_problem_{0}, next_distance_{0};
+  std::size_t next_ready_{0}, next_problem_{0}, next_distance_{0};
   std::vector<std::string> transcript_;
   bool echo_{true};
 };

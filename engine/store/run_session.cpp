@@ -45,11 +45,12 @@ ExperimentConfig runConfig(const RunStore& store) {
 
 std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
                                      const ExperimentConfig& config, const std::string& config_text,
-                                     bool overwrite) {
+                                     bool overwrite, const BackendFactory& backend) {
   auto session = std::make_unique<RunSession>();
   session->config = config;
   session->model = modelFor(config);
-  session->backend = makeSimulationBackend(config, *session->model);
+  session->backend =
+      backend ? backend(config, *session->model) : makeSimulationBackend(config, *session->model);
   const std::map<std::string, std::string> manifest = {
       {"seed", std::to_string(config.seed)},
       {"threads", std::to_string(config.threads)},
@@ -72,7 +73,8 @@ std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
 }
 
 std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
-                                      std::optional<int> threads) {
+                                      std::optional<int> threads,
+                                      const BackendFactory& backend) {
   auto session = std::make_unique<RunSession>();
   session->store = RunStore::open(path, false);
   session->config = runConfig(*session->store);
@@ -80,7 +82,8 @@ std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
     session->config.threads = *threads;
   }
   session->model = modelFor(session->config);
-  session->backend = makeSimulationBackend(session->config, *session->model);
+  session->backend = backend ? backend(session->config, *session->model)
+                             : makeSimulationBackend(session->config, *session->model);
 
   // The algorithm as it was after the last recorded evaluation (or at its start).
   std::optional<Nsga2State> state = session->store->latestState();

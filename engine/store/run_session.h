@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,16 +24,22 @@ struct RunSession {
   std::vector<std::int64_t> resumed_in_flight;  ///< untold individuals found when resuming
 };
 
+/// Makes the backend that evaluates a run's candidates; empty: the simulation (or the test
+/// problem). The robot's supervised backend comes from here.
+using BackendFactory = std::function<std::unique_ptr<EvaluationBackend>(
+    const ExperimentConfig& config, const RobotModel& model)>;
+
 /// Creates a run file and the loop at its first evaluation.
 /// @throws StoreError (file exists, cannot write), ModelError, ConfigError
 std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
                                      const ExperimentConfig& config, const std::string& config_text,
-                                     bool overwrite);
+                                     bool overwrite, const BackendFactory& backend = {});
 
 /// Reopens a run where it stopped: the saved algorithm state, the evaluations already made.
 /// @param threads overrides the config's thread count (results do not depend on it)
 std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
-                                      std::optional<int> threads = {});
+                                      std::optional<int> threads = {},
+                                      const BackendFactory& backend = {});
 
 /// The config a run was made with (its text, then the seed and threads it ran with).
 ExperimentConfig runConfig(const RunStore& store);

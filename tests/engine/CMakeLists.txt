@@ -65,6 +65,7 @@ dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
 
 dyret_add_gtest(engine_hw_protocol_tests SOURCES
   hw/dynamixel_protocol_test.cpp
+  io/operator_script_test.cpp
   hw/pose_stream_test.cpp
   hw/protocol_fuzz_test.cpp
   hw/rosserial_protocol_test.cpp

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "engine/hw/hardware_backend.h"
+#include "engine/store/run_session.h"
+
+namespace CLI {
+class App;
+}
+
+namespace dyret::cli {
+
+/// `--backend hardware` and the robot's ports, shared by evolve and resume.
+struct HardwareCliOptions {
+  std::string backend{"simulation"};
+  std::string servo_port, board_port, imu_port, pose, operator_script;
+  bool lockstep{false};
+
+  void addTo(CLI::App& command);
+  bool hardware() const { return backend == "hardware"; }
+  /// Checks the options (exit 2 naming the option) and makes the supervised backend's factory;
+  /// `created` receives the backend so its events can be pointed at the run store.
+  BackendFactory factory(const std::atomic<bool>* emergency_stop,
+                         hw::SupervisedRobotBackend** created) const;
+};
+
+/// After a hardware run was resumed: records the attempts a kill interrupted and tells the
+/// operator which individual was in flight.
+void reportInterruptedAttempts(RunSession& session, hw::Operator& op);
+
+}  // namespace dyret::cli
