@@ -63,6 +63,7 @@ target_sources(dyret_engine PRIVATE
   hw/hardware_backend.cpp
   hw/hardware_robot.cpp
   hw/imu_client.cpp
+  hw/interrupted_attempts.cpp
   hw/mx_control_table.cpp
   hw/pose_stream.cpp
   hw/pseudo_terminal.cpp

@@ -2,8 +2,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <set>
-
 #include "app/cli/terminal_operator.h"
 #include "engine/core/error.h"
 #include "engine/hw/hardware_robot.h"
@@ -81,27 +79,6 @@ BackendFactory HardwareCliOptions::factory(const std::atomic<bool>* emergency_st
       *created = supervised.get();
     return supervised;
   };
-}
-
-void reportInterruptedAttempts(RunSession& session, hw::Operator& op) {
-  std::set<std::int64_t> evaluated;
-  for (const StoredEvaluation& e : session.store->evaluations()) {
-    evaluated.insert(e.individual_id);
-  }
-  std::set<std::int64_t> attempted;
-  for (const StoredEvent& e : session.store->events()) {
-    if (e.kind == "attempt")
-      attempted.insert(e.individual_id);
-  }
-  for (std::int64_t id : session.resumed_in_flight) {
-    if (attempted.count(id) && !evaluated.count(id)) {
-      const std::string text = "individual " + std::to_string(id) +
-                               " was being evaluated when the run stopped; it is evaluated again "
-                               "after the reset";
-      session.store->recordEvent("interrupted", id, text);
-      op.show("resume", text);
-    }
-  }
 }
 
 }  // namespace dyret::cli

@@ -27,8 +27,4 @@ struct HardwareCliOptions {
                          hw::SupervisedRobotBackend** created) const;
 };
 
-/// After a hardware run was resumed: records the attempts a kill interrupted and tells the
-/// operator which individual was in flight.
-void reportInterruptedAttempts(RunSession& session, hw::Operator& op);
-
 }  // namespace dyret::cli

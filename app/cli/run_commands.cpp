@@ -13,6 +13,7 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
+#include "engine/hw/interrupted_attempts.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
@@ -230,7 +231,8 @@ void registerRunCommands(CLI::App& app) {
                                                                  const std::string& message) {
         store->recordEvent(kind, id, message);
       });
-      reportInterruptedAttempts(*session, robot_backend->supervisorOperator());
+      hw::recordInterruptedAttempts(*session->store, session->resumed_in_flight,
+                                    robot_backend->supervisorOperator());
     }
     if (!session->resumed_in_flight.empty()) {
       std::fprintf(stderr, "resume: %zu individuals of this generation still to evaluate\n",

@@ -28,6 +28,7 @@ class SupervisedRobotBackend : public EvaluationBackend {
   /// Where gate events go (the run store, once it exists).
   void setEventSink(SupervisorEventSink sink) { sink_ = std::move(sink); }
   Operator& supervisorOperator() { return *operator_; }
+  Supervisor& supervisor() { return *supervisor_; }
 
   /// The supervisor's settings for an experiment: its protocol and voltage, the default gates.
   static SupervisorOptions optionsFor(const ExperimentConfig& config);

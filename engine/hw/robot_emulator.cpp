@@ -37,6 +37,11 @@ double jointValue(const LegAngles& a, int j) {
   return j == 0 ? a.coxa_rad : j == 1 ? a.femur_rad : a.tibia_rad;
 }
 
+Bytes poseLineBytes(double time_s, const Eigen::Vector3d& p) {
+  const std::string line = poseLine({time_s, p.x(), p.y(), p.z(), 0.0});
+  return Bytes(line.begin(), line.end());
+}
+
 }  // namespace
 
 std::string EmulatorStats::toJson() const {
@@ -145,10 +150,30 @@ Bytes RobotEmulator::controlTable(std::uint8_t id) const {
   return table;
 }
 
+Bytes RobotEmulator::garble(Bytes bytes) {
+  if (std::chrono::steady_clock::now() >= noise_until_) {
+    return bytes;
+  }
+  // Junk before the message, and now and then a flipped byte inside it.
+  const std::size_t junk = noise_rng_() % 9;
+  Bytes out;
+  for (std::size_t i = 0; i < junk; ++i)
+    out.push_back(std::uint8_t(noise_rng_()));
+  if (!bytes.empty() && noise_rng_() % 5 == 0) {
+    bytes[noise_rng_() % bytes.size()] ^= std::uint8_t(1 + noise_rng_() % 255);
+  }
+  out.insert(out.end(), bytes.begin(), bytes.end());
+  return out;
+}
+
+void RobotEmulator::send(ByteLink& link, const Bytes& bytes) {
+  link.write(garble(bytes));
+}
+
 void RobotEmulator::reply(std::uint8_t id, const Bytes& parameters) {
   const std::uint8_t error = servos_[id].hardware_error != 0 ? dxl::kAlertBit : 0;
   try {
-    servo_pty_->link().write(dxl::encodeStatus(id, error, parameters));
+    send(servo_pty_->link(), dxl::encodeStatus(id, error, parameters));
   } catch (const HardwareError&) {
     // No host reading: the reply is lost, as on a real bus.
   }
@@ -224,15 +249,17 @@ void RobotEmulator::advancePeriod() {
       const double time_s = (double(period_index_ - 1) + double(i + 1) / double(k)) * period;
       const auto ticks = std::uint32_t(std::lround(time_s * 1e4));
       try {
-        imu_pty_->link().write(xsens::encodeMessage(
-            xsens::kMtData2, xsens::encodeMtData2(imu_counter_++, ticks, euler, acc, gyro)));
+        send(imu_pty_->link(),
+             xsens::encodeMessage(xsens::kMtData2,
+                                  xsens::encodeMtData2(imu_counter_++, ticks, euler, acc, gyro)));
       } catch (const HardwareError&) {
       }
     }
   }
   if (reading_.position_m) {
     const Eigen::Vector3d& p = *reading_.position_m;
-    const std::string line = poseLine({double(period_index_) * period, p.x(), p.y(), p.z(), 0.0});
+    const Bytes garbled = garble(poseLineBytes(double(period_index_) * period, p));
+    const std::string line(garbled.begin(), garbled.end());
     for (std::size_t i = 0; i < pose_clients_.size();) {
       if (::send(pose_clients_[i], line.data(), line.size(), MSG_NOSIGNAL | MSG_DONTWAIT) < 0 &&
           errno != EAGAIN) {
@@ -296,6 +323,10 @@ void RobotEmulator::fire(const EmulatorFault& f) {
     case EmulatorFault::Kind::kStuckActuator:
       stuck_actuator_ = f.actuator;
       break;
+    case EmulatorFault::Kind::kNoise:
+      noise_until_ =
+          std::chrono::steady_clock::now() + std::chrono::milliseconds(long(f.seconds * 1000));
+      break;
     case EmulatorFault::Kind::kFall:
       break;
   }
@@ -324,7 +355,7 @@ void RobotEmulator::handleServoPacket(const dxl::Packet& p) {
       const std::uint16_t length = le16(&p.parameters[2]);
       const Bytes table = controlTable(p.id);
       if (std::size_t(address) + length > table.size() || length == 0) {
-        servo_pty_->link().write(dxl::encodeStatus(p.id, 7, {}));  // access error
+        send(servo_pty_->link(), dxl::encodeStatus(p.id, 7, {}));  // access error
         return;
       }
       reply(p.id, Bytes(table.begin() + address, table.begin() + address + length));
@@ -406,7 +437,7 @@ void RobotEmulator::handleServoPacket(const dxl::Packet& p) {
     }
     default:
       if (!broadcast)
-        servo_pty_->link().write(dxl::encodeStatus(p.id, 2, {}));
+        send(servo_pty_->link(), dxl::encodeStatus(p.id, 2, {}));
   }
 }
 
@@ -436,7 +467,7 @@ void RobotEmulator::publishBoardState() {
     s.pwm[i] = running ? 255 : 0;
     s.raw[i] = std::uint16_t(std::lround(position / (16.0 / 7.0) * 1024.0)) % 1024;
   }
-  board_pty_->link().write(rosserial::encodeFrame(rosserial::kStateTopic, encodeBoardState(s)));
+  send(board_pty_->link(), rosserial::encodeFrame(rosserial::kStateTopic, encodeBoardState(s)));
 }
 
 void RobotEmulator::serveBoard() {
@@ -447,12 +478,13 @@ void RobotEmulator::serveBoard() {
   while (auto f = board_parser_.next()) {
     if (f->topic == kPublisher) {
       // The topic request: a time request, then the publishers, then the subscribers.
-      board_pty_->link().write(encodeFrame(kTime, encodeTime(0, 0)));
-      board_pty_->link().write(encodeFrame(
-          kPublisher, encodeTopicInfo({kStateTopic, kStateTopicName, kStateType, kStateMd5, 512})));
-      board_pty_->link().write(encodeFrame(
-          kSubscriber,
-          encodeTopicInfo({kCommandTopic, kCommandTopicName, kCommandType, kCommandMd5, 512})));
+      send(board_pty_->link(), encodeFrame(kTime, encodeTime(0, 0)));
+      send(board_pty_->link(),
+           encodeFrame(kPublisher, encodeTopicInfo({kStateTopic, kStateTopicName, kStateType,
+                                                    kStateMd5, 512})));
+      send(board_pty_->link(),
+           encodeFrame(kSubscriber, encodeTopicInfo({kCommandTopic, kCommandTopicName, kCommandType,
+                                                     kCommandMd5, 512})));
       board_configured_ = true;
     } else if (f->topic == kTxStop) {
       board_configured_ = false;
@@ -505,7 +537,7 @@ void RobotEmulator::serveBoard() {
     next_board_state_ = now + std::chrono::milliseconds(100);
   }
   if (board_configured_ && now >= next_time_request_) {
-    board_pty_->link().write(rosserial::encodeFrame(rosserial::kTime, rosserial::encodeTime(0, 0)));
+    send(board_pty_->link(), rosserial::encodeFrame(rosserial::kTime, rosserial::encodeTime(0, 0)));
     next_time_request_ = now + std::chrono::milliseconds(2500);
   }
 }
@@ -519,22 +551,22 @@ void RobotEmulator::serveImu() {
     switch (m->mid) {
       case kGoToConfig:
         imu_measuring_ = false;
-        imu_pty_->link().write(encodeMessage(kGoToConfigAck, {}));
+        send(imu_pty_->link(), encodeMessage(kGoToConfigAck, {}));
         break;
       case kGoToMeasurement:
         imu_measuring_ = true;
-        imu_pty_->link().write(encodeMessage(kGoToMeasurementAck, {}));
+        send(imu_pty_->link(), encodeMessage(kGoToMeasurementAck, {}));
         break;
       case kSetOutputConfiguration:
-        imu_pty_->link().write(encodeMessage(kSetOutputConfigurationAck, m->data));
+        send(imu_pty_->link(), encodeMessage(kSetOutputConfigurationAck, m->data));
         break;
       case kReqDeviceId:
-        imu_pty_->link().write(encodeMessage(0x01, {0x03, 0x70, 0x00, 0x01}));
+        send(imu_pty_->link(), encodeMessage(0x01, {0x03, 0x70, 0x00, 0x01}));
         break;
       case kWakeUpAck:
         break;
       default:
-        imu_pty_->link().write(encodeMessage(kError, {0x04}));  // invalid message
+        send(imu_pty_->link(), encodeMessage(kError, {0x04}));  // invalid message
     }
   }
   stats_.corrupt_imu_messages = long(imu_parser_.checksumErrors());

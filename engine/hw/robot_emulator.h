@@ -5,6 +5,7 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,9 @@ class RobotEmulator {
   void serveServoBus();
   void handleServoPacket(const dxl::Packet& packet);
   void reply(std::uint8_t id, const Bytes& parameters);
+  /// Every byte the emulator sends goes through here: garbled while a noise fault lasts.
+  Bytes garble(Bytes bytes);
+  void send(ByteLink& link, const Bytes& bytes);
   Bytes controlTable(std::uint8_t id) const;
   void applyGoals(const std::vector<std::int32_t>& raw);
   void place();
@@ -111,6 +115,8 @@ class RobotEmulator {
   bool placed_at_goal_{false};  ///< the last placement had the legs at their commanded lengths
   std::vector<bool> fault_fired_;
   std::chrono::steady_clock::time_point link_down_until_{};
+  std::chrono::steady_clock::time_point noise_until_{};
+  std::mt19937_64 noise_rng_{12345};
   std::chrono::steady_clock::time_point next_board_state_{}, next_time_request_{};
   EmulatorStats stats_;
   std::function<void()> on_change_;

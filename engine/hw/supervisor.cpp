@@ -104,7 +104,11 @@ RobotReading Supervisor::tick(const Morphology& morphology,
   const int unreachable = solveRobotIk(model_, morphology, feet, ik_angles_);
   gate_.holdUnreachable(unreachable);
   robot_.commandJoints(gate_.filter(ik_angles_));
-  return robot_.read();
+  RobotReading reading = robot_.read();
+  if (observer_) {
+    observer_(reading, morphology);
+  }
+  return reading;
 }
 
 std::optional<Supervisor::Attempt> Supervisor::checkProblems(const RobotReading& reading,
@@ -170,6 +174,9 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
     // From here on the robot stands: tilting over is a fall in any step.
     const auto fell = [&](const RobotReading& r,
                           const std::string& when) -> std::optional<Attempt> {
+      if (operator_fall_ != nullptr && operator_fall_->load()) {
+        return Attempt{End::kFell, "the operator saw a fall " + when, {}};
+      }
       if (r.imu.empty() || tiltOfImu(r.imu.back()) <= options_.limits.fall_tilt_rad) {
         return std::nullopt;
       }

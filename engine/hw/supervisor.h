@@ -61,6 +61,12 @@ class Supervisor {
                             int* attempts_made = nullptr);
 
   SupervisorStep step() const { return step_; }
+  /// The operator saw a fall (a button): the walk stops as if the IMU had seen it.
+  void setFallSignal(const std::atomic<bool>* fall) { operator_fall_ = fall; }
+  /// Called with every reading, on the supervisor's thread (a GUI forwards it, throttled).
+  void setObserver(std::function<void(const RobotReading&, const Morphology& commanded)> observer) {
+    observer_ = std::move(observer);
+  }
   const CommandGate& gate() const { return gate_; }
 
  private:
@@ -89,6 +95,8 @@ class Supervisor {
   SupervisorOptions options_;
   SupervisorEventSink events_;
   const std::atomic<bool>* emergency_stop_;
+  const std::atomic<bool>* operator_fall_{nullptr};
+  std::function<void(const RobotReading&, const Morphology&)> observer_;
   CommandGate gate_;
   bool gate_started_{false};
   std::array<LegAngles, 4> ik_angles_{};

@@ -18,6 +18,8 @@ std::string faultKindName(EmulatorFault::Kind kind) {
       return "stuck_actuator";
     case EmulatorFault::Kind::kHardwareError:
       return "hardware_error";
+    case EmulatorFault::Kind::kNoise:
+      return "noise";
   }
   return "?";
 }
@@ -44,7 +46,7 @@ std::vector<EmulatorFault> parseEmulatorFaults(const std::string& text, const st
       bool known = false;
       for (auto k : {EmulatorFault::Kind::kFall, EmulatorFault::Kind::kOverheat,
                      EmulatorFault::Kind::kLinkDrop, EmulatorFault::Kind::kStuckActuator,
-                     EmulatorFault::Kind::kHardwareError}) {
+                     EmulatorFault::Kind::kHardwareError, EmulatorFault::Kind::kNoise}) {
         if (faultKindName(k) == kind) {
           f.kind = k;
           known = true;
@@ -53,7 +55,7 @@ std::vector<EmulatorFault> parseEmulatorFaults(const std::string& text, const st
       if (!known) {
         item.fail("kind", "'" + kind +
                               "' is not one of fall, overheat, link_drop, stuck_actuator, "
-                              "hardware_error");
+                              "hardware_error, noise");
       }
       const auto integerIn = [&item](const char* key, std::int64_t fallback, std::int64_t lo,
                                      std::int64_t hi) {

@@ -17,6 +17,7 @@ namespace dyret::hw {
 ///       - {kind: link_drop, at_evaluation: 7, seconds: 3}
 ///       - {kind: stuck_actuator, at_evaluation: 9, actuator: 1}
 ///       - {kind: hardware_error, at_evaluation: 11, servo: 7, bits: 32}
+///       - {kind: noise, at_evaluation: 13, seconds: 2}  # junk and flipped bytes on every port
 ///
 /// @throws ConfigError "<file>:<line>: <key>: <reason>"
 std::vector<EmulatorFault> parseEmulatorFaults(const std::string& text, const std::string& source);

@@ -6,3 +6,9 @@ add_dependencies(cli_tests dyret-cli)
 dyret_add_gtest(cli_run_tests SOURCES run_commands_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_run_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
 add_dependencies(cli_run_tests dyret-cli)
+
+# Supervised evolution against the emulated robot (robot-emulator + evolve --backend hardware).
+dyret_add_gtest(cli_hardware_tests SOURCES hardware_run_test.cpp
+                LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_compile_definitions(cli_hardware_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
+add_dependencies(cli_hardware_tests dyret-cli)

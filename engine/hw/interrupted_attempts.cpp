@@ -1,0 +1,34 @@
+#include "engine/hw/interrupted_attempts.h"
+
+#include <map>
+
+namespace dyret::hw {
+
+std::vector<std::int64_t> recordInterruptedAttempts(RunStore& store,
+                                                    const std::vector<std::int64_t>& in_flight,
+                                                    Operator& op) {
+  // An attempt is open when it is the last thing recorded of its individual.
+  std::map<std::int64_t, bool> open;
+  for (const StoredEvent& e : store.events()) {
+    if (e.kind == "attempt") {
+      open[e.individual_id] = true;
+    } else if (e.kind == "scored" || e.kind == "scored_fallen" || e.kind == "discarded" ||
+               e.kind == "interrupted") {
+      open[e.individual_id] = false;
+    }
+  }
+  std::vector<std::int64_t> interrupted;
+  for (std::int64_t id : in_flight) {
+    if (open[id]) {
+      const std::string text = "individual " + std::to_string(id) +
+                               " was being evaluated when the run stopped; it is evaluated again "
+                               "after the reset";
+      store.recordEvent("interrupted", id, text);
+      op.show("resume", text);
+      interrupted.push_back(id);
+    }
+  }
+  return interrupted;
+}
+
+}  // namespace dyret::hw
