@@ -20,6 +20,7 @@ add_library(dyret_widgets STATIC
   robot_summary_widget.cpp
   robot_view.cpp
   spline_editor.cpp
+  supervisor_panel.cpp
 )
 add_library(dyret::widgets ALIAS dyret_widgets)
 dyret_configure_target(dyret_widgets)

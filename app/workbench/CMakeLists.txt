@@ -7,6 +7,12 @@ add_library(dyret_workbench_app STATIC
   gait_edit_command.h
   main_window.cpp
   new_run_dialog.cpp
+  panel_operator.cpp
+  panel_operator.h
+  robot_dock.cpp
+  robot_dock.h
+  robot_run_worker.cpp
+  robot_run_worker.h
   new_run_dialog.h
   run_reader.cpp
   run_reader.h

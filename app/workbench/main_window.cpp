@@ -12,10 +12,12 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 
 #include "app/workbench/evolution_dock.h"
 #include "app/workbench/gait_edit_command.h"
+#include "app/workbench/robot_dock.h"
 #include "app/workbench/simulation_worker.h"
 #include "engine/core/error.h"
 #include "engine/gait/gait_fields.h"
@@ -42,7 +44,7 @@ namespace dyret {
 
 namespace {
 /// Bump when the docks change, so an old saved layout is not restored onto new widgets.
-constexpr int kLayoutVersion = 2;
+constexpr int kLayoutVersion = 3;
 }  // namespace
 
 MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
@@ -174,6 +176,16 @@ void MainWindow::buildDocks() {
   auto* evolution_dock = dock(tr("Evolution"), evolution_, Qt::BottomDockWidgetArea);
   evolution_dock->setMinimumHeight(330);
   tabifyDockWidget(feasibility_dock, robot_dock);
+  robot_supervisor_ = new RobotDock;
+  auto* supervisor_dock = dock(tr("Robot supervisor"), robot_supervisor_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(evolution_dock, supervisor_dock);
+  evolution_dock->raise();
+  connect(robot_supervisor_, &RobotDock::runOpened, this, [this](const QString& path) {
+    // Give the run a moment to create its file; the dock refreshes every second after.
+    QTimer::singleShot(1500, this, [this, path] { evolution_->openRun(path); });
+  });
+  connect(robot_supervisor_, &RobotDock::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
   feasibility_dock->raise();
   resizeDocks({feasibility_dock, evolution_dock}, {420, 980}, Qt::Horizontal);
   const auto apply = [this](const GaitParams& gait) {

@@ -23,6 +23,7 @@ class MorphologyPanel;
 class FeasibilityPanel;
 class SplineEditor;
 class EvolutionDock;
+class RobotDock;
 class SimulationWorker;
 struct GaitFile;
 
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   SplineEditor* splineEditor() const { return spline_; }
   QUndoStack* undoStack() const { return undo_; }
   EvolutionDock* evolutionDock() const { return evolution_; }
+  RobotDock* robotDock() const { return robot_supervisor_; }
   /// Shows a run file in the evolution dock (and keeps refreshing it).
   void openRun(const QString& path);
   QAction* playAction() const { return play_; }
@@ -76,6 +78,7 @@ class MainWindow : public QMainWindow {
   FeasibilityPanel* feasibility_{nullptr};
   SplineEditor* spline_{nullptr};
   EvolutionDock* evolution_{nullptr};
+  RobotDock* robot_supervisor_{nullptr};
   QMenu* recent_menu_{nullptr};
   QUndoStack* undo_{nullptr};
   GaitParams shown_gait_{HighLevelGait{}};

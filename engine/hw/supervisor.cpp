@@ -215,7 +215,9 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
       // 4. The operator's go.
       if (direction == WalkDirection::kForward) {
         setStep(SupervisorStep::kWaitReady, "robot at the start line? press Ready");
-        if (!operator_.ready(individualName(individual))) {
+        const bool go = operator_.ready(individualName(individual));
+        checkEmergencyStop();  // pressed while the question was open
+        if (!go) {
           throw SupervisorStopped("the operator stopped the run before " +
                                   individualName(individual));
         }
@@ -266,6 +268,7 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
         // No pose source: the operator measures the distance.
         setStep(SupervisorStep::kScore, "measure the distance walked");
         const auto d = operator_.measuredDistanceM(individualName(individual));
+        checkEmergencyStop();
         if (!d)
           return {End::kUnscored, "no distance measured", {}};
         m.distance_m = *d;
@@ -373,6 +376,7 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
                   "the robot fell: reset it, then Retry, Score as fallen or Discard");
           ++falls;
           const FallChoice choice = operator_.afterFall(a.reason, falls);
+          checkEmergencyStop();
           if (choice == FallChoice::kScoreAsFallen) {
             record("scored_fallen", individual, a.reason);
             unscored.status = EvaluationStatus::kFell;
@@ -399,7 +403,9 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
           record("pause", individual, a.reason);
           torqueOffQuietly();
           setStep(SupervisorStep::kPausedAfterProblem, a.reason + ": fix it, then Resume");
-          if (operator_.afterProblem(a.reason) == ProblemChoice::kStop) {
+          const ProblemChoice choice = operator_.afterProblem(a.reason);
+          checkEmergencyStop();
+          if (choice == ProblemChoice::kStop) {
             throw SupervisorStopped("the operator stopped the run after: " + a.reason);
           }
           recover(a, individual);

@@ -1,0 +1,168 @@
+#include "app/workbench/robot_dock.h"
+
+#include <QCheckBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QVBoxLayout>
+
+#include "app/workbench/new_run_dialog.h"
+#include "app/workbench/panel_operator.h"
+#include "app/workbench/robot_run_worker.h"
+#include "widgets/supervisor_panel.h"
+
+namespace dyret {
+
+RobotDock::RobotDock(QWidget* parent)
+    : QWidget(parent),
+      servo_(new QLineEdit(this)),
+      board_(new QLineEdit(this)),
+      imu_(new QLineEdit(this)),
+      pose_(new QLineEdit(this)),
+      lockstep_(new QCheckBox(tr("Lockstep (an emulated robot: dyret-cli robot-emulator)"), this)),
+      start_(new QPushButton(tr("New robot run..."), this)),
+      resume_(new QPushButton(tr("Resume robot run..."), this)),
+      stop_(new QPushButton(tr("Stop after this evaluation"), this)),
+      panel_(new SupervisorPanel(this)),
+      operator_(new PanelOperator),
+      worker_(new RobotRunWorker(*operator_)) {
+  qRegisterMetaType<SupervisedReading>();
+  qRegisterMetaType<hw::HardwarePorts>();
+  servo_->setPlaceholderText("/dev/dyretDynamixel");
+  board_->setPlaceholderText("/dev/dyretActuatorBoard");
+  imu_->setPlaceholderText("/dev/dyretImu");
+  pose_->setPlaceholderText(tr("tcp://HOST:PORT (empty: you measure the distance)"));
+  QSettings settings;
+  servo_->setText(settings.value("robot/servo_port").toString());
+  board_->setText(settings.value("robot/board_port").toString());
+  imu_->setText(settings.value("robot/imu_port").toString());
+  pose_->setText(settings.value("robot/pose").toString());
+  auto* form = new QFormLayout;
+  form->addRow(tr("Servo bus"), servo_);
+  form->addRow(tr("Actuator board"), board_);
+  form->addRow(tr("IMU"), imu_);
+  form->addRow(tr("Pose stream"), pose_);
+  form->addRow(QString(), lockstep_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(start_);
+  buttons->addWidget(resume_);
+  buttons->addWidget(stop_);
+  buttons->addStretch(1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(panel_, 1);
+
+  operator_->moveToThread(&thread_);  // its signals come from the run's thread anyway
+  worker_->moveToThread(&thread_);
+  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  thread_.start();
+
+  connect(operator_, &PanelOperator::stepChanged, panel_, &SupervisorPanel::setStep);
+  connect(operator_, &PanelOperator::asked, panel_, &SupervisorPanel::ask);
+  connect(panel_, &SupervisorPanel::answered, this, [this](const QString& answer) {
+    if (answer == "retry" || answer == "fallen" || answer == "discard")
+      worker_->clearFall();
+    operator_->answer(answer);
+  });
+  connect(panel_, &SupervisorPanel::fellPressed, this, [this] { worker_->signalFall(); });
+  connect(panel_, &SupervisorPanel::emergencyStopPressed, this, [this] {
+    worker_->emergencyStop();
+    operator_->cancel();
+    emit message(tr("EMERGENCY STOP: torque off"));
+  });
+  connect(worker_, &RobotRunWorker::reading, panel_, &SupervisorPanel::showReading);
+  connect(worker_, &RobotRunWorker::stopped, this,
+          [this](const QString& path, bool finished, const QString& why) {
+            setRunning(false);
+            emit message(finished ? tr("Robot run finished: %1").arg(path)
+                                  : tr("Robot run stopped (%1): %2").arg(why, path));
+          });
+  connect(worker_, &RobotRunWorker::failed, this, [this](const QString& text) {
+    setRunning(false);
+    panel_->setLinkStatus(text, false);
+    emit message(text);
+  });
+  connect(start_, &QPushButton::clicked, this, [this] {
+    NewRunDialog run_form(
+        QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/robot-runs", this);
+    if (run_form.exec() == QDialog::Accepted) {
+      startRun(run_form.configText(), run_form.configSource(), run_form.runPath());
+    }
+  });
+  connect(resume_, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Resume robot run"), QString(), tr("Runs (*.db)"));
+    if (!path.isEmpty())
+      resumeRun(path);
+  });
+  connect(stop_, &QPushButton::clicked, this, [this] { worker_->requestStop(); });
+  setRunning(false);
+}
+
+RobotDock::~RobotDock() {
+  worker_->emergencyStop();  // never leave the robot walking unwatched
+  operator_->cancel();
+  thread_.quit();
+  thread_.wait();
+  delete operator_;
+}
+
+hw::HardwarePorts RobotDock::ports() const {
+  hw::HardwarePorts p;
+  p.servo = servo_->text().trimmed().toStdString();
+  p.board = board_->text().trimmed().toStdString();
+  p.imu = imu_->text().trimmed().toStdString();
+  p.pose = pose_->text().trimmed().toStdString();
+  return p;
+}
+
+void RobotDock::setPorts(const hw::HardwarePorts& p, bool lockstep) {
+  servo_->setText(QString::fromStdString(p.servo));
+  board_->setText(QString::fromStdString(p.board));
+  imu_->setText(QString::fromStdString(p.imu));
+  pose_->setText(QString::fromStdString(p.pose));
+  lockstep_->setChecked(lockstep);
+}
+
+void RobotDock::setRunning(bool running) {
+  running_ = running;
+  start_->setEnabled(!running);
+  resume_->setEnabled(!running);
+  stop_->setEnabled(running);
+  for (QLineEdit* e : {servo_, board_, imu_, pose_})
+    e->setEnabled(!running);
+  lockstep_->setEnabled(!running);
+  panel_->setRunning(running);
+}
+
+void RobotDock::startRun(const QString& config_text, const QString& source,
+                         const QString& run_path) {
+  QSettings settings;
+  settings.setValue("robot/servo_port", servo_->text());
+  settings.setValue("robot/board_port", board_->text());
+  settings.setValue("robot/imu_port", imu_->text());
+  settings.setValue("robot/pose", pose_->text());
+  setRunning(true);
+  panel_->setLinkStatus(tr("connecting..."), false);
+  QMetaObject::invokeMethod(worker_, "start", Qt::QueuedConnection, Q_ARG(QString, config_text),
+                            Q_ARG(QString, source), Q_ARG(QString, run_path),
+                            Q_ARG(dyret::hw::HardwarePorts, ports()),
+                            Q_ARG(bool, lockstep_->isChecked()));
+  emit runOpened(run_path);
+}
+
+void RobotDock::resumeRun(const QString& run_path) {
+  setRunning(true);
+  panel_->setLinkStatus(tr("connecting..."), false);
+  QMetaObject::invokeMethod(worker_, "resume", Qt::QueuedConnection, Q_ARG(QString, run_path),
+                            Q_ARG(dyret::hw::HardwarePorts, ports()),
+                            Q_ARG(bool, lockstep_->isChecked()));
+  emit runOpened(run_path);
+}
+
+}  // namespace dyret

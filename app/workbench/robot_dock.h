@@ -1,0 +1,61 @@
+#pragma once
+
+#include <QThread>
+#include <QWidget>
+
+#include "engine/hw/hardware_robot.h"
+
+class QCheckBox;
+class QLineEdit;
+class QPushButton;
+
+namespace dyret {
+
+class PanelOperator;
+class RobotRunWorker;
+class SupervisorPanel;
+
+/// Supervised evolution on the physical robot (or its emulator) from the workbench: the ports,
+/// New robot run / Resume robot run / Stop, and the supervisor panel. The run is an ordinary run
+/// file, so the evolution dock shows its fronts as it grows.
+class RobotDock : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RobotDock(QWidget* parent = nullptr);
+  ~RobotDock() override;
+
+  /// The robot's ports as the form has them.
+  hw::HardwarePorts ports() const;
+  void setPorts(const hw::HardwarePorts& ports, bool lockstep);
+  /// Starts a run of a config text into `run_path` / resumes a robot run.
+  void startRun(const QString& config_text, const QString& source, const QString& run_path);
+  void resumeRun(const QString& run_path);
+  bool running() const { return running_; }
+  SupervisorPanel* panel() const { return panel_; }
+  PanelOperator* panelOperator() const { return operator_; }
+
+ signals:
+  /// A robot run file is being written (show it in the evolution dock).
+  void runOpened(const QString& path);
+  void message(const QString& text);
+
+ private:
+  void setRunning(bool running);
+
+  QLineEdit* servo_;
+  QLineEdit* board_;
+  QLineEdit* imu_;
+  QLineEdit* pose_;
+  QCheckBox* lockstep_;
+  QPushButton* start_;
+  QPushButton* resume_;
+  QPushButton* stop_;
+  SupervisorPanel* panel_;
+  PanelOperator* operator_;
+  RobotRunWorker* worker_;
+  QThread thread_;
+  bool running_{false};
+};
+
+}  // namespace dyret

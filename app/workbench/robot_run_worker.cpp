@@ -1,0 +1,115 @@
+#include "app/workbench/robot_run_worker.h"
+
+#include "app/workbench/panel_operator.h"
+#include "engine/core/error.h"
+#include "engine/hw/hardware_backend.h"
+#include "engine/hw/interrupted_attempts.h"
+#include "engine/io/experiment_config.h"
+
+namespace dyret {
+
+namespace {
+
+/// Lends the panel's operator to a backend that wants to own one.
+class BorrowedOperator : public hw::Operator {
+ public:
+  explicit BorrowedOperator(hw::Operator& op) : op_(op) {}
+  void show(const std::string& s, const std::string& i) override { op_.show(s, i); }
+  bool ready(const std::string& w) override { return op_.ready(w); }
+  hw::FallChoice afterFall(const std::string& w, int n) override { return op_.afterFall(w, n); }
+  hw::ProblemChoice afterProblem(const std::string& w) override { return op_.afterProblem(w); }
+  std::optional<double> measuredDistanceM(const std::string& w) override {
+    return op_.measuredDistanceM(w);
+  }
+
+ private:
+  hw::Operator& op_;
+};
+
+}  // namespace
+
+BackendFactory RobotRunWorker::factory(const hw::HardwarePorts& ports, bool lockstep) {
+  return [this, ports, lockstep](const ExperimentConfig& config,
+                                 const RobotModel& model) -> std::unique_ptr<EvaluationBackend> {
+    hw::HardwareOptions options;
+    options.lockstep = lockstep;
+    auto backend = std::make_unique<hw::SupervisedRobotBackend>(
+        config, model, std::make_unique<hw::HardwareRobot>(model, ports, options),
+        std::make_unique<BorrowedOperator>(operator_), &emergency_stop_);
+    backend_ = backend.get();
+    return backend;
+  };
+}
+
+void RobotRunWorker::start(const QString& config_text, const QString& source,
+                           const QString& run_path, const hw::HardwarePorts& ports, bool lockstep) {
+  run(run_path, [&] {
+    const std::string text = config_text.toStdString();
+    ExperimentConfig config = parseExperimentConfig(text, source.toStdString());
+    config.threads = 1;  // one robot
+    return startRun(run_path.toStdString(), config, text, false, factory(ports, lockstep));
+  });
+}
+
+void RobotRunWorker::resume(const QString& run_path, const hw::HardwarePorts& ports,
+                            bool lockstep) {
+  run(run_path, [&] { return resumeRun(run_path.toStdString(), 1, factory(ports, lockstep)); });
+}
+
+void RobotRunWorker::run(const QString& run_path,
+                         const std::function<std::unique_ptr<RunSession>()>& open) {
+  emergency_stop_ = false;
+  operator_fall_ = false;
+  stop_ = false;
+  operator_.reset();
+  backend_ = nullptr;
+  // No exception may leave a slot.
+  try {
+    const std::unique_ptr<RunSession> session = open();
+    RunStore& store = *session->store;
+    backend_->setEventSink(
+        [&store](const std::string& kind, std::int64_t id, const std::string& text) {
+          store.recordEvent(kind, id, text);
+        });
+    hw::recordInterruptedAttempts(store, session->resumed_in_flight, operator_);
+    hw::Supervisor& supervisor = backend_->supervisor();
+    supervisor.setFallSignal(&operator_fall_);
+    const int population = session->config.resolvedPopulation();
+    const int total = population * session->config.generations;
+    int done = int(session->run->toldEvaluations());
+    const auto started = std::chrono::steady_clock::now();
+    const int done_at_start = done;
+    supervisor.setObserver([&](const hw::RobotReading& r, const Morphology& commanded) {
+      // Ten a second is plenty for a person to read.
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_reading_ < std::chrono::milliseconds(100))
+        return;
+      last_reading_ = now;
+      SupervisedReading s{r, commanded, done, total, population, 0.0};
+      const double elapsed = std::chrono::duration<double>(now - started).count();
+      s.seconds_per_evaluation = done > done_at_start ? elapsed / (done - done_at_start) : 0.0;
+      emit reading(s);
+    });
+    std::string why;
+    try {
+      session->run->run(&stop_, [&](const RunProgress& p) {
+        done = int(p.evaluations);
+        emit progress(done, total);
+      });
+    } catch (const hw::SupervisorStopped& e) {
+      why = e.what();
+      store.recordEvent("pause", 0, why + "; resume to continue");
+    }
+    if (why.empty() && stop_) {
+      store.recordEvent("pause", 0, "stopped from the workbench");
+      why = "stopped from the workbench";
+    } else if (session->run->finished()) {
+      store.recordEvent("finish", 0, "all generations evaluated");
+    }
+    emit stopped(run_path, session->run->finished(), QString::fromStdString(why));
+  } catch (const std::exception& e) {
+    emit failed(QString::fromStdString(e.what()));
+  }
+}
+
+}  // namespace dyret

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <chrono>
+#include <memory>
+
+#include "engine/hw/hardware_backend.h"
+#include "engine/hw/hardware_robot.h"
+#include "engine/hw/robot_backend.h"
+#include "engine/model/morphology.h"
+#include "engine/store/run_session.h"
+#include "widgets/supervisor_panel.h"
+
+namespace dyret {
+
+class PanelOperator;
+
+/// Runs a supervised evolution on the robot (a RunSession with the robot backend) on its own
+/// thread. The emergency stop and the operator's fall signal are atomics the GUI sets directly.
+class RobotRunWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit RobotRunWorker(PanelOperator& op) : operator_(op) {}
+  /// Torque off at once; the run stops (resumable).
+  void emergencyStop() { emergency_stop_ = true; }
+  /// Stop after the evaluation in flight.
+  void requestStop() { stop_ = true; }
+  void signalFall() { operator_fall_ = true; }
+  void clearFall() { operator_fall_ = false; }
+
+ public slots:
+  /// Creates a run from a config text and evolves it on the robot at `ports`.
+  void start(const QString& config_text, const QString& source, const QString& run_path,
+             const dyret::hw::HardwarePorts& ports, bool lockstep);
+  /// Continues a robot run.
+  void resume(const QString& run_path, const dyret::hw::HardwarePorts& ports, bool lockstep);
+
+ signals:
+  void reading(const dyret::SupervisedReading& reading);
+  void progress(int evaluations, int total);
+  void stopped(const QString& run_path, bool finished, const QString& why);
+  void failed(const QString& message);
+
+ private:
+  void run(const QString& run_path, const std::function<std::unique_ptr<RunSession>()>& open);
+  BackendFactory factory(const hw::HardwarePorts& ports, bool lockstep);
+
+  PanelOperator& operator_;
+  std::atomic<bool> emergency_stop_{false};
+  std::atomic<bool> operator_fall_{false};
+  std::atomic<bool> stop_{false};
+  hw::SupervisedRobotBackend* backend_{nullptr};
+  std::chrono::steady_clock::time_point last_reading_{};
+};
+
+}  // namespace dyret
+
+Q_DECLARE_METATYPE(dyret::hw::HardwarePorts)
