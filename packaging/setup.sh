@@ -29,7 +29,7 @@ packages=(
 )
 if [[ "$build_gui" == "ON" ]]; then
   packages+=(
-    qtbase5-dev libqt5opengl5-dev libqt5svg5-dev libqt5serialport5-dev libqwt-qt5-dev
+    qtbase5-dev libqt5opengl5-dev libqt5svg5-dev libqwt-qt5-dev
     libgl-dev libglu1-mesa-dev libgl1-mesa-dri
   )
 fi

@@ -39,6 +39,33 @@ std::string_view walkEndName(WalkEnd end) {
   return "timeout";
 }
 
+void sumWalks(EvaluationResult& result) {
+  for (const WalkMeasurement& w : result.walks) {
+    result.distance_m += w.distance_m;
+    result.duration_s += w.duration_s;
+    result.energy_j += w.energy_j;
+    result.max_tilt_rad = std::max(result.max_tilt_rad, w.max_tilt_rad);
+  }
+}
+
+void scoreUprightWalks(EvaluationResult& result, double mass_kg) {
+  result.status = EvaluationStatus::kOk;
+  result.ended_by = WalkEnd::kDistance;
+  double speed = 0.0;
+  double stability = 0.0;
+  for (const WalkMeasurement& w : result.walks) {
+    speed += w.speed_m_per_min;
+    stability += w.stability;
+    if (w.ended_by == WalkEnd::kTimeout) {
+      result.ended_by = WalkEnd::kTimeout;
+    }
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(result.walks.size(), 1));
+  result.speed_m_per_min = speed / n;
+  result.stability = stability / n;
+  result.cost_of_transport = costOfTransport(result.energy_j, mass_kg, result.distance_m);
+}
+
 namespace {
 
 /// Runs the control loop of one evaluation: foot targets every control tick, physics steps in
@@ -219,12 +246,7 @@ class EvaluationRun {
   void finish(EvaluationResult& result) {
     result.sim_steps = steps_;
     result.samples = std::move(samples_);
-    for (const WalkMeasurement& w : result.walks) {
-      result.distance_m += w.distance_m;
-      result.duration_s += w.duration_s;
-      result.energy_j += w.energy_j;
-      result.max_tilt_rad = std::max(result.max_tilt_rad, w.max_tilt_rad);
-    }
+    sumWalks(result);
     if (diverged_) {
       result = EvaluationResult{};
       result.status = EvaluationStatus::kInvalid;
@@ -243,22 +265,7 @@ class EvaluationRun {
       result.cost_of_transport.reset();
       return;
     }
-    result.status = EvaluationStatus::kOk;
-    result.ended_by = WalkEnd::kDistance;
-    double speed = 0.0;
-    double stability = 0.0;
-    for (const WalkMeasurement& w : result.walks) {
-      speed += w.speed_m_per_min;
-      stability += w.stability;
-      if (w.ended_by == WalkEnd::kTimeout) {
-        result.ended_by = WalkEnd::kTimeout;
-      }
-    }
-    const double n = static_cast<double>(std::max<std::size_t>(result.walks.size(), 1));
-    result.speed_m_per_min = speed / n;
-    result.stability = stability / n;
-    result.cost_of_transport =
-        costOfTransport(result.energy_j, model_.totalMassKg(), result.distance_m);
+    scoreUprightWalks(result, model_.totalMassKg());
   }
 
   const RobotModel& model_;

@@ -83,6 +83,12 @@ struct EvaluationResult {
   std::vector<SensorSample> samples;  ///< only with EvaluationEnvironment::keep_samples
 };
 
+/// Adds up the walks' distance, duration, energy and largest tilt into the result.
+void sumWalks(EvaluationResult& result);
+/// Scores summed walks that all ended upright, as every backend does: speed and stability
+/// averaged over the walks, cost of transport over all of them.
+void scoreUprightWalks(EvaluationResult& result, double mass_kg);
+
 /// Watches an evaluation (the 3D view replaying an individual); called every control tick.
 using EvaluationObserver = std::function<void(const PhysicsWorld&, const SensorSuite&)>;
 

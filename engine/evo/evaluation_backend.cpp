@@ -27,6 +27,23 @@ std::vector<double> dyretObjectives(const EvaluationResult& result,
   return values;
 }
 
+EvaluationOutcome dyretOutcome(const EvaluationResult& result, const ExperimentConfig& config) {
+  EvaluationOutcome outcome;
+  outcome.status = result.status;
+  outcome.reason = result.reason;
+  outcome.objectives = dyretObjectives(result, config);
+  outcome.measurements = {{"speed_m_per_min", result.speed_m_per_min},
+                          {"stability", result.stability},
+                          {"distance_m", result.distance_m},
+                          {"duration_s", result.duration_s},
+                          {"energy_j", result.energy_j},
+                          {"max_tilt_rad", result.max_tilt_rad}};
+  if (result.cost_of_transport) {
+    outcome.measurements["cost_of_transport"] = *result.cost_of_transport;
+  }
+  return outcome;
+}
+
 namespace {
 
 /// Runs `work(i)` for every request on a pool of threads, reporting each as it finishes (the
@@ -86,22 +103,10 @@ class SimulationBackend : public EvaluationBackend {
           const Candidate candidate = config_.genome.decode(requests[i].genes);
           const EvaluationResult result = evaluateInSimulation(
               model_, candidate, protocol_, environment_, requests[i].noise_seed);
-          EvaluationOutcome outcome;
-          outcome.status = result.status;
-          outcome.reason = result.reason;
-          outcome.objectives = dyretObjectives(result, config_);
+          EvaluationOutcome outcome = dyretOutcome(result, config_);
           outcome.wall_s = result.wall_s;
           outcome.samples = result.samples;
-          outcome.measurements = {{"speed_m_per_min", result.speed_m_per_min},
-                                  {"stability", result.stability},
-                                  {"distance_m", result.distance_m},
-                                  {"duration_s", result.duration_s},
-                                  {"energy_j", result.energy_j},
-                                  {"max_tilt_rad", result.max_tilt_rad},
-                                  {"sim_steps", double(result.sim_steps)}};
-          if (result.cost_of_transport) {
-            outcome.measurements["cost_of_transport"] = *result.cost_of_transport;
-          }
+          outcome.measurements["sim_steps"] = double(result.sim_steps);
           return outcome;
         },
         done);

@@ -51,4 +51,7 @@ std::unique_ptr<EvaluationBackend> makeSimulationBackend(const ExperimentConfig&
 /// transport counts as the reference's worst value).
 std::vector<double> dyretObjectives(const EvaluationResult& result, const ExperimentConfig& config);
 
+/// What any DyRET backend reports of a result: status, reason, objectives and the raw figures.
+EvaluationOutcome dyretOutcome(const EvaluationResult& result, const ExperimentConfig& config);
+
 }  // namespace dyret

@@ -279,25 +279,8 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
     }
     // 6. Score as the simulation does.
     setStep(SupervisorStep::kScore, "scoring");
-    result.status = EvaluationStatus::kOk;
-    result.ended_by = WalkEnd::kDistance;
-    double speed = 0.0;
-    double stability = 0.0;
-    for (const WalkMeasurement& w : result.walks) {
-      speed += w.speed_m_per_min;
-      stability += w.stability;
-      result.distance_m += w.distance_m;
-      result.duration_s += w.duration_s;
-      result.energy_j += w.energy_j;
-      result.max_tilt_rad = std::max(result.max_tilt_rad, w.max_tilt_rad);
-      if (w.ended_by == WalkEnd::kTimeout)
-        result.ended_by = WalkEnd::kTimeout;
-    }
-    const double n = double(std::max<std::size_t>(result.walks.size(), 1));
-    result.speed_m_per_min = speed / n;
-    result.stability = stability / n;
-    result.cost_of_transport =
-        costOfTransport(result.energy_j, model_.totalMassKg(), result.distance_m);
+    sumWalks(result);
+    scoreUprightWalks(result, model_.totalMassKg());
     return {End::kScored, "", result};
   } catch (const HardwareError& e) {
     return {End::kProblem, std::string("link lost: ") + e.what(), {}};

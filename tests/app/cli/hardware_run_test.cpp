@@ -20,6 +20,7 @@
 #include "engine/hw/pseudo_terminal.h"
 #include "engine/store/run_store.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/run_outcome.h"
 
 extern char** environ;
 
@@ -93,19 +94,6 @@ std::filesystem::path writeFile(const std::filesystem::path& path, const std::st
   return path;
 }
 
-/// The final population's ids and objectives and the hypervolumes.
-std::string outcome(const std::filesystem::path& run) {
-  const CliRun report = cli("report " + run.string() + " --json");
-  EXPECT_EQ(report.exit_code, 0) << report.err;
-  const auto json = nlohmann::json::parse(report.out);
-  nlohmann::json summary;
-  summary["final_hypervolume"] = json["final_hypervolume"];
-  for (const auto& g : json["generations"])
-    summary["hypervolumes"].push_back(g["hypervolume"]);
-  summary["population"] = json["generations"].back()["population"];
-  return summary.dump();
-}
-
 std::vector<StoredEvent> events(const std::filesystem::path& run) {
   return RunStore::open(run, true)->events();
 }
@@ -143,7 +131,7 @@ TEST(HardwareRuns, ScriptedFaultsOnAP3RunAreAccountedForAndChangeNothing) {
     const CliRun run = cli("evolve " + preset + " --out " + (dir / "clean.db").string() +
                            emulator.ports() + " --operator-script " + op.string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    clean_outcome = outcome(dir / "clean.db");
+    clean_outcome = test::runOutcome(dir / "clean.db");
   }
   Emulator emulator(dir,
                     "  - {kind: fall, at_evaluation: 3}\n"
@@ -155,7 +143,7 @@ TEST(HardwareRuns, ScriptedFaultsOnAP3RunAreAccountedForAndChangeNothing) {
   const auto summary = nlohmann::json::parse(run.out);
   EXPECT_TRUE(summary["finished"].get<bool>());
   EXPECT_EQ(summary["evaluations"], 64);
-  EXPECT_EQ(outcome(dir / "faulty.db"), clean_outcome);
+  EXPECT_EQ(test::runOutcome(dir / "faulty.db"), clean_outcome);
 
   const auto stats = emulator.stats();
   EXPECT_EQ(stats["faults_fired"].size(), 3U) << stats.dump();
@@ -238,7 +226,7 @@ TEST(HardwareRuns, AKillDuringAWalkResumesWithTheInterruptedIndividual) {
   }
   EXPECT_TRUE(interrupted);
   EXPECT_EQ(first_after_resume, in_flight);
-  EXPECT_EQ(outcome(dir / "killed.db"), outcome(dir / "whole.db"));
+  EXPECT_EQ(test::runOutcome(dir / "killed.db"), test::runOutcome(dir / "whole.db"));
 }
 
 // Junk and flipped bytes on every port for 2 s in the middle of a run: the host skips, retries
@@ -256,14 +244,14 @@ TEST(HardwareRuns, GarbageOnEveryPortNeverCrashesOrCorruptsARun) {
     const CliRun run = cli("evolve " + config.string() + " --out " + (dir / "clean.db").string() +
                            emulator.ports() + " --operator-script " + op.string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    clean_outcome = outcome(dir / "clean.db");
+    clean_outcome = test::runOutcome(dir / "clean.db");
   }
   {
     Emulator emulator(dir, "  - {kind: noise, at_evaluation: 2, seconds: 2}\n");
     const CliRun run = cli("evolve " + config.string() + " --out " + (dir / "noisy.db").string() +
                            emulator.ports() + " --operator-script " + op.string());
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_EQ(outcome(dir / "noisy.db"), clean_outcome);
+    EXPECT_EQ(test::runOutcome(dir / "noisy.db"), clean_outcome);
     expectEveryAttemptAccountedFor(events(dir / "noisy.db"));
     const auto stats = emulator.stats();
     EXPECT_EQ(stats["faults_fired"].size(), 1U);

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "tests/support/cli_runner.h"
+#include "tests/support/run_outcome.h"
 #include "tests/support/test_paths.h"
 
 extern char** environ;
@@ -30,20 +31,6 @@ std::filesystem::path writeConfig(const std::filesystem::path& dir, const std::s
   const auto path = dir / name;
   std::ofstream(path) << "format: dyret-experiment/1\n" << body;
   return path;
-}
-
-/// The final population's ids and objectives, and the hypervolumes, from report --json.
-std::string outcome(const std::filesystem::path& run) {
-  const CliRun report = cli("report " + run.string() + " --json");
-  EXPECT_EQ(report.exit_code, 0) << report.err;
-  const auto json = nlohmann::json::parse(report.out);
-  nlohmann::json summary;
-  summary["final_hypervolume"] = json["final_hypervolume"];
-  for (const auto& g : json["generations"]) {
-    summary["hypervolumes"].push_back(g["hypervolume"]);
-  }
-  summary["population"] = json["generations"].back()["population"];
-  return summary.dump();
 }
 
 TEST(CliRuns, EvolveReportAndRefuseToOverwrite) {
@@ -78,7 +65,7 @@ TEST(CliRuns, EvolveReportAndRefuseToOverwrite) {
   ASSERT_EQ(cli("evolve " + config.string() + " --out " + (dir / "z2.db").string() + " --threads 2")
                 .exit_code,
             0);
-  EXPECT_EQ(outcome(dir / "z.db"), outcome(dir / "z2.db"));
+  EXPECT_EQ(test::runOutcome(dir / "z.db"), test::runOutcome(dir / "z2.db"));
 }
 
 TEST(CliRuns, BadInputExitsTwo) {
@@ -133,7 +120,7 @@ TEST(CliRuns, KilledRunsResumeToTheSameFinalPopulation) {
       "problem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 3\nseed: 7\nthreads: 1\n");
   ASSERT_EQ(cli("evolve " + config.string() + " --out " + (dir / "whole.db").string()).exit_code,
             0);
-  const std::string expected = outcome(dir / "whole.db");
+  const std::string expected = test::runOutcome(dir / "whole.db");
   int resumed_mid_run = 0;
   for (int delay_ms : {600, 1300, 2100}) {
     const auto run = dir / ("killed-" + std::to_string(delay_ms) + ".db");
@@ -146,7 +133,7 @@ TEST(CliRuns, KilledRunsResumeToTheSameFinalPopulation) {
     const CliRun resumed = cli("resume " + run.string());
     ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
     resumed_mid_run += killed ? 1 : 0;
-    EXPECT_EQ(outcome(run), expected) << "killed after " << delay_ms << " ms";
+    EXPECT_EQ(test::runOutcome(run), expected) << "killed after " << delay_ms << " ms";
   }
   EXPECT_GE(resumed_mid_run, 2);
 }
