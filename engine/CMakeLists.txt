@@ -68,6 +68,7 @@ target_sources(dyret_engine PRIVATE
   hw/pose_stream.cpp
   hw/pseudo_terminal.cpp
   hw/robot_emulator.cpp
+  hw/robot_pose_scene.cpp
   hw/rosserial_protocol.cpp
   hw/safety_gates.cpp
   hw/servo_bus.cpp

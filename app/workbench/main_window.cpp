@@ -186,6 +186,19 @@ void MainWindow::buildDocks() {
   });
   connect(robot_supervisor_, &RobotDock::message, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
+  // During a robot run the 3D view shows the robot as measured and the leg sliders follow it.
+  connect(robot_supervisor_, &RobotDock::robotScene, this,
+          [this](const SceneSnapshot& scene, const LiveReadout& readout) {
+            showing_robot_ = true;
+            view_->showScene(scene, readout);
+            try {
+              morphology_panel_->setMorphology(
+                  Morphology::perLeg(readout.extensions, MorphologyLimits::fromModel(*robot_)));
+            } catch (const Error&) {
+            }
+            morphology_panel_->setMeasured(readout.extensions);
+          });
+  connect(robot_supervisor_, &RobotDock::runFinished, this, [this] { showing_robot_ = false; });
   feasibility_dock->raise();
   resizeDocks({feasibility_dock, evolution_dock}, {420, 980}, Qt::Horizontal);
   const auto apply = [this](const GaitParams& gait) {
@@ -294,9 +307,11 @@ void MainWindow::startSimulation() {
   worker_->moveToThread(&simulation_thread_);
   connect(&simulation_thread_, &QThread::started, worker_, &SimulationWorker::start);
   connect(&simulation_thread_, &QThread::finished, worker_, &QObject::deleteLater);
-  connect(worker_, &SimulationWorker::frame, view_, &RobotView::showScene);
   connect(worker_, &SimulationWorker::frame, this,
-          [this](const SceneSnapshot&, const LiveReadout& readout) {
+          [this](const SceneSnapshot& scene, const LiveReadout& readout) {
+            if (showing_robot_)
+              return;  // the robot run's view has the screen
+            view_->showScene(scene, readout);
             morphology_panel_->setMeasured(readout.extensions);
           });
   connect(worker_, &SimulationWorker::failed, this,

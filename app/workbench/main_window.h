@@ -79,6 +79,7 @@ class MainWindow : public QMainWindow {
   SplineEditor* spline_{nullptr};
   EvolutionDock* evolution_{nullptr};
   RobotDock* robot_supervisor_{nullptr};
+  bool showing_robot_{false};
   QMenu* recent_menu_{nullptr};
   QUndoStack* undo_{nullptr};
   GaitParams shown_gait_{HighLevelGait{}};

@@ -76,6 +76,7 @@ RobotDock::RobotDock(QWidget* parent)
     emit message(tr("EMERGENCY STOP: torque off"));
   });
   connect(worker_, &RobotRunWorker::reading, panel_, &SupervisorPanel::showReading);
+  connect(worker_, &RobotRunWorker::scene, this, &RobotDock::robotScene);
   connect(worker_, &RobotRunWorker::stopped, this,
           [this](const QString& path, bool finished, const QString& why) {
             setRunning(false);
@@ -130,6 +131,8 @@ void RobotDock::setPorts(const hw::HardwarePorts& p, bool lockstep) {
 }
 
 void RobotDock::setRunning(bool running) {
+  if (running_ && !running)
+    emit runFinished();
   running_ = running;
   start_->setEnabled(!running);
   resume_->setEnabled(!running);

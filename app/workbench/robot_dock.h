@@ -4,6 +4,8 @@
 #include <QWidget>
 
 #include "engine/hw/hardware_robot.h"
+#include "engine/sim/scene_snapshot.h"
+#include "engine/sim/simulation.h"
 
 class QCheckBox;
 class QLineEdit;
@@ -39,6 +41,9 @@ class RobotDock : public QWidget {
   /// A robot run file is being written (show it in the evolution dock).
   void runOpened(const QString& path);
   void message(const QString& text);
+  /// The robot as measured, while a robot run is on; runFinished() when it ends.
+  void robotScene(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);
+  void runFinished();
 
  private:
   void setRunning(bool running);

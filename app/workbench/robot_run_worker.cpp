@@ -4,6 +4,7 @@
 #include "engine/core/error.h"
 #include "engine/hw/hardware_backend.h"
 #include "engine/hw/interrupted_attempts.h"
+#include "engine/hw/robot_pose_scene.h"
 #include "engine/io/experiment_config.h"
 
 namespace dyret {
@@ -89,6 +90,12 @@ void RobotRunWorker::run(const QString& run_path,
       const double elapsed = std::chrono::duration<double>(now - started).count();
       s.seconds_per_evaluation = done > done_at_start ? elapsed / (done - done_at_start) : 0.0;
       emit reading(s);
+      LiveReadout readout;
+      readout.time_s = r.time_s;
+      readout.power_w = r.power_w;
+      readout.extensions = r.leg_length_mm;
+      readout.walking = supervisor.step() == hw::SupervisorStep::kWalk;
+      emit scene(hw::sceneOfReading(*session->model, r), readout);
     });
     std::string why;
     try {

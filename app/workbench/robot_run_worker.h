@@ -10,6 +10,8 @@
 #include "engine/hw/hardware_robot.h"
 #include "engine/hw/robot_backend.h"
 #include "engine/model/morphology.h"
+#include "engine/sim/scene_snapshot.h"
+#include "engine/sim/simulation.h"
 #include "engine/store/run_session.h"
 #include "widgets/supervisor_panel.h"
 
@@ -40,6 +42,8 @@ class RobotRunWorker : public QObject {
 
  signals:
   void reading(const dyret::SupervisedReading& reading);
+  /// The robot as its servo angles, leg lengths and IMU say it stands (for the 3D view).
+  void scene(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);
   void progress(int evaluations, int total);
   void stopped(const QString& run_path, bool finished, const QString& why);
   void failed(const QString& message);

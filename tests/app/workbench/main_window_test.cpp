@@ -20,8 +20,12 @@
 
 #include <QUndoStack>
 #include "app/workbench/evolution_dock.h"
+#include "app/workbench/panel_operator.h"
+#include "app/workbench/robot_dock.h"
+#include "engine/model/urdf_loader.h"
 #include "engine/store/run_report_builder.h"
 #include "engine/store/run_session.h"
+#include "tests/support/emulator_thread.h"
 #include "widgets/pareto_plot.h"
 
 class MainWindowTest : public QObject {
@@ -130,6 +134,47 @@ class MainWindowTest : public QObject {
     QVERIFY(window.gaitPanel()->gait() == expected.gait);
     QVERIFY(window.morphologyPanel()->morphology() == expected.morphology);
     QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->readout().time_s > 0.5, 10000);
+  }
+
+  // A supervised run on the (emulated) robot from the window: the 3D view shows the robot as
+  // measured, the leg sliders follow the measured lengths, the evolution dock shows the run.
+  void aRobotRunShowsTheMeasuredRobot() {
+    const dyret::RobotModel model =
+        dyret::loadRobotModel(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    dyret::test::EmulatorThread emulator(model);
+    const QString dir = QDir::tempPath() + "/dyret-test-gui-robot-run";
+    QDir(dir).removeRecursively();
+    QDir().mkpath(dir);
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    dyret::RobotDock* dock = window.robotDock();
+    dock->setPorts(emulator.ports(), true);
+    dock->startRun(
+        "format: dyret-experiment/1\nprotocol: p4\npopulation: 2\ngenerations: 1\nseed: 4\n"
+        "morphology_genes: all\n",
+        "tiny.yaml", dir + "/robot.db");
+    bool saw_lengths = false;
+    QElapsedTimer clock;
+    clock.start();
+    while (dock->running() && clock.elapsed() < 60000) {
+      const dyret::PanelOperator::Question q = dock->panelOperator()->pending();
+      if (q == dyret::PanelOperator::Question::kReady) {
+        // Standing at the start line: the sliders show the legs' measured lengths.
+        const double femur = window.morphologyPanel()->morphology().legs()[0].femur_mm;
+        saw_lengths = saw_lengths || femur > 0.5;
+        dock->panelOperator()->answer("ready");
+      } else if (q == dyret::PanelOperator::Question::kFall) {
+        dock->panelOperator()->answer("fallen");
+      } else if (q == dyret::PanelOperator::Question::kProblem) {
+        dock->panelOperator()->answer("resume");
+      }
+      QTest::qWait(20);
+    }
+    QVERIFY(!dock->running());
+    QVERIFY(saw_lengths);
+    QTRY_COMPARE_WITH_TIMEOUT(window.evolutionDock()->runPath(), dir + "/robot.db", 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(window.evolutionDock()->plot()->pointCount(), std::size_t(2), 10000);
   }
 
   void reportsAnUnreadableRobotInTheWindow() {

@@ -6,43 +6,16 @@
 #include <QDir>
 #include <QPushButton>
 #include <QtTest>
-#include <atomic>
-#include <thread>
 
 #include "app/workbench/panel_operator.h"
-#include "engine/hw/robot_emulator.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_store.h"
+#include "tests/support/emulator_thread.h"
 #include "widgets/supervisor_panel.h"
 
 namespace {
 
-class EmulatorThread {
- public:
-  explicit EmulatorThread(const dyret::RobotModel& model) {
-    dyret::hw::EmulatorOptions options;
-    options.actuator_speed_mm_per_s = 25.0;
-    emulator_ = std::make_unique<dyret::hw::RobotEmulator>(model, options);
-    thread_ = std::thread([this] { emulator_->run(stop_); });
-  }
-  ~EmulatorThread() {
-    stop_ = true;
-    thread_.join();
-  }
-  dyret::hw::HardwarePorts ports() const {
-    dyret::hw::HardwarePorts p;
-    p.servo = emulator_->servoPort();
-    p.board = emulator_->boardPort();
-    p.imu = emulator_->imuPort();
-    p.pose = "tcp://127.0.0.1:" + std::to_string(emulator_->posePort());
-    return p;
-  }
-
- private:
-  std::unique_ptr<dyret::hw::RobotEmulator> emulator_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
+using dyret::test::EmulatorThread;
 
 const char* kTinyConfig =
     "format: dyret-experiment/1\nprotocol: p4\npopulation: 2\ngenerations: 1\nseed: 4\n";

@@ -11,40 +11,13 @@
 #include "engine/io/gait_file.h"
 #include "engine/io/operator_script.h"
 #include "engine/model/urdf_loader.h"
+#include "tests/support/emulator_thread.h"
 #include "tests/support/test_paths.h"
 
 namespace dyret::hw {
 namespace {
 
-/// An emulator serving on its own thread for the length of a test.
-class EmulatorThread {
- public:
-  EmulatorThread(const RobotModel& model, std::vector<EmulatorFault> faults = {}) {
-    EmulatorOptions options;
-    options.actuator_speed_mm_per_s = 25.0;
-    options.faults = std::move(faults);
-    emulator_ = std::make_unique<RobotEmulator>(model, options);
-    thread_ = std::thread([this] { emulator_->run(stop_); });
-  }
-  ~EmulatorThread() {
-    stop_ = true;
-    thread_.join();
-  }
-  HardwarePorts ports() const {
-    HardwarePorts p;
-    p.servo = emulator_->servoPort();
-    p.board = emulator_->boardPort();
-    p.imu = emulator_->imuPort();
-    p.pose = "tcp://127.0.0.1:" + std::to_string(emulator_->posePort());
-    return p;
-  }
-  const EmulatorStats& stats() const { return emulator_->stats(); }
-
- private:
-  std::unique_ptr<RobotEmulator> emulator_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
+using test::EmulatorThread;
 
 Candidate baseGait() {
   const GaitFile file = loadGaitFile(test::gaitPreset("p2-base"));
@@ -83,11 +56,12 @@ TEST(EmulatedRobot, ASupervisedEvaluationWalksScoresAndRepeatsExactly) {
   EXPECT_GT(a.distance_m, 0.1);
   EXPECT_EQ(a.speed_m_per_min, b.speed_m_per_min);
   EXPECT_EQ(a.stability, b.stability);
-  EXPECT_EQ(emulator.stats().joint_goals_outside_limits, 0);
-  EXPECT_EQ(emulator.stats().joint_goals_too_fast, 0);
-  EXPECT_EQ(emulator.stats().leg_lengths_out_of_range, 0);
+  const EmulatorStats& stats = emulator.stopAndStats();
+  EXPECT_EQ(stats.joint_goals_outside_limits, 0);
+  EXPECT_EQ(stats.joint_goals_too_fast, 0);
+  EXPECT_EQ(stats.leg_lengths_out_of_range, 0);
   // Torque on at the first attempt, then once per walk at the start line.
-  EXPECT_EQ(emulator.stats().placements, 3);
+  EXPECT_EQ(stats.placements, 3);
   EXPECT_GT(supervisor.gate().counts().clamped_to_limits, 0);  // the P2 gait bends past 1.57 rad
 }
 
@@ -120,7 +94,7 @@ EvaluationResult superviseOnce(const std::vector<EmulatorFault>& faults,
       [&](const std::string& kind, std::int64_t, const std::string&) { kinds.push_back(kind); });
   const EvaluationResult result = supervisor.evaluate(baseGait(), 1);
   if (stats)
-    *stats = emulator.stats();
+    *stats = emulator.stopAndStats();
   return result;
 }
 
@@ -208,6 +182,35 @@ TEST(EmulatedRobot, TheEmergencyStopTurnsTorqueOffAndStopsTheRun) {
       &estop);
   EXPECT_THROW(supervisor.evaluate(baseGait(), 1), SupervisorStopped);
   EXPECT_EQ(kinds.back(), "emergency_stop");
+}
+
+}  // namespace
+}  // namespace dyret::hw
+
+#include "engine/hw/robot_pose_scene.h"
+
+namespace dyret::hw {
+namespace {
+
+TEST(RobotPoseScene, TheViewShowsTheMeasuredLegsTiltAndPlace) {
+  const RobotModel model = loadRobotModel(test::bundledUrdf());
+  RobotReading r;
+  r.leg_length_mm.fill({20.0, 60.0});
+  for (LegAngles& a : r.joint_angles)
+    a = {0.1, 0.4, -0.9};
+  ImuSample tilted;
+  tilted.attitude.roll_rad = 0.2;
+  r.imu.push_back(tilted);
+  r.position_m = Eigen::Vector3d(0.3, 1.2, 0.4);
+  const SceneSnapshot scene = sceneOfReading(model, r);
+  EXPECT_FALSE(scene.shapes.empty());
+  EXPECT_NEAR(scene.base_pose.translation().y(), 1.2, 1e-5);  // Bullet is single precision
+  r.imu.clear();
+  const SceneSnapshot straight = sceneOfReading(model, r);
+  EXPECT_GT((scene.base_pose.linear() - straight.base_pose.linear()).norm(), 0.1);
+  r.leg_length_mm.fill({0.0, 0.0});
+  const SceneSnapshot short_legs = sceneOfReading(model, r);
+  EXPECT_LT(short_legs.base_pose.translation().z(), straight.base_pose.translation().z());
 }
 
 }  // namespace
