@@ -5,6 +5,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QShortcut>
 #include <QVBoxLayout>
@@ -45,6 +46,8 @@ SupervisorPanel::SupervisorPanel(QWidget* parent)
       estop_(bigButton(tr("E-STOP"), tr("Esc"), this)),
       distance_(new QDoubleSpinBox(this)),
       distance_ok_(new QPushButton(tr("Distance walked"), this)),
+      note_(new QLineEdit(this)),
+      note_ok_(new QPushButton(tr("Attach note"), this)),
       imu_(new QLabel(this)),
       link_(new QLabel(this)),
       timing_(new QLabel(this)) {
@@ -79,6 +82,11 @@ SupervisorPanel::SupervisorPanel(QWidget* parent)
   distance_row->addWidget(distance_ok_);
   distance_row->addStretch(1);
   layout->addLayout(distance_row);
+  auto* note_row = new QHBoxLayout;
+  note_->setPlaceholderText(tr("A note on this evaluation (slipped on the tape, ...)"));
+  note_row->addWidget(note_, 1);
+  note_row->addWidget(note_ok_);
+  layout->addLayout(note_row);
 
   auto* servo_box = new QGroupBox(tr("Servos (temperature, voltage)"), this);
   auto* servo_grid = new QGridLayout(servo_box);
@@ -121,12 +129,23 @@ SupervisorPanel::SupervisorPanel(QWidget* parent)
   connect(distance_ok_, &QPushButton::clicked, this,
           [this] { answer(QString::number(distance_->value(), 'f', 3)); });
   connect(fell_, &QPushButton::clicked, this, &SupervisorPanel::fellPressed);
+  const auto attach = [this] {
+    if (!note_->text().trimmed().isEmpty() && running_) {
+      emit noteAdded(note_->text().trimmed());
+      note_->clear();
+    }
+  };
+  connect(note_ok_, &QPushButton::clicked, this, attach);
+
   connect(estop_, &QPushButton::clicked, this, &SupervisorPanel::emergencyStopPressed);
   // Shortcuts work anywhere in the window: the operator's eyes are on the robot.
   const auto shortcut = [this](const QKeySequence& key, QPushButton* b) {
     auto* s = new QShortcut(key, this);
     s->setContext(Qt::WindowShortcut);
-    connect(s, &QShortcut::activated, b, [b] {
+    connect(s, &QShortcut::activated, b, [this, b] {
+      // Typing a note is not pressing buttons (the E-stop works always).
+      if (note_->hasFocus() && b != estop_)
+        return;
       if (b->isEnabled())
         b->click();
     });
@@ -141,6 +160,10 @@ SupervisorPanel::SupervisorPanel(QWidget* parent)
   shortcut(Qt::Key_Escape, estop_);
   setLinkStatus(tr("not connected"), false);
   updateButtons();
+}
+
+QLineEdit* SupervisorPanel::noteField() const {
+  return note_;
 }
 
 QPushButton* SupervisorPanel::button(const QString& name) const {
@@ -194,6 +217,7 @@ void SupervisorPanel::updateButtons() {
   distance_ok_->setEnabled(question_ == kDistance);
   fell_->setEnabled(running_ && question_ == kNone);
   estop_->setEnabled(running_);
+  note_ok_->setEnabled(running_);
 }
 
 void SupervisorPanel::setLinkStatus(const QString& status, bool ok) {

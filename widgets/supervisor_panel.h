@@ -8,6 +8,7 @@
 
 class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
 class QPushButton;
 
 namespace dyret {
@@ -46,12 +47,16 @@ class SupervisorPanel : public QWidget {
   QString stepText() const;
   int readingsShown() const { return readings_shown_; }
   QPushButton* button(const QString& name) const;
+  QLineEdit* noteField() const;
+  QPushButton* noteButton() const { return note_ok_; }
 
  signals:
   /// "ready", "retry", "fallen", "discard", "resume", or a distance in metres.
   void answered(const QString& answer);
   void fellPressed();
   void emergencyStopPressed();
+  /// The operator's note for the evaluation in progress.
+  void noteAdded(const QString& text);
 
  private:
   void answer(const QString& text);
@@ -69,6 +74,8 @@ class SupervisorPanel : public QWidget {
   QPushButton* estop_;
   QDoubleSpinBox* distance_;
   QPushButton* distance_ok_;
+  QLineEdit* note_;
+  QPushButton* note_ok_;
   std::array<QLabel*, 12> servos_{};
   std::array<QLabel*, 4> legs_{};
   QLabel* imu_;

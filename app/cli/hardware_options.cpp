@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/cli/cli_support.h"
 #include "app/cli/terminal_operator.h"
 #include "engine/core/error.h"
 #include "engine/hw/hardware_robot.h"
@@ -18,6 +19,12 @@ void HardwareCliOptions::addTo(CLI::App& command) {
                      "tcp://HOST:PORT of a pose stream; without it the operator measures");
   command.add_option("--operator-script", operator_script,
                      "answers to the operator's prompts (dyret-operator/1); default: the terminal");
+  command.add_option("--overheat-c", overheat_c,
+                     "a servo above this invalidates the attempt (C, 40..80; default 70)");
+  command.add_option("--cooldown-c", cooldown_c,
+                     "then rest limp until every servo is below this (C, 20..70; default 50)");
+  command.add_flag("--hold-after-fall", hold_after_fall,
+                   "hold the last pose after a fall instead of going limp");
   command.add_flag("--lockstep", lockstep,
                    "step with an emulated robot (dyret-cli robot-emulator) instead of real time");
 }
@@ -43,6 +50,12 @@ BackendFactory HardwareCliOptions::factory(const std::atomic<bool>* emergency_st
     if (value->empty()) {
       throw ConfigError(std::string(name) + ": required with --backend hardware");
     }
+  }
+  checkRange(overheat_c, 40.0, 80.0, "--overheat-c", "C");
+  checkRange(cooldown_c, 20.0, 70.0, "--cooldown-c", "C");
+  if (cooldown_c >= overheat_c) {
+    throw ConfigError("--cooldown-c: " + std::to_string(int(cooldown_c)) +
+                      " C must be below --overheat-c (" + std::to_string(int(overheat_c)) + " C)");
   }
   if (!pose.empty() && pose.rfind("tcp://", 0) != 0) {
     throw ConfigError("--pose: '" + pose + "' is not tcp://HOST:PORT");
@@ -73,8 +86,9 @@ BackendFactory HardwareCliOptions::factory(const std::atomic<bool>* emergency_st
     } else {
       op = std::make_unique<TerminalOperator>();
     }
-    auto supervised = std::make_unique<hw::SupervisedRobotBackend>(config, model, std::move(robot),
-                                                                   std::move(op), emergency_stop);
+    const hw::SupervisorSettings settings{self.overheat_c, self.cooldown_c, !self.hold_after_fall};
+    auto supervised = std::make_unique<hw::SupervisedRobotBackend>(
+        config, model, std::move(robot), std::move(op), emergency_stop, settings);
     if (created)
       *created = supervised.get();
     return supervised;

@@ -18,6 +18,9 @@ struct HardwareCliOptions {
   std::string backend{"simulation"};
   std::string servo_port, board_port, imu_port, pose, operator_script;
   bool lockstep{false};
+  double overheat_c{70.0};
+  double cooldown_c{50.0};
+  bool hold_after_fall{false};
 
   void addTo(CLI::App& command);
   bool hardware() const { return backend == "hardware"; }

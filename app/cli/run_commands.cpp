@@ -241,6 +241,27 @@ void registerRunCommands(CLI::App& app) {
     runToEnd(*session);
   });
 
+  // note
+  struct NoteOptions {
+    std::string run;
+    std::int64_t individual = 0;
+    std::string text;
+  };
+  auto n = std::make_shared<NoteOptions>();
+  CLI::App* note = app.add_subcommand(
+      "note", "Attach an operator's note to an individual of a run (also while it runs)");
+  note->add_option("run", n->run, "run file")->required();
+  note->add_option("--individual", n->individual, "individual id")->required();
+  note->add_option("--text", n->text, "the note")->required();
+  note->callback([n] {
+    if (n->text.empty() || n->text.size() > 2000) {
+      throw ConfigError("--text: a note needs 1..2000 characters");
+    }
+    const auto store = RunStore::open(n->run, false);
+    requireIndividual(*store, n->run, n->individual);
+    store->recordEvent("note", n->individual, n->text);
+  });
+
   // report
   struct ReportOptions {
     std::string run;

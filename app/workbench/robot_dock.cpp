@@ -70,6 +70,8 @@ RobotDock::RobotDock(QWidget* parent)
     operator_->answer(answer);
   });
   connect(panel_, &SupervisorPanel::fellPressed, this, [this] { worker_->signalFall(); });
+  connect(panel_, &SupervisorPanel::noteAdded, this,
+          [this](const QString& text) { worker_->addNote(text); });
   connect(panel_, &SupervisorPanel::emergencyStopPressed, this, [this] {
     worker_->emergencyStop();
     operator_->cancel();

@@ -57,6 +57,11 @@ void RobotRunWorker::resume(const QString& run_path, const hw::HardwarePorts& po
   run(run_path, [&] { return resumeRun(run_path.toStdString(), 1, factory(ports, lockstep)); });
 }
 
+void RobotRunWorker::addNote(const QString& text) {
+  std::lock_guard<std::mutex> lock(notes_mutex_);
+  notes_.push_back(text.toStdString());
+}
+
 void RobotRunWorker::run(const QString& run_path,
                          const std::function<std::unique_ptr<RunSession>()>& open) {
   emergency_stop_ = false;
@@ -81,6 +86,13 @@ void RobotRunWorker::run(const QString& run_path,
     const auto started = std::chrono::steady_clock::now();
     const int done_at_start = done;
     supervisor.setObserver([&](const hw::RobotReading& r, const Morphology& commanded) {
+      {
+        std::lock_guard<std::mutex> lock(notes_mutex_);
+        for (const std::string& note : notes_) {
+          store.recordEvent("note", supervisor.currentIndividual(), note);
+        }
+        notes_.clear();
+      }
       // Ten a second is plenty for a person to read.
       const auto now = std::chrono::steady_clock::now();
       if (now - last_reading_ < std::chrono::milliseconds(100))

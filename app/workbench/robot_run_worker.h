@@ -5,6 +5,8 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <mutex>
+#include <vector>
 
 #include "engine/hw/hardware_backend.h"
 #include "engine/hw/hardware_robot.h"
@@ -32,6 +34,8 @@ class RobotRunWorker : public QObject {
   void requestStop() { stop_ = true; }
   void signalFall() { operator_fall_ = true; }
   void clearFall() { operator_fall_ = false; }
+  /// An operator's note for the individual being evaluated (recorded on the run's thread).
+  void addNote(const QString& text);
 
  public slots:
   /// Creates a run from a config text and evolves it on the robot at `ports`.
@@ -57,6 +61,8 @@ class RobotRunWorker : public QObject {
   std::atomic<bool> operator_fall_{false};
   std::atomic<bool> stop_{false};
   hw::SupervisedRobotBackend* backend_{nullptr};
+  std::mutex notes_mutex_;
+  std::vector<std::string> notes_;
   std::chrono::steady_clock::time_point last_reading_{};
 };
 

@@ -17,9 +17,13 @@ SupervisedRobotBackend::SupervisedRobotBackend(const ExperimentConfig& config,
                                                const RobotModel& model,
                                                std::unique_ptr<RobotBackend> robot,
                                                std::unique_ptr<Operator> op,
-                                               const std::atomic<bool>* emergency_stop)
+                                               const std::atomic<bool>* emergency_stop,
+                                               const SupervisorSettings& settings)
     : config_(config), robot_(std::move(robot)), operator_(std::move(op)) {
   SupervisorOptions options = optionsFor(config);
+  options.limits.overheat_c = settings.overheat_c;
+  options.limits.cooldown_to_c = settings.cooldown_to_c;
+  options.limp_after_fall = settings.limp_after_fall;
   if (!robot_->realTime())
     options.cooldown_poll_s = 0.0;
   supervisor_ = std::make_unique<Supervisor>(

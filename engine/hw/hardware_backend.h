@@ -11,6 +11,14 @@
 
 namespace dyret::hw {
 
+/// What the person running the robot may set beyond the experiment: the temperature gates and
+/// what the robot does after a fall.
+struct SupervisorSettings {
+  double overheat_c{70.0};
+  double cooldown_to_c{50.0};
+  bool limp_after_fall{true};
+};
+
 /// Evolution on a robot: each request is one supervised evaluation, one after the other (there
 /// is one robot). Leg-length changes are slow, so the run orders evaluations to keep them small.
 /// Owns the robot connection, the operator and the supervisor.
@@ -18,7 +26,8 @@ class SupervisedRobotBackend : public EvaluationBackend {
  public:
   SupervisedRobotBackend(const ExperimentConfig& config, const RobotModel& model,
                          std::unique_ptr<RobotBackend> robot, std::unique_ptr<Operator> op,
-                         const std::atomic<bool>* emergency_stop);
+                         const std::atomic<bool>* emergency_stop,
+                         const SupervisorSettings& settings = {});
 
   std::string name() const override { return robot_->name(); }
   bool reconfigurationIsSlow() const override { return true; }

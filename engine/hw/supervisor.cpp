@@ -329,6 +329,12 @@ void Supervisor::recover(const Attempt& problem, std::int64_t individual) {
 EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t individual,
                                       int* attempts_made) {
   int falls = 0;
+  current_individual_ = individual;
+  // Whichever way this ends, nobody is being evaluated afterwards.
+  struct Done {
+    std::atomic<std::int64_t>& id;
+    ~Done() { id = 0; }
+  } done{current_individual_};
   try {
     for (int n = 1;; ++n) {
       if (attempts_made != nullptr)

@@ -61,6 +61,8 @@ class Supervisor {
                             int* attempts_made = nullptr);
 
   SupervisorStep step() const { return step_; }
+  /// The individual being evaluated (0 between evaluations); any thread.
+  std::int64_t currentIndividual() const { return current_individual_; }
   /// The operator saw a fall (a button): the walk stops as if the IMU had seen it.
   void setFallSignal(const std::atomic<bool>* fall) { operator_fall_ = fall; }
   /// Called with every reading, on the supervisor's thread (a GUI forwards it, throttled).
@@ -101,6 +103,7 @@ class Supervisor {
   bool gate_started_{false};
   std::array<LegAngles, 4> ik_angles_{};
   SupervisorStep step_{SupervisorStep::kSetLegLengths};
+  std::atomic<std::int64_t> current_individual_{0};
   std::string last_voltage_warning_;
 };
 

@@ -306,6 +306,11 @@ TEST(HardwareRuns, BadHardwareOptionsAreRefusedByName) {
       {"--backend hardware --servo-port /dev/null --board-port x --imu-port y",
        "not a serial port"},
       {"--backend hardware --servo-port a --board-port b --imu-port c --pose udp://x:1", "--pose"},
+      {"--backend hardware --servo-port a --board-port b --imu-port c --overheat-c 95",
+       "--overheat-c"},
+      {"--backend hardware --servo-port a --board-port b --imu-port c --overheat-c 60 "
+       "--cooldown-c 65",
+       "--cooldown-c"},
       {"--backend hardware --servo-port a --board-port b --imu-port c --operator-script " +
            bad_script.string(),
        "ready"},
@@ -326,6 +331,18 @@ TEST(HardwareRuns, BadHardwareOptionsAreRefusedByName) {
                              " --backend hardware --servo-port a --board-port b --imu-port c");
   EXPECT_EQ(resumed.exit_code, 2);
   EXPECT_NE(resumed.err.find("made with the simulation backend"), std::string::npos) << resumed.err;
+  // Operator notes go to the run's events; an unknown individual is refused.
+  EXPECT_EQ(cli("note " + (dir / "sim.db").string() + " --individual 1 --text 'slipped'").exit_code,
+            0);
+  bool noted = false;
+  for (const auto& e : events(dir / "sim.db")) {
+    noted = noted || (e.kind == "note" && e.individual_id == 1 && e.message == "slipped");
+  }
+  EXPECT_TRUE(noted);
+  const CliRun unknown =
+      cli("note " + (dir / "sim.db").string() + " --individual 999 --text 'slipped'");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("999"), std::string::npos) << unknown.err;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "app/workbench/robot_dock.h"
 
 #include <QDir>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QtTest>
 
@@ -46,6 +47,15 @@ class RobotDockTest : public QObject {
     while (dock.running() && clock.elapsed() < 90000) {
       if (dock.panel()->question() == dyret::SupervisorPanel::kReady) {
         QVERIFY(dock.panel()->button("Ready")->isEnabled());
+        if (readies == 0) {
+          // A note while the robot waits: typing does not press the buttons.
+          dock.panel()->noteField()->setFocus();
+          QTest::keyClicks(dock.panel()->noteField(), "slipped on the tape");
+          QTest::keyClick(dock.panel()->noteField(), Qt::Key_Return);
+          QCOMPARE(dock.panel()->question(), dyret::SupervisorPanel::kReady);
+          QTest::mouseClick(dock.panel()->noteButton(), Qt::LeftButton);
+          dock.panel()->button("Ready")->setFocus();
+        }
         QTest::keyClick(&dock, Qt::Key_Return);
         ++readies;
       } else if (dock.panel()->question() == dyret::SupervisorPanel::kFall) {
@@ -63,6 +73,12 @@ class RobotDockTest : public QObject {
     for (const auto& e : store->evaluations())
       told += e.disposition == "told" ? 1 : 0;
     QCOMPARE(told, 2);
+    bool noted = false;
+    for (const auto& e : store->events()) {
+      noted =
+          noted || (e.kind == "note" && e.message == "slipped on the tape" && e.individual_id > 0);
+    }
+    QVERIFY(noted);
   }
 
   void escapeIsAnEmergencyStop() {
