@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/format.h"
+#include "engine/hw/safety_gates.h"
 
 namespace dyret::hw {
 
@@ -66,12 +67,67 @@ void HardwareRobot::openAll() {
   if (!ports_.pose.empty()) {
     pose_link_ = openLink(ports_.pose, 0);
   }
-  // The newest data already there is the start of the clock, not this period's.
-  for (const auto& d : imu_->poll(0)) {
-    newest_imu_s_ = std::max(newest_imu_s_, toImuSample(d).time_s);
-  }
+  homeLegs();
+  drainPeriodData();
   period_pending_ = false;
   next_period_ = std::chrono::steady_clock::now();
+}
+
+void HardwareRobot::homeLegs() {
+  // The board takes length commands only once homed: drive every actuator to its limit switch
+  // (about 1 mm/s on the robot) and wait until all rest at zero.
+  board_->home();
+  // An emulator's clock runs on goal writes: while its legs retract, the joints hold where they
+  // are, through the same gate as every other command (limits, speed).
+  std::optional<CommandGate> hold;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(150);
+  while (std::chrono::steady_clock::now() < deadline) {
+    board_->poll(options_.lockstep ? 5 : 50);
+    if (board_->stateIsAfterCommand()) {
+      const auto& s = *board_->state();
+      bool home = true;
+      for (int i = 0; i < 8; ++i) {
+        home = home && s.status[i] == rosserial::kResting && std::abs(s.position_mm[i]) < 1.0;
+      }
+      if (home)
+        return;
+    }
+    if (options_.lockstep) {
+      RobotReading r;
+      std::array<mx::ServoState, ServoBus::kServos> states{};
+      bus_->readStates(states, r.servo_error);
+      std::array<LegAngles, 4> measured{};
+      for (std::size_t l = 0; l < 4; ++l) {
+        measured[l] = {states[l * 3].position_rad, states[l * 3 + 1].position_rad,
+                       states[l * 3 + 2].position_rad};
+      }
+      if (!hold) {
+        hold.emplace(model_, 11.1, options_.control_period_s);  // the slowest servo speed
+        hold->start(measured);
+      }
+      commandJoints(hold->filter(measured));
+      period_pending_ = false;
+    }
+  }
+  throw HardwareError(ports_.board + ": the leg-length actuators did not reach home within 150 s");
+}
+
+void HardwareRobot::drainPeriodData() {
+  // What already came is the start of the clock, not the next period's.
+  for (bool more = true; more;) {
+    more = false;
+    for (const auto& d : imu_->poll(20)) {
+      newest_imu_s_ = std::max(newest_imu_s_, toImuSample(d).time_s);
+      more = true;
+    }
+    if (pose_link_) {
+      Bytes text;
+      more = pose_link_->read(text, 0) > 0 || more;
+      pose_parser_.feed(std::string(text.begin(), text.end()));
+      while (auto p = pose_parser_.next())
+        last_pose_ = *p;
+    }
+  }
 }
 
 void HardwareRobot::setTorque(bool on) {
@@ -226,9 +282,7 @@ bool HardwareRobot::reconnect() {
     }
     bus_->setStatusReturnLevel(1);
     period_pending_ = false;
-    for (const auto& d : imu_->poll(0)) {
-      newest_imu_s_ = std::max(newest_imu_s_, toImuSample(d).time_s);
-    }
+    drainPeriodData();
     return true;
   } catch (const HardwareError&) {
     return false;

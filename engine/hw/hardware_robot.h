@@ -54,6 +54,8 @@ class HardwareRobot : public RobotBackend {
 
  private:
   void openAll();
+  void homeLegs();
+  void drainPeriodData();
   void waitForPeriodData(RobotReading& reading);
 
   const RobotModel& model_;

@@ -56,6 +56,7 @@ std::string EmulatorStats::toJson() const {
          ", \"joint_goals_outside_limits\": " + std::to_string(joint_goals_outside_limits) +
          ", \"joint_goals_too_fast\": " + std::to_string(joint_goals_too_fast) +
          ", \"leg_lengths_out_of_range\": " + std::to_string(leg_lengths_out_of_range) +
+         ", \"commands_before_homing\": " + std::to_string(commands_before_homing) +
          ", \"corrupt_servo_packets\": " + std::to_string(corrupt_servo_packets) +
          ", \"corrupt_board_frames\": " + std::to_string(corrupt_board_frames) +
          ", \"corrupt_imu_messages\": " + std::to_string(corrupt_imu_messages) +
@@ -493,7 +494,16 @@ void RobotEmulator::serveBoard() {
       if (!values || !(values->size() == 1 || values->size() == 2 || values->size() == 8)) {
         continue;
       }
-      ++stats_.evaluations;
+      const bool home_command = values->size() == 1 && (*values)[0] < 0.0F;
+      if (!homed_ && !home_command) {
+        ++stats_.commands_before_homing;  // the board ignores them, as the real one does
+        continue;
+      }
+      if (home_command) {
+        homed_ = true;  // the legs start retracted: the limit switches trip at once
+      } else {
+        ++stats_.evaluations;
+      }
       std::array<float, 8> goal{};
       for (std::size_t i = 0; i < 8; ++i) {
         const float v = values->size() == 1   ? (*values)[0]
@@ -518,7 +528,8 @@ void RobotEmulator::serveBoard() {
         // The stuck motor stays where it is.
         const LegExtension& e = reading_.leg_length_mm[std::size_t(*stuck_actuator_) / 2];
         goal[std::size_t(*stuck_actuator_)] =
-            float(*stuck_actuator_ % 2 == 0 ? e.femur_mm : e.tibia_mm);
+            std::clamp(float(*stuck_actuator_ % 2 == 0 ? e.femur_mm : e.tibia_mm), 0.0F,
+                       *stuck_actuator_ % 2 == 0 ? 50.0F : 95.0F);
       }
       leg_goal_mm_ = goal;
       placed_at_goal_ = false;  // the robot is set at the start line after the legs get there
@@ -594,8 +605,9 @@ void RobotEmulator::run(const std::atomic<bool>& stop, const std::function<void(
         serveImu();
       if (fds[3].revents & POLLIN)
         servePose();
-    } catch (const HardwareError&) {
-      // A host that stopped reading: its replies are dropped; the robot carries on.
+    } catch (const Error&) {
+      // A host that stopped reading (its replies are dropped) or a command the robot cannot
+      // follow: the emulated robot carries on, as the real one would.
     }
   }
 }

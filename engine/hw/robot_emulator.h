@@ -37,6 +37,7 @@ struct EmulatorStats {
   long joint_goals_outside_limits{0};
   long joint_goals_too_fast{0};
   long leg_lengths_out_of_range{0};
+  long commands_before_homing{0};
   long corrupt_servo_packets{0};
   long corrupt_board_frames{0};
   long corrupt_imu_messages{0};
@@ -109,6 +110,7 @@ class RobotEmulator {
   std::uint16_t imu_counter_{0};
   bool imu_measuring_{false};
   bool board_configured_{false};
+  bool homed_{false};
   std::array<float, 8> leg_goal_mm_{};
   std::optional<int> stuck_actuator_;
   long periods_since_placement_{0};

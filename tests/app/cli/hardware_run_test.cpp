@@ -150,6 +150,7 @@ TEST(HardwareRuns, ScriptedFaultsOnAP3RunAreAccountedForAndChangeNothing) {
   EXPECT_EQ(stats["joint_goals_outside_limits"], 0);
   EXPECT_EQ(stats["joint_goals_too_fast"], 0);
   EXPECT_EQ(stats["leg_lengths_out_of_range"], 0);
+  EXPECT_EQ(stats["commands_before_homing"], 0);  // the host homes the legs when it connects
   EXPECT_GT(stats["goal_writes"].get<long>(), 10000);
 
   const auto all = events(dir / "faulty.db");

@@ -144,9 +144,9 @@ TEST(EmulatedRobot, EveryFaultPausesRecoversAndTheRetryEqualsAFaultFreeWalk) {
     EXPECT_EQ(r.speed_m_per_min, clean.speed_m_per_min) << c.name;
     EXPECT_EQ(r.stability, clean.stability) << c.name;
     EXPECT_EQ(stats.joint_goals_outside_limits + stats.joint_goals_too_fast +
-                  stats.leg_lengths_out_of_range,
+                  stats.leg_lengths_out_of_range + stats.commands_before_homing,
               0)
-        << c.name;
+        << c.name << ": " << stats.toJson();
   }
 }
 
