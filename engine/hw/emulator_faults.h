@@ -6,8 +6,8 @@
 
 namespace dyret::hw {
 
-/// A scripted fault of the emulated robot. Evaluations are counted by the leg-length commands
-/// the emulator receives (every attempt starts with one), from 1.
+/// A scripted fault of the emulated robot. Evaluations are counted by the length commands (not
+/// the homing one) the emulator receives, from 1: every attempt starts with one.
 struct EmulatorFault {
   enum class Kind { kFall, kOverheat, kLinkDrop, kStuckActuator, kHardwareError, kNoise };
   Kind kind{Kind::kFall};

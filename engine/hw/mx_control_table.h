@@ -62,7 +62,7 @@ struct ServoState {
 std::int32_t angleToRaw(double angle_rad);
 double rawToAngle(std::int32_t raw);
 
-/// Decodes the 23-byte block; nullopt when it is not 23 bytes.
+/// Decodes the 23-byte block; false when it is not 23 bytes.
 bool decodeStateBlock(const Bytes& data, ServoState& out);
 /// Encodes a block (what the emulated servo sends).
 Bytes encodeStateBlock(const ServoState& state, std::int32_t position_raw, std::int32_t goal_raw);

@@ -17,7 +17,8 @@ namespace dyret::hw {
 ///     after_problem: [resume]       # resume | stop
 ///     distance_m: [1.0]             # measured distances, when there is no pose stream
 ///
-/// Omitted keys take the values shown. Every answer given is logged with show().
+/// Omitted keys take the values shown. Every prompt and answer goes to transcript(); the answers
+/// after falls and problems are also shown.
 class ScriptedOperator : public Operator {
  public:
   /// @throws ConfigError "<file>:<line>: <key>: <reason>"

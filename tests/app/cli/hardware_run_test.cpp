@@ -228,6 +228,19 @@ TEST(HardwareRuns, AKillDuringAWalkResumesWithTheInterruptedIndividual) {
   EXPECT_TRUE(interrupted);
   EXPECT_EQ(first_after_resume, in_flight);
   EXPECT_EQ(test::runOutcome(dir / "killed.db"), test::runOutcome(dir / "whole.db"));
+
+  // Without a script the terminal asks; at the end of its input the operator has stopped: the
+  // run stops at the first "ready?", resumable, and a scripted resume ends as the whole run.
+  const CliRun asked =
+      cli("evolve " + config.string() + " --out " + (dir / "asked.db").string() + emulator.ports());
+  ASSERT_EQ(asked.exit_code, 0) << asked.err;
+  EXPECT_NE(asked.err.find("robot on the track?"), std::string::npos) << asked.err;
+  EXPECT_NE(asked.err.find("the operator stopped the run"), std::string::npos) << asked.err;
+  EXPECT_FALSE(nlohmann::json::parse(asked.out)["finished"].get<bool>());
+  const CliRun finished = cli("resume " + (dir / "asked.db").string() + emulator.ports() +
+                              " --operator-script " + op.string());
+  ASSERT_EQ(finished.exit_code, 0) << finished.err;
+  EXPECT_EQ(test::runOutcome(dir / "asked.db"), test::runOutcome(dir / "whole.db"));
 }
 
 // Junk and flipped bytes on every port for 2 s in the middle of a run: the host skips, retries
