@@ -79,7 +79,6 @@ BackendFactory HardwareCliOptions::factory(const std::atomic<bool>* emergency_st
     ports.pose = self.pose;
     hw::HardwareOptions options;
     options.lockstep = self.lockstep;
-    auto robot = std::make_unique<hw::HardwareRobot>(model, ports, options);
     std::unique_ptr<hw::Operator> op;
     if (script) {
       op = std::make_unique<hw::ScriptedOperator>(*script);
@@ -87,8 +86,8 @@ BackendFactory HardwareCliOptions::factory(const std::atomic<bool>* emergency_st
       op = std::make_unique<TerminalOperator>();
     }
     const hw::SupervisorSettings settings{self.overheat_c, self.cooldown_c, !self.hold_after_fall};
-    auto supervised = std::make_unique<hw::SupervisedRobotBackend>(
-        config, model, std::move(robot), std::move(op), emergency_stop, settings);
+    auto supervised = hw::SupervisedRobotBackend::connect(config, model, ports, options,
+                                                          std::move(op), emergency_stop, settings);
     if (created)
       *created = supervised.get();
     return supervised;

@@ -13,7 +13,6 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
-#include "engine/hw/interrupted_attempts.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
@@ -184,11 +183,7 @@ void registerRunCommands(CLI::App& app) {
     }
     auto session = startRun(e->out, config, *text, e->overwrite, backend);
     if (robot_backend) {
-      robot_backend->setEventSink([store = session->store.get()](const std::string& kind,
-                                                                 std::int64_t id,
-                                                                 const std::string& message) {
-        store->recordEvent(kind, id, message);
-      });
+      robot_backend->attachToRun(*session->store, {});
     }
     runToEnd(*session);
   });
@@ -226,13 +221,7 @@ void registerRunCommands(CLI::App& app) {
       threads = 1;
     auto session = resumeRun(r->run, threads, backend);
     if (robot_backend) {
-      robot_backend->setEventSink([store = session->store.get()](const std::string& kind,
-                                                                 std::int64_t id,
-                                                                 const std::string& message) {
-        store->recordEvent(kind, id, message);
-      });
-      hw::recordInterruptedAttempts(*session->store, session->resumed_in_flight,
-                                    robot_backend->supervisorOperator());
+      robot_backend->attachToRun(*session->store, session->resumed_in_flight);
     }
     if (!session->resumed_in_flight.empty()) {
       std::fprintf(stderr, "resume: %zu individuals of this generation still to evaluate\n",

@@ -3,7 +3,6 @@
 #include "app/workbench/panel_operator.h"
 #include "engine/core/error.h"
 #include "engine/hw/hardware_backend.h"
-#include "engine/hw/interrupted_attempts.h"
 #include "engine/hw/robot_pose_scene.h"
 #include "engine/io/experiment_config.h"
 
@@ -34,9 +33,9 @@ BackendFactory RobotRunWorker::factory(const hw::HardwarePorts& ports, bool lock
                                  const RobotModel& model) -> std::unique_ptr<EvaluationBackend> {
     hw::HardwareOptions options;
     options.lockstep = lockstep;
-    auto backend = std::make_unique<hw::SupervisedRobotBackend>(
-        config, model, std::make_unique<hw::HardwareRobot>(model, ports, options),
-        std::make_unique<BorrowedOperator>(operator_), &emergency_stop_);
+    auto backend = hw::SupervisedRobotBackend::connect(
+        config, model, ports, options, std::make_unique<BorrowedOperator>(operator_),
+        &emergency_stop_);
     backend_ = backend.get();
     return backend;
   };
@@ -73,11 +72,7 @@ void RobotRunWorker::run(const QString& run_path,
   try {
     const std::unique_ptr<RunSession> session = open();
     RunStore& store = *session->store;
-    backend_->setEventSink(
-        [&store](const std::string& kind, std::int64_t id, const std::string& text) {
-          store.recordEvent(kind, id, text);
-        });
-    hw::recordInterruptedAttempts(store, session->resumed_in_flight, operator_);
+    backend_->attachToRun(store, session->resumed_in_flight);
     hw::Supervisor& supervisor = backend_->supervisor();
     supervisor.setFallSignal(&operator_fall_);
     const int population = session->config.resolvedPopulation();

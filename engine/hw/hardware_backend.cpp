@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "engine/hw/interrupted_attempts.h"
+
 namespace dyret::hw {
 
 SupervisorOptions SupervisedRobotBackend::optionsFor(const ExperimentConfig& config) {
@@ -33,6 +35,23 @@ SupervisedRobotBackend::SupervisedRobotBackend(const ExperimentConfig& config,
           sink_(kind, id, text);
       },
       emergency_stop);
+}
+
+std::unique_ptr<SupervisedRobotBackend> SupervisedRobotBackend::connect(
+    const ExperimentConfig& config, const RobotModel& model, const HardwarePorts& ports,
+    const HardwareOptions& options, std::unique_ptr<Operator> op,
+    const std::atomic<bool>* emergency_stop, const SupervisorSettings& settings) {
+  return std::make_unique<SupervisedRobotBackend>(
+      config, model, std::make_unique<HardwareRobot>(model, ports, options), std::move(op),
+      emergency_stop, settings);
+}
+
+void SupervisedRobotBackend::attachToRun(RunStore& store,
+                                         const std::vector<std::int64_t>& resumed_in_flight) {
+  sink_ = [&store](const std::string& kind, std::int64_t id, const std::string& text) {
+    store.recordEvent(kind, id, text);
+  };
+  recordInterruptedAttempts(store, resumed_in_flight, *operator_);
 }
 
 void SupervisedRobotBackend::evaluate(

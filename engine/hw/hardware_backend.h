@@ -5,9 +5,11 @@
 
 #include "engine/evo/evaluation_backend.h"
 #include "engine/evo/experiment.h"
+#include "engine/hw/hardware_robot.h"
 #include "engine/hw/operator.h"
 #include "engine/hw/robot_backend.h"
 #include "engine/hw/supervisor.h"
+#include "engine/store/run_store.h"
 
 namespace dyret::hw {
 
@@ -34,9 +36,15 @@ class SupervisedRobotBackend : public EvaluationBackend {
   void evaluate(const std::vector<EvaluationRequest>& requests,
                 const std::function<void(std::size_t, const EvaluationOutcome&)>& done) override;
 
-  /// Where gate events go (the run store, once it exists).
-  void setEventSink(SupervisorEventSink sink) { sink_ = std::move(sink); }
-  Operator& supervisorOperator() { return *operator_; }
+  /// Connects to the robot at `ports` and supervises it. @throws HardwareError naming the port
+  static std::unique_ptr<SupervisedRobotBackend> connect(
+      const ExperimentConfig& config, const RobotModel& model, const HardwarePorts& ports,
+      const HardwareOptions& options, std::unique_ptr<Operator> op,
+      const std::atomic<bool>* emergency_stop, const SupervisorSettings& settings = {});
+
+  /// Records gate events in the run's store from now on, and the attempts a stop or kill
+  /// interrupted (the individuals still to evaluate after a resume).
+  void attachToRun(RunStore& store, const std::vector<std::int64_t>& resumed_in_flight);
   Supervisor& supervisor() { return *supervisor_; }
 
   /// The supervisor's settings for an experiment: its protocol and voltage, the default gates.

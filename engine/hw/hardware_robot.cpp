@@ -28,6 +28,16 @@ ImuSample toImuSample(const xsens::ImuData& d) {
   return s;
 }
 
+/// Servos in leg order (coxa, femur, tibia) as the legs' joint angles.
+std::array<LegAngles, 4> anglesOf(const std::array<mx::ServoState, ServoBus::kServos>& states) {
+  std::array<LegAngles, 4> angles{};
+  for (std::size_t l = 0; l < 4; ++l) {
+    angles[l] = {states[l * 3].position_rad, states[l * 3 + 1].position_rad,
+                 states[l * 3 + 2].position_rad};
+  }
+  return angles;
+}
+
 }  // namespace
 
 HardwareRobot::HardwareRobot(const RobotModel& model, HardwarePorts ports, HardwareOptions options)
@@ -96,16 +106,18 @@ void HardwareRobot::homeLegs() {
       RobotReading r;
       std::array<mx::ServoState, ServoBus::kServos> states{};
       bus_->readStates(states, r.servo_error);
-      std::array<LegAngles, 4> measured{};
-      for (std::size_t l = 0; l < 4; ++l) {
-        measured[l] = {states[l * 3].position_rad, states[l * 3 + 1].position_rad,
-                       states[l * 3 + 2].position_rad};
-      }
+      const std::array<LegAngles, 4> measured = anglesOf(states);
       if (!hold) {
         hold.emplace(model_, 11.1, options_.control_period_s);  // the slowest servo speed
         hold->start(measured);
       }
       commandJoints(hold->filter(measured));
+      // Take the period's IMU samples and pose off the links, or the emulator's writes back up.
+      RobotReading period;
+      waitForPeriodData(period);
+      if (!period.imu.empty()) {
+        newest_imu_s_ = std::max(newest_imu_s_, period.imu.back().time_s);
+      }
       period_pending_ = false;
     }
   }
@@ -207,10 +219,7 @@ RobotReading HardwareRobot::read() {
     r.voltage_v[i] = states[i].voltage_v;
     r.power_w += states[i].voltage_v * std::abs(states[i].current_a);
   }
-  for (std::size_t l = 0; l < 4; ++l) {
-    r.joint_angles[l] = {states[l * 3].position_rad, states[l * 3 + 1].position_rad,
-                         states[l * 3 + 2].position_rad};
-  }
+  r.joint_angles = anglesOf(states);
   // Hardware Error Status: of a servo whose replies carry the alert bit, and of all of them
   // every 0.1 s or so, as the robot's own software does.
   ++reads_;

@@ -180,14 +180,18 @@ void RobotEmulator::reply(std::uint8_t id, const Bytes& parameters) {
   }
 }
 
-void RobotEmulator::place() {
+std::array<LegAngles, 4> RobotEmulator::goalAngles() const {
   std::array<LegAngles, 4> angles{};
   for (std::size_t l = 0; l < 4; ++l) {
     angles[l] = {mx::rawToAngle(servos_[l * 3].goal_raw),
                  mx::rawToAngle(servos_[l * 3 + 1].goal_raw),
                  mx::rawToAngle(servos_[l * 3 + 2].goal_raw)};
   }
-  robot_->place(angles);
+  return angles;
+}
+
+void RobotEmulator::place() {
+  robot_->place(goalAngles());
   robot_->setTorque(true);
   reading_ = robot_->read();
   periods_since_placement_ = 0;
@@ -220,14 +224,8 @@ void RobotEmulator::applyGoals(const std::vector<std::int32_t>& raw) {
 }
 
 void RobotEmulator::advancePeriod() {
-  std::array<LegAngles, 4> goals{};
-  for (std::size_t l = 0; l < 4; ++l) {
-    goals[l] = {mx::rawToAngle(servos_[l * 3].goal_raw),
-                mx::rawToAngle(servos_[l * 3 + 1].goal_raw),
-                mx::rawToAngle(servos_[l * 3 + 2].goal_raw)};
-  }
   checkFaults();
-  robot_->commandJoints(goals);
+  robot_->commandJoints(goalAngles());
   reading_ = robot_->read();
   ++periods_since_placement_;
   // The period's IMU samples and pose go out before the host's sync read is answered. They are

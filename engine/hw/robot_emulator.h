@@ -83,6 +83,8 @@ class RobotEmulator {
   Bytes controlTable(std::uint8_t id) const;
   void applyGoals(const std::vector<std::int32_t>& raw);
   void place();
+  /// The servos' goal positions as joint angles (controller convention).
+  std::array<LegAngles, 4> goalAngles() const;
   void advancePeriod();
   void serveBoard();
   void publishBoardState();

@@ -2,7 +2,6 @@
 // `dyret-cli robot-emulator` serving pseudo-terminals and `dyret-cli evolve --backend hardware`.
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,33 +21,12 @@
 #include "tests/support/cli_runner.h"
 #include "tests/support/run_outcome.h"
 
-extern char** environ;
-
 namespace dyret {
 namespace {
 
 using test::cli;
 using test::CliRun;
 using test::slurp;
-
-pid_t spawn(const std::vector<std::string>& args, const std::filesystem::path& out,
-            const std::filesystem::path& err) {
-  std::vector<std::string> copy = args;
-  std::string program = DYRET_CLI_PATH;
-  std::vector<char*> argv{program.data()};
-  for (auto& a : copy)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
 
 /// `dyret-cli robot-emulator` for the length of a test.
 class Emulator {
@@ -61,7 +39,7 @@ class Emulator {
       args.push_back("--faults");
       args.push_back((dir / "faults.yaml").string());
     }
-    pid_ = spawn(args, dir / "emulator.out", dir / "emulator.err");
+    pid_ = test::spawnCli(args, dir / "emulator.out", dir / "emulator.err");
     for (int i = 0; i < 200 && ports_.empty(); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
       const std::string line = slurp(dir / "emulator.out");
@@ -185,7 +163,7 @@ TEST(HardwareRuns, AKillDuringAWalkResumesWithTheInterruptedIndividual) {
   std::istringstream words(emulator.ports() + " --operator-script " + op.string());
   for (std::string w; words >> w;)
     args.push_back(w);
-  const pid_t pid = spawn(args, dir / "killed.out", dir / "killed.err");
+  const pid_t pid = test::spawnCli(args, dir / "killed.out", dir / "killed.err");
   // Wait for the third walk to start, then kill mid-walk.
   for (int i = 0; i < 2000; ++i) {
     const std::string log = slurp(dir / "killed.err");

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,8 +15,6 @@
 #include "tests/support/cli_runner.h"
 #include "tests/support/run_outcome.h"
 #include "tests/support/test_paths.h"
-
-extern char** environ;
 
 namespace dyret {
 namespace {
@@ -92,25 +89,6 @@ TEST(CliRuns, BadInputExitsTwo) {
   EXPECT_NE(slurp(dir / "junk.db").find("not a database"), std::string::npos);
 }
 
-pid_t spawnCli(const std::vector<std::string>& args, const std::filesystem::path& log) {
-  std::vector<char*> argv;
-  std::string program = DYRET_CLI_PATH;
-  argv.push_back(program.data());
-  std::vector<std::string> copy = args;
-  for (auto& a : copy) {
-    argv.push_back(a.data());
-  }
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
 // kill -9 at several moments loses at most the evaluations in flight: resume ends exactly as an
 // uninterrupted run with the same seed.
 TEST(CliRuns, KilledRunsResumeToTheSameFinalPopulation) {
@@ -124,7 +102,8 @@ TEST(CliRuns, KilledRunsResumeToTheSameFinalPopulation) {
   int resumed_mid_run = 0;
   for (int delay_ms : {600, 1300, 2100}) {
     const auto run = dir / ("killed-" + std::to_string(delay_ms) + ".db");
-    const pid_t pid = spawnCli({"evolve", config.string(), "--out", run.string()}, dir / "log");
+    const pid_t pid =
+        test::spawnCli({"evolve", config.string(), "--out", run.string()}, dir / "log");
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     kill(pid, SIGKILL);
     int status = 0;
