@@ -7,6 +7,7 @@ target_sources(dyret_engine PRIVATE
   core/format.cpp
   core/leg.cpp
   core/parallel_for.cpp
+  core/process_identity.cpp
   core/process_memory.cpp
   core/resource_paths.cpp
   core/text_file.cpp
@@ -79,6 +80,8 @@ target_sources(dyret_engine PRIVATE
   stats/nonparametric.cpp
   store/run_report_builder.cpp
   store/run_session.cpp
+  store/crash_points.cpp
+  store/run_checks.cpp
   store/run_store.cpp
 )
 

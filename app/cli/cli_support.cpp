@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/format.h"
+#include "engine/core/text_file.h"
 
 namespace dyret::cli {
 
@@ -23,7 +24,7 @@ Eigen::Vector3d parseVector3(const std::string& text, const std::string& option_
     const auto result = std::from_chars(part.data(), part.data() + part.size(), value);
     if (part.empty() || result.ec != std::errc() || result.ptr != part.data() + part.size() ||
         !std::isfinite(value)) {
-      throw ConfigError(option_name + ": '" + text + "' is not three numbers X,Y,Z");
+      throw ConfigError(option_name + ": '" + excerpt(text) + "' is not three numbers X,Y,Z");
     }
     values.push_back(value);
     if (comma == std::string::npos) {
@@ -32,9 +33,15 @@ Eigen::Vector3d parseVector3(const std::string& text, const std::string& option_
     start = comma + 1;
   }
   if (values.size() != 3) {
-    throw ConfigError(option_name + ": '" + text + "' is not three numbers X,Y,Z");
+    throw ConfigError(option_name + ": '" + excerpt(text) + "' is not three numbers X,Y,Z");
   }
   return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+CLI::Validator nonEmpty() {
+  return CLI::Validator(
+      [](const std::string& value) { return value.empty() ? std::string("must not be empty") : ""; },
+      "NONEMPTY", "not empty");
 }
 
 void checkRange(double value, double min, double max, const std::string& option_name,
@@ -52,7 +59,7 @@ MorphologyLimits dyretLimits() {
 GaitFormat requireGaitFormat(const std::string& text) {
   const auto format = parseGaitFormat(text);
   if (!format) {
-    throw ConfigError("--to: '" + text + "' is not yaml, json or dyret-ros");
+    throw ConfigError("--to: '" + excerpt(text) + "' is not yaml, json or dyret-ros");
   }
   return *format;
 }

@@ -1,6 +1,7 @@
 // Helpers shared by the dyret-cli commands: argument parsing with exit-code-2 errors.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <string>
 
@@ -9,6 +10,9 @@
 #include "engine/store/run_store.h"
 
 namespace dyret::cli {
+
+/// Refuses an empty value ("--morphology ''" is a mistake, not "the file's").
+CLI::Validator nonEmpty();
 
 /// "X,Y,Z" as three finite numbers. @throws ConfigError naming the option.
 Eigen::Vector3d parseVector3(const std::string& text, const std::string& option_name);

@@ -36,7 +36,8 @@ void registerEvaluateCommand(CLI::App& app) {
       "stability, cost of transport and how the walk ended");
   cmd->add_option("file", o->file, "gait file")->required();
   cmd->add_option("--morphology", o->morphology,
-                  "override the file's: short, tall, F,T or F,T x 4");
+                  "override the file's: short, tall, F,T or F,T x 4")
+      ->check(nonEmpty());
   cmd->add_option("--surface", o->surface,
                   "lab-carpet, soft-carpet, concrete, ice, sand, gravel, or a surface file");
   cmd->add_option("--voltage", o->voltage_v, "servo supply voltage (V, 10..16)");

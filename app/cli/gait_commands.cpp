@@ -121,7 +121,8 @@ void registerGaitCommands(CLI::App& app) {
       "reachability, peak joint speeds against the limits)");
   show->add_option("file", show_options->file, "gait file (YAML, JSON or DyRET ROS)")->required();
   show->add_option("--morphology", show_options->morphology,
-                   "override the file's: short, tall, F,T or F,T x 4 (FL, FR, BR, BL)");
+                   "override the file's: short, tall, F,T or F,T x 4 (FL, FR, BR, BL)")
+      ->check(nonEmpty());
   show->add_option("--voltage", show_options->voltage_v, "servo supply voltage (V, 10..16)");
   show->add_option("--samples", show_options->samples, "samples per period (8..100000)");
   show->add_flag("--json", show_options->json, "print the analysis as JSON");
@@ -154,7 +155,8 @@ void registerGaitCommands(CLI::App& app) {
   trajectory->add_option("file", trajectory_options->file, "gait file")->required();
   trajectory->add_option("--samples", trajectory_options->samples, "phases in [0, 1) (1..100000)");
   trajectory->add_option("--morphology", trajectory_options->morphology,
-                         "override the file's: short, tall, F,T or F,T x 4");
+                         "override the file's: short, tall, F,T or F,T x 4")
+      ->check(nonEmpty());
   trajectory->callback([trajectory_options] {
     checkRange(trajectory_options->samples, 1, 100000, "--samples", "");
     const GaitFile file = loadGaitFile(trajectory_options->file, dyretLimits());

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
@@ -82,7 +83,8 @@ void registerModelCommand(CLI::App& app) {
       "show", "Print the legs, joints, link lengths at a morphology and total mass of a URDF");
   show->add_option("urdf", options->urdf, "URDF file (default: the bundled DyRET)");
   show->add_option("--morphology", options->morphology,
-                   "short, tall, F,T or F,T x 4 legs (FL, FR, BR, BL), mm");
+                   "short, tall, F,T or F,T x 4 legs (FL, FR, BR, BL), mm")
+      ->check(nonEmpty());
   show->add_flag("--json", options->json, "print JSON");
   show->callback([options] {
     const std::string source = options->urdf.empty() ? bundledRobotUrdf().string() : options->urdf;

@@ -100,6 +100,15 @@ void runToEnd(RunSession& session) {
       report.evaluations.size(), formatNumber(report.final_hypervolume).c_str());
 }
 
+/// --stale-writer-after: when another process's claim on a run counts as abandoned.
+void addStaleWriterOption(CLI::App& command, double& seconds) {
+  command
+      .add_option("--stale-writer-after", seconds,
+                  "take a run over from a writer on another host after this many seconds "
+                  "without its heartbeat (a dead writer on this host at once; 1..86400)")
+      ->check(CLI::Range(1.0, 86400.0));
+}
+
 void printReport(const RunReport& r) {
   std::printf(
       "run %s: %s, %zu/%d generations%s, %zu evaluations (%lld retried, %lld discarded, %lld "
@@ -145,43 +154,50 @@ void registerRunCommands(CLI::App& app) {
     std::string config;
     std::string out;
     int threads = 0;
-    std::int64_t seed = -1;
+    std::int64_t seed = 0;
     bool overwrite = false;
+    double stale_after_s = WriterPolicy{}.stale_after_s;
     HardwareCliOptions hardware;
   };
   auto e = std::make_shared<EvolveOptions>();
   CLI::App* evolve = app.add_subcommand(
       "evolve",
       "Run an evolution from an experiment config into a run file (progress on stderr, "
-      "a JSON summary on stdout); Ctrl-C stops after the evaluations in flight");
+      "a JSON summary on stdout); Ctrl-C starts no further evaluation and stops once those in "
+      "flight are recorded");
   evolve->add_option("config", e->config, "experiment config (YAML)")->required();
   evolve->add_option("--out", e->out, "run file to create (SQLite)")->required();
-  evolve->add_option("--threads", e->threads,
-                     "evaluation threads (1..256; results do not depend on it)");
-  evolve->add_option("--seed", e->seed, "override the config's seed (0..2147483647)");
-  evolve->add_flag("--overwrite", e->overwrite, "replace an existing run file");
+  CLI::Option* evolve_threads = evolve->add_option(
+      "--threads", e->threads, "evaluation threads (1..256; results do not depend on it)");
+  CLI::Option* evolve_seed =
+      evolve->add_option("--seed", e->seed, "override the config's seed (0..2147483647)");
+  evolve->add_flag("--overwrite", e->overwrite,
+                   "replace an existing run file (never one another process writes)");
+  addStaleWriterOption(*evolve, e->stale_after_s);
   e->hardware.addTo(*evolve);
-  evolve->callback([e] {
+  evolve->callback([e, evolve_threads, evolve_seed] {
     g_stop = g_emergency_stop = false;
     hw::SupervisedRobotBackend* robot_backend = nullptr;
     const BackendFactory backend = e->hardware.factory(&g_emergency_stop, &robot_backend);
-    const auto text = readWholeFile(e->config);
-    if (!text) {
+    const auto file = readWholeFile(e->config);
+    if (!file) {
       throw ConfigError(e->config + ": no such file or not readable");
     }
-    ExperimentConfig config = parseExperimentConfig(*text, e->config);
-    if (e->threads != 0) {
+    const std::string& text = *file;
+    ExperimentConfig config = parseExperimentConfig(text, e->config);
+    if (evolve_threads->count() > 0) {
       checkRange(e->threads, 1, 256, "--threads", "");
       config.threads = e->threads;
     }
-    if (e->seed != -1) {
+    if (evolve_seed->count() > 0) {
       checkRange(double(e->seed), 0, 2147483647, "--seed", "");
       config.seed = static_cast<std::uint64_t>(e->seed);
     }
     if (e->hardware.hardware()) {
       config.threads = 1;  // one robot
     }
-    auto session = startRun(e->out, config, *text, e->overwrite, backend);
+    auto session =
+        startRun(e->out, config, text, e->overwrite, backend, WriterPolicy{e->stale_after_s});
     if (robot_backend) {
       robot_backend->attachToRun(*session->store, {});
     }
@@ -192,20 +208,23 @@ void registerRunCommands(CLI::App& app) {
   struct ResumeOptions {
     std::string run;
     int threads = 0;
+    double stale_after_s = WriterPolicy{}.stale_after_s;
     HardwareCliOptions hardware;
   };
   auto r = std::make_shared<ResumeOptions>();
   CLI::App* resume = app.add_subcommand("resume", "Continue a stopped or killed run where it was");
   resume->add_option("run", r->run, "run file")->required();
-  resume->add_option("--threads", r->threads, "evaluation threads (1..256)");
+  CLI::Option* resume_threads =
+      resume->add_option("--threads", r->threads, "evaluation threads (1..256)");
+  addStaleWriterOption(*resume, r->stale_after_s);
   r->hardware.addTo(*resume);
-  resume->callback([r] {
+  resume->callback([r, resume_threads] {
     g_stop = g_emergency_stop = false;
     hw::SupervisedRobotBackend* robot_backend = nullptr;
     const BackendFactory backend = r->hardware.factory(&g_emergency_stop, &robot_backend);
     {
       // A run is resumed on the backend it was made with.
-      const std::string made_with = RunStore::open(r->run, true)->manifest()["backend"];
+      const std::string made_with = RunStore::open(r->run, RunAccess::kRead)->manifest()["backend"];
       if ((made_with == "hardware") != r->hardware.hardware()) {
         throw ConfigError(r->run + ": the run was made with the " + made_with +
                           " backend; resume it with --backend " +
@@ -213,13 +232,13 @@ void registerRunCommands(CLI::App& app) {
       }
     }
     std::optional<int> threads;
-    if (r->threads != 0) {
+    if (resume_threads->count() > 0) {
       checkRange(r->threads, 1, 256, "--threads", "");
       threads = r->threads;
     }
     if (r->hardware.hardware())
       threads = 1;
-    auto session = resumeRun(r->run, threads, backend);
+    auto session = resumeRun(r->run, threads, backend, WriterPolicy{r->stale_after_s});
     if (robot_backend) {
       robot_backend->attachToRun(*session->store, session->resumed_in_flight);
     }
@@ -246,7 +265,7 @@ void registerRunCommands(CLI::App& app) {
     if (n->text.empty() || n->text.size() > 2000) {
       throw ConfigError("--text: a note needs 1..2000 characters");
     }
-    const auto store = RunStore::open(n->run, false);
+    const auto store = RunStore::open(n->run, RunAccess::kAnnotate);
     requireIndividual(*store, n->run, n->individual);
     store->recordEvent("note", n->individual, n->text);
   });
@@ -267,7 +286,7 @@ void registerRunCommands(CLI::App& app) {
   report->add_option("--plot", p->plot,
                      "also draw the fronts and the hypervolume (FILE.svg or FILE.png)");
   report->callback([p] {
-    const auto store = RunStore::open(p->run, true);
+    const auto store = RunStore::open(p->run, RunAccess::kRead);
     const RunReport run_report = buildRunReport(*store);
     if (!p->plot.empty()) {
       writeRunPlot(run_report, p->plot);
@@ -295,7 +314,7 @@ void registerRunCommands(CLI::App& app) {
   exporter->add_option("--to", x->to, "yaml, json or dyret-ros");
   exporter->callback([x] {
     const GaitFormat format = requireGaitFormat(x->to);
-    const auto store = RunStore::open(x->run, true);
+    const auto store = RunStore::open(x->run, RunAccess::kRead);
     const ExperimentConfig config = runConfig(*store);
     if (config.isTestProblem()) {
       throw ConfigError(x->run + ": a " + config.problem + " run has no gaits to export");

@@ -66,7 +66,7 @@ Group loadGroup(const std::string& list) {
   }
   bool first = true;
   for (const auto& run : group.runs) {
-    const auto store = RunStore::open(run, true);
+    const auto store = RunStore::open(run, RunAccess::kRead);
     const ExperimentConfig config = runConfig(*store);
     const RunReport report = buildRunReport(*store);
     if (report.generations.empty()) {
@@ -118,11 +118,11 @@ void registerStatisticsCommands(CLI::App& app) {
   reevaluate->add_option("--individual", o->individual, "individual id")->required();
   reevaluate->add_option("--times", o->times, "how many evaluations (1..1000)");
   reevaluate->add_option("--voltage", o->voltage_v, "servo supply voltage (V, 10..16)");
-  reevaluate->add_option("--surface", o->surface, "surface name or file");
-  reevaluate->add_option("--protocol", o->protocol, "p1, p3, p4 or final");
+  reevaluate->add_option("--surface", o->surface, "surface name or file")->check(nonEmpty());
+  reevaluate->add_option("--protocol", o->protocol, "p1, p3, p4 or final")->check(nonEmpty());
   reevaluate->callback([o] {
     checkRange(o->times, 1, 1000, "--times", "");
-    const auto store = RunStore::open(o->run, false);
+    const auto store = RunStore::open(o->run, RunAccess::kAnnotate);
     const ExperimentConfig config = runConfig(*store);
     if (config.isTestProblem()) {
       throw ConfigError(o->run + ": re-evaluation is for DyRET runs (a " + config.problem +

@@ -80,11 +80,11 @@ EvolutionDock::EvolutionDock(QWidget* parent)
                                  .arg(hv, 0, 'f', 4));
           });
   connect(worker_, &EvolutionWorker::stopped, this, [this](const QString&, bool finished) {
-    setRunning(false);
     if (stopped_for_good_) {
-      resume_->setEnabled(false);
+      ended_here_ = true;
       stopped_for_good_ = false;
     }
+    setRunning(false);
     refresh();
     emit message(finished ? tr("Run finished: %1").arg(run_path_)
                           : tr("Run paused: %1").arg(run_path_));
@@ -133,25 +133,32 @@ void EvolutionDock::setRunning(bool running) {
   start_->setEnabled(!running);
   pause_->setEnabled(running);
   stop_->setEnabled(running);
-  resume_->setEnabled(!running && !run_path_.isEmpty());
+  resume_->setEnabled(resumable());
   if (running) {
     evaluations_at_start_ = -1;
   }
 }
 
 void EvolutionDock::startRun(const QString& config_path, const QString& run_path) {
-  const auto text = readWholeFile(config_path.toStdString());
-  if (!text) {
-    emit message(tr("%1: no such file or not readable").arg(config_path));
-    return;
+  try {
+    const auto text = readWholeFile(config_path.toStdString());
+    if (!text) {
+      emit message(tr("%1: no such file or not readable").arg(config_path));
+      return;
+    }
+    startRunFromText(QString::fromStdString(*text), config_path, run_path);
+  } catch (const Error& e) {
+    emit message(QString::fromStdString(e.what()));
   }
-  startRunFromText(QString::fromStdString(*text), config_path, run_path);
 }
 
 void EvolutionDock::startRunFromText(const QString& config_text, const QString& source,
                                      const QString& run_path) {
   run_path_ = run_path;
   shown_evaluations_ = -1;
+  shown_finished_ = false;
+  shown_writer_.clear();
+  ended_here_ = false;
   setRunning(true);
   QMetaObject::invokeMethod(worker_, "start", Qt::QueuedConnection, Q_ARG(QString, config_text),
                             Q_ARG(QString, source), Q_ARG(QString, run_path));
@@ -159,9 +166,18 @@ void EvolutionDock::startRunFromText(const QString& config_text, const QString& 
   emit message(tr("Evolving into %1").arg(run_path));
 }
 
+bool EvolutionDock::resumable() const {
+  // Not a finished run, and not one another process writes (that one is shown read-only).
+  return !running_ && !ended_here_ && !run_path_.isEmpty() && !shown_finished_ &&
+         shown_writer_.isEmpty();
+}
+
 void EvolutionDock::openRun(const QString& path) {
   run_path_ = path;
   shown_evaluations_ = -1;
+  shown_finished_ = false;
+  shown_writer_.clear();
+  ended_here_ = false;
   setRunning(false);
   refresh();
   refresh_timer_.start();
@@ -188,13 +204,22 @@ void EvolutionDock::showLoaded(const QString& path, const PlotData& plot_data,
     shown_evaluations_ = summary.evaluations;
     shown_generations_ = summary.generations_done;
   }
+  shown_finished_ = summary.finished;
+  shown_writer_ = summary.writer;
+  resume_->setEnabled(resumable());
   if (!running_) {
-    status_->setText(tr("%1: %2 evaluations, %3/%4 generations, hypervolume %5")
-                         .arg(summary.file_name)
-                         .arg(summary.evaluations)
-                         .arg(summary.generations_done)
-                         .arg(summary.generations_planned)
-                         .arg(summary.final_hypervolume, 0, 'f', 4));
+    QString text = tr("%1: %2 evaluations, %3/%4 generations, hypervolume %5")
+                       .arg(summary.file_name)
+                       .arg(summary.evaluations)
+                       .arg(summary.generations_done)
+                       .arg(summary.generations_planned)
+                       .arg(summary.final_hypervolume, 0, 'f', 4);
+    if (!summary.writer.isEmpty()) {
+      text += tr(" - read-only: being written by %1").arg(summary.writer);
+    } else if (summary.finished) {
+      text += tr(" - finished");
+    }
+    status_->setText(text);
   }
   ++refresh_count_;
   if (refresh_again_) {
@@ -205,7 +230,7 @@ void EvolutionDock::showLoaded(const QString& path, const PlotData& plot_data,
 
 void EvolutionDock::selectIndividual(qint64 id) {
   try {
-    const auto store = RunStore::open(run_path_.toStdString(), true);
+    const auto store = RunStore::open(run_path_.toStdString(), RunAccess::kRead);
     const ExperimentConfig config = runConfig(*store);
     const auto individual = store->individual(id);
     if (config.isTestProblem() || !individual) {

@@ -58,6 +58,7 @@ class EvolutionDock : public QWidget {
   void selectIndividual(qint64 id);
   void showLoaded(const QString& path, const PlotData& data, const RunFileSummary& summary);
   void setRunning(bool running);
+  bool resumable() const;
 
   QPushButton* start_;
   QPushButton* pause_;
@@ -77,7 +78,10 @@ class EvolutionDock : public QWidget {
   int shown_generations_{-1};
   QString run_path_;
   bool running_{false};
+  bool shown_finished_{false};  ///< of the run file as last read
+  QString shown_writer_;        ///< another process writing it, as last read
   bool stopped_for_good_{false};
+  bool ended_here_{false};  ///< Stop pressed: resumed from the CLI or File > Open run only
   QElapsedTimer clock_;
   qint64 evaluations_at_start_{-1};
 };

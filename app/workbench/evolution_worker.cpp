@@ -28,10 +28,15 @@ void EvolutionWorker::start(const QString& config_text, const QString& source,
   // No exception may leave a slot.
   try {
     const std::string text = config_text.toStdString();
-    auto session = startRun(run_path.toStdString(),
-                            parseExperimentConfig(text, source.toStdString()), text, false);
-    runSession(*session, stop_, *this);
-    emit stopped(run_path, session->run->finished());
+    bool finished = false;
+    {
+      // Closed before saying so: the file has no writer once "stopped" arrives.
+      auto session = startRun(run_path.toStdString(),
+                              parseExperimentConfig(text, source.toStdString()), text, false);
+      runSession(*session, stop_, *this);
+      finished = session->run->finished();
+    }
+    emit stopped(run_path, finished);
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
   }
@@ -40,9 +45,13 @@ void EvolutionWorker::start(const QString& config_text, const QString& source,
 void EvolutionWorker::resume(const QString& run_path) {
   stop_ = false;
   try {
-    auto session = resumeRun(run_path.toStdString());
-    runSession(*session, stop_, *this);
-    emit stopped(run_path, session->run->finished());
+    bool finished = false;
+    {
+      auto session = resumeRun(run_path.toStdString());
+      runSession(*session, stop_, *this);
+      finished = session->run->finished();
+    }
+    emit stopped(run_path, finished);
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
   }

@@ -129,8 +129,8 @@ QString NewRunDialog::runPath() const {
 
 bool NewRunDialog::setBase(const QString& path) {
   error_->clear();
-  const auto text = readWholeFile(path.toStdString());
   try {
+    const auto text = readWholeFile(path.toStdString());
     if (!text) {
       throw ConfigError(path.toStdString() + ": no such file or not readable");
     }

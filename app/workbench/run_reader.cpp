@@ -20,7 +20,7 @@ bool RunReader::request(const QString& path) {
 
 void RunReader::read(const QString& path) {
   try {
-    const auto store = RunStore::open(path.toStdString(), true);
+    const auto store = RunStore::open(path.toStdString(), RunAccess::kRead);
     const RunReport report = buildRunReport(*store);
     RunFileSummary summary;
     summary.file_name = QFileInfo(path).fileName();
@@ -28,12 +28,20 @@ void RunReader::read(const QString& path) {
     summary.generations_done = int(report.generations.size());
     summary.generations_planned = report.generations_planned;
     summary.final_hypervolume = report.final_hypervolume;
+    summary.finished = report.finished;
+    if (const auto writer = store->writer();
+        writer && !writer->stale && writer->process != currentProcess()) {
+      summary.writer = QString::fromStdString(writer->describe());
+    }
     const PlotData data = plotDataFromReport(report);
     busy_ = false;
     emit loaded(path, data, summary);
-  } catch (const Error& e) {
+  } catch (const std::exception& e) {
+    // Bad input names the file; anything else still must not leave the reader busy for ever.
     busy_ = false;
-    emit failed(path, QString::fromStdString(e.what()));
+    const bool bad_input = dynamic_cast<const Error*>(&e) != nullptr;
+    emit failed(path, bad_input ? QString::fromStdString(e.what())
+                                : tr("%1: cannot read the run (%2)").arg(path, e.what()));
   }
 }
 

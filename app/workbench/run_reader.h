@@ -15,6 +15,9 @@ struct RunFileSummary {
   int generations_done{0};
   int generations_planned{0};
   double final_hypervolume{0.0};
+  bool finished{false};
+  /// The process writing the run, when one does ("pid 12 on lab-pc (since ...)"); empty if none.
+  QString writer;
 };
 
 /// Reads a run file (read-only, beside whoever writes it) and turns it into plot data on its own

@@ -13,6 +13,9 @@ std::string formatNumber(double value) {
   if (std::isinf(value)) {
     return value > 0 ? "inf" : "-inf";
   }
+  if (value == 0.0) {
+    value = 0.0;  // no "-0"
+  }
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);

@@ -9,12 +9,13 @@
 
 namespace dyret {
 
-void parallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& work) {
+void parallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& work,
+                 const std::atomic<bool>* halt) {
   std::atomic<std::size_t> next{0};
   std::mutex failure_mutex;
   std::exception_ptr failure;
   const auto worker = [&] {
-    for (std::size_t i = next++; i < count; i = next++) {
+    for (std::size_t i = next++; i < count && !(halt != nullptr && *halt); i = next++) {
       try {
         work(i);
       } catch (...) {

@@ -1,13 +1,23 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 namespace dyret {
 
+/// The largest input file (config, gait, surface, URDF, script) read: 4 MiB, far above any real
+/// one, so a wrong or hostile file is refused before it is parsed.
+inline constexpr std::size_t kMaxInputFileBytes = 4u << 20;
+
 /// The whole content of a regular file, or nullopt when it does not exist or cannot be read
 /// (callers report that with their own error type).
-std::optional<std::string> readWholeFile(const std::filesystem::path& path);
+/// @throws ConfigError naming the file when it is larger than `max_bytes`
+std::optional<std::string> readWholeFile(const std::filesystem::path& path,
+                                         std::size_t max_bytes = kMaxInputFileBytes);
+
+/// At most `max` characters of a value, for echoing it in a message ("..." when cut).
+std::string excerpt(const std::string& value, std::size_t max = 60);
 
 }  // namespace dyret

@@ -1,6 +1,7 @@
 #include "engine/evo/evaluation_backend.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <mutex>
 
@@ -47,16 +48,22 @@ EvaluationOutcome dyretOutcome(const EvaluationResult& result, const ExperimentC
 namespace {
 
 /// Runs `work(i)` for every request on a pool of threads, reporting each as it finishes (the
-/// reports never overlap).
+/// reports never overlap), until a report says stop.
 void runPool(std::size_t count, int threads,
              const std::function<EvaluationOutcome(std::size_t)>& work,
-             const std::function<void(std::size_t, const EvaluationOutcome&)>& done) {
+             const EvaluationDone& done) {
   std::mutex report;
-  parallelFor(count, threads, [&](std::size_t i) {
-    const EvaluationOutcome outcome = work(i);
-    std::lock_guard lock(report);
-    done(i, outcome);
-  });
+  std::atomic<bool> halt{false};
+  parallelFor(
+      count, threads,
+      [&](std::size_t i) {
+        const EvaluationOutcome outcome = work(i);
+        std::lock_guard lock(report);
+        if (!done(i, outcome)) {
+          halt = true;
+        }
+      },
+      &halt);
 }
 
 class TestProblemBackend : public EvaluationBackend {
@@ -65,7 +72,7 @@ class TestProblemBackend : public EvaluationBackend {
       : problem_(*TestProblem::named(config.problem, config.genes)) {}
   std::string name() const override { return "function:" + problem_.name(); }
   void evaluate(const std::vector<EvaluationRequest>& requests,
-                const std::function<void(std::size_t, const EvaluationOutcome&)>& done) override {
+                const EvaluationDone& done) override {
     runPool(
         requests.size(), 1,
         [&](std::size_t i) {
@@ -96,7 +103,7 @@ class SimulationBackend : public EvaluationBackend {
   }
   std::string name() const override { return "simulation"; }
   void evaluate(const std::vector<EvaluationRequest>& requests,
-                const std::function<void(std::size_t, const EvaluationOutcome&)>& done) override {
+                const EvaluationDone& done) override {
     runPool(
         requests.size(), config_.threads,
         [&](std::size_t i) {

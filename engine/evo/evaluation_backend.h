@@ -30,6 +30,9 @@ struct EvaluationOutcome {
   double wall_s{0.0};
 };
 
+/// Reports one finished evaluation; returns whether to go on.
+using EvaluationDone = std::function<bool(std::size_t, const EvaluationOutcome&)>;
+
 /// Whatever evaluates candidates: a test function, the simulation, (later) the robot.
 class EvaluationBackend {
  public:
@@ -38,9 +41,10 @@ class EvaluationBackend {
   /// Changing leg lengths takes minutes (hardware): order evaluations to keep changes small.
   virtual bool reconfigurationIsSlow() const { return false; }
   /// Evaluates the requests; `done(i, outcome)` is called once per request as it finishes, from
-  /// any thread (calls do not overlap).
+  /// any thread (calls do not overlap). When it returns false no further evaluation is started
+  /// (those in flight still finish and are reported).
   virtual void evaluate(const std::vector<EvaluationRequest>& requests,
-                        const std::function<void(std::size_t, const EvaluationOutcome&)>& done) = 0;
+                        const EvaluationDone& done) = 0;
 };
 
 /// The backend of an experiment: a test problem, or DyRET in simulation on `threads` threads.

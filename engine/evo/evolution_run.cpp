@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/core/demand.h"
 #include "engine/evo/evaluation_order.h"
 #include "engine/evo/objectives_space.h"
 
@@ -74,15 +75,19 @@ void EvolutionRun::run(const std::atomic<bool>* stop,
                       archiveHypervolume()});
     }
   };
+  const auto stopping = [stop] { return stop != nullptr && stop->load(); };
   report();
   const bool order = config_.order_by_morphology.value_or(backend_.reconfigurationIsSlow());
-  while (!finished() && !(stop != nullptr && stop->load())) {
+  while (!finished() && !stopping()) {
     std::vector<const Individual*> untold;
     for (const Individual& ind : nsga_.pending()) {
       if (!ind.evaluated) {
         untold.push_back(&ind);
       }
     }
+    // A pending generation with nothing left to evaluate would have advanced: the state is not
+    // one this loop made (resume checks it, so this is a bug).
+    DYRET_DEMAND(!untold.empty());
     if (order && !config_.isTestProblem()) {
       std::vector<Morphology> morphologies;
       for (const Individual* ind : untold) {
@@ -103,8 +108,39 @@ void EvolutionRun::run(const std::atomic<bool>* stop,
     backend_.evaluate(requests, [&](std::size_t i, const EvaluationOutcome& outcome) {
       handle(requests[i], outcome);
       report();
+      return !stopping();
     });
   }
+}
+
+Disposition EvolutionRun::dispose(const Individual& individual, const EvaluationRequest& request,
+                                  const EvaluationOutcome& outcome, std::vector<RunEvent>& events) {
+  const bool failed =
+      outcome.status == EvaluationStatus::kInvalid ||
+      (outcome.status == EvaluationStatus::kFell && config_.policy.falls_are_failures);
+  if (!failed) {
+    return Disposition::kTold;
+  }
+  if (request.attempt <= config_.policy.retries) {
+    return Disposition::kRetry;
+  }
+  FailurePolicy::Then then = config_.policy.then;
+  if (then == FailurePolicy::Then::kStopAndAsk) {
+    if (!question_) {
+      events.push_back({"no_operator", individual.id, "nobody to ask: scored as worst"});
+      return Disposition::kScoredWorst;
+    }
+    switch (question_(individual, outcome)) {
+      case FailureDecision::kRetry:
+        return Disposition::kRetry;
+      case FailureDecision::kDiscard:
+        return Disposition::kDiscarded;
+      case FailureDecision::kScoreAsWorst:
+        return Disposition::kScoredWorst;
+    }
+  }
+  return then == FailurePolicy::Then::kDiscardAndRedraw ? Disposition::kDiscarded
+                                                        : Disposition::kScoredWorst;
 }
 
 void EvolutionRun::handle(const EvaluationRequest& request, const EvaluationOutcome& outcome) {
@@ -115,68 +151,45 @@ void EvolutionRun::handle(const EvaluationRequest& request, const EvaluationOutc
   const Individual individual = *it;
   attempts_[request.individual_id] = request.attempt;
 
-  const bool failed =
-      outcome.status == EvaluationStatus::kInvalid ||
-      (outcome.status == EvaluationStatus::kFell && config_.policy.falls_are_failures);
-  Disposition disposition = Disposition::kTold;
-  std::vector<double> told_objectives = outcome.objectives;
-  if (failed) {
-    if (request.attempt <= config_.policy.retries) {
-      disposition = Disposition::kRetry;
-    } else {
-      FailurePolicy::Then then = config_.policy.then;
-      if (then == FailurePolicy::Then::kStopAndAsk) {
-        const FailureDecision decision =
-            question_ ? question_(individual, outcome) : FailureDecision::kScoreAsWorst;
-        if (!question_) {
-          recorder_.recordEvent("no_operator", individual.id, "nobody to ask: scored as worst");
-        }
-        then = decision == FailureDecision::kDiscard ? FailurePolicy::Then::kDiscardAndRedraw
-                                                     : FailurePolicy::Then::kScoreAsWorst;
-        if (decision == FailureDecision::kRetry) {
-          disposition = Disposition::kRetry;
-        }
-      }
-      if (disposition != Disposition::kRetry) {
-        if (then == FailurePolicy::Then::kDiscardAndRedraw) {
-          disposition = Disposition::kDiscarded;
-        } else {
-          disposition = Disposition::kScoredWorst;
-          told_objectives = config_.worstObjectives();
-        }
-      }
-    }
-  }
-
+  std::vector<RunEvent> events;
+  const Disposition disposition = dispose(individual, request, outcome, events);
+  std::vector<Individual> created;
   switch (disposition) {
     case Disposition::kTold:
-    case Disposition::kScoredWorst:
+    case Disposition::kScoredWorst: {
+      const std::vector<double> told_objectives =
+          disposition == Disposition::kTold ? outcome.objectives : config_.worstObjectives();
       nsga_.tell(request.individual_id, told_objectives);
       addToArchive(told_objectives);
       break;
+    }
     case Disposition::kDiscarded: {
       const std::int64_t fresh = nsga_.redraw(request.individual_id);
-      const auto created = std::find_if(nsga_.pending().begin(), nsga_.pending().end(),
-                                        [&](const Individual& ind) { return ind.id == fresh; });
-      recorder_.recordIndividuals({*created});
+      const auto made = std::find_if(nsga_.pending().begin(), nsga_.pending().end(),
+                                     [&](const Individual& ind) { return ind.id == fresh; });
+      created.push_back(*made);
       break;
     }
     case Disposition::kRetry:
       break;
   }
-  recorder_.recordEvaluation(individual, request, outcome, disposition, nsga_.state());
   if (disposition != Disposition::kTold) {
-    recorder_.recordEvent(std::string(dispositionName(disposition)), individual.id,
-                          std::string(statusName(outcome.status)) + ": " + outcome.reason);
+    events.push_back({std::string(dispositionName(disposition)), individual.id,
+                      std::string(statusName(outcome.status)) + ": " + outcome.reason});
   }
+  std::optional<CompletedGeneration> completed;
   if (nsga_.generation() > generation) {
     hypervolume_ = hypervolume(archive_, reference_maximised_);
-    recorder_.recordGeneration(generation, toldEvaluations(), archiveHypervolume(),
-                               nsga_.population());
+    completed = CompletedGeneration{generation, toldEvaluations(), archiveHypervolume(), {}};
+    for (const Individual& ind : nsga_.population()) {
+      completed->population.push_back(ind.id);
+    }
     if (!finished()) {
-      recorder_.recordIndividuals(nsga_.pending());
+      created = nsga_.pending();
     }
   }
+  recorder_.recordStep(RunStep{individual, request, outcome, disposition, nsga_.state(),
+                               std::move(created), std::move(completed), std::move(events)});
 }
 
 }  // namespace dyret

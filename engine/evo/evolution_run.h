@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,20 +18,39 @@ namespace dyret {
 enum class Disposition { kTold, kRetry, kScoredWorst, kDiscarded };
 std::string_view dispositionName(Disposition disposition);
 
+/// A generation that an evaluation completed: its survivors and the archive's hypervolume.
+struct CompletedGeneration {
+  int index{0};
+  std::int64_t evaluations{0};  ///< told so far
+  double hypervolume{0.0};
+  std::vector<std::int64_t> population;
+};
+
+struct RunEvent {
+  std::string kind;
+  std::int64_t individual_id{0};
+  std::string message;
+};
+
+/// Everything one evaluation changes in a run, to be written together: a run stopped at any
+/// moment holds all of it or none of it.
+struct RunStep {
+  const Individual& individual;
+  const EvaluationRequest& request;
+  const EvaluationOutcome& outcome;
+  Disposition disposition;
+  const Nsga2State& state;                       ///< the algorithm right after it
+  std::vector<Individual> created;               ///< a redrawn individual, or the next generation
+  std::optional<CompletedGeneration> completed;  ///< the generation it completed, if any
+  std::vector<RunEvent> events;                  ///< what the operator should read about it
+};
+
 /// Where a run is written as it goes (store/ implements it with SQLite). Each call is one
 /// transaction, so a run killed at any moment loses at most the evaluations in flight.
 class RunRecorder {
  public:
   virtual ~RunRecorder() = default;
-  /// Individuals that have just been created (a new generation, or a redraw).
-  virtual void recordIndividuals(const std::vector<Individual>& individuals) = 0;
-  /// An evaluation and the algorithm's state right after it, together.
-  virtual void recordEvaluation(const Individual& individual, const EvaluationRequest& request,
-                                const EvaluationOutcome& outcome, Disposition disposition,
-                                const Nsga2State& state) = 0;
-  /// A generation is complete: its survivors and the archive's hypervolume.
-  virtual void recordGeneration(int index, std::int64_t evaluations, double hypervolume,
-                                const std::vector<Individual>& population) = 0;
+  virtual void recordStep(const RunStep& step) = 0;
   virtual void recordEvent(const std::string& kind, std::int64_t individual_id,
                            const std::string& message) = 0;
 };
@@ -58,8 +78,8 @@ class EvolutionRun {
                std::map<std::int64_t, int> attempts = {});
 
   void setFailureQuestion(FailureQuestion question) { question_ = std::move(question); }
-  /// Runs until every generation is evaluated or `stop` becomes true (finishing the evaluations
-  /// in flight).
+  /// Runs until every generation is evaluated or `stop` becomes true: then no evaluation is
+  /// started, those in flight are finished and recorded.
   void run(const std::atomic<bool>* stop = nullptr,
            const std::function<void(const RunProgress&)>& progress = {});
 
@@ -71,6 +91,9 @@ class EvolutionRun {
 
  private:
   void handle(const EvaluationRequest& request, const EvaluationOutcome& outcome);
+  /// The failure policy's verdict on an evaluation (may ask the operator).
+  Disposition dispose(const Individual& individual, const EvaluationRequest& request,
+                      const EvaluationOutcome& outcome, std::vector<RunEvent>& events);
   /// Adds told objectives to the archive, keeping only its non-dominated points.
   void addToArchive(const std::vector<double>& objectives);
   std::uint64_t noiseSeed(std::int64_t id, int attempt) const;

@@ -56,7 +56,7 @@ void SupervisedRobotBackend::attachToRun(RunStore& store,
 
 void SupervisedRobotBackend::evaluate(
     const std::vector<EvaluationRequest>& requests,
-    const std::function<void(std::size_t, const EvaluationOutcome&)>& done) {
+    const EvaluationDone& done) {
   for (std::size_t i = 0; i < requests.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
     const Candidate candidate = config_.genome.decode(requests[i].genes);
@@ -67,7 +67,9 @@ void SupervisedRobotBackend::evaluate(
     outcome.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     outcome.measurements["attempts"] = double(attempts);
-    done(i, outcome);
+    if (!done(i, outcome)) {
+      return;
+    }
   }
 }
 

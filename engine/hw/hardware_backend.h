@@ -34,7 +34,7 @@ class SupervisedRobotBackend : public EvaluationBackend {
   std::string name() const override { return robot_->name(); }
   bool reconfigurationIsSlow() const override { return true; }
   void evaluate(const std::vector<EvaluationRequest>& requests,
-                const std::function<void(std::size_t, const EvaluationOutcome&)>& done) override;
+                const EvaluationDone& done) override;
 
   /// Connects to the robot at `ports` and supervises it. @throws HardwareError naming the port
   static std::unique_ptr<SupervisedRobotBackend> connect(

@@ -53,7 +53,7 @@ std::vector<EmulatorFault> parseEmulatorFaults(const std::string& text, const st
         }
       }
       if (!known) {
-        item.fail("kind", "'" + kind +
+        item.fail("kind", "'" + excerpt(kind) +
                               "' is not one of fall, overheat, link_drop, stuck_actuator, "
                               "hardware_error, noise");
       }

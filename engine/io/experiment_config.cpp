@@ -47,7 +47,7 @@ std::string choice(MapReader& map, const std::string& key, const std::string& fa
   for (const auto& a : allowed) {
     list += (list.empty() ? "" : ", ") + a;
   }
-  map.fail(key, "'" + value + "' is not one of " + list);
+  map.fail(key, "'" + excerpt(value) + "' is not one of " + list);
 }
 
 bool flag(MapReader& map, const std::string& key, bool fallback) {
@@ -115,7 +115,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
                   "keep_samples"});
   const std::string format = root.string("format");
   if (format != kExperimentFormatVersion) {
-    root.fail("format", "unknown format version '" + format + "' (this program reads " +
+    root.fail("format", "unknown format version '" + excerpt(format) + "' (this program reads " +
                             kExperimentFormatVersion + ")");
   }
   ExperimentConfig c;
@@ -123,6 +123,10 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   c.genes = integerIn(root, "genes", 0, 0, 1000);
   if (c.isTestProblem() && c.genes != 0 && c.genes < (c.problem == "dtlz2" ? 3 : 2)) {
     root.fail("genes", "too few variables for " + c.problem);
+  }
+  if (!c.isTestProblem() && root.has("genes")) {
+    root.fail("genes", "only for the test problems (a dyret run's genes follow from its "
+                       "controller and morphology_genes)");
   }
 
   // The robot's genome.
@@ -182,14 +186,14 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
       auto spec = dyretObjective(name);
       if (!spec) {
         io_detail::failAt(source, node[i], path,
-                          "unknown objective '" + name + "' (speed, stability, cost_of_transport)");
+                          "unknown objective '" + excerpt(name) + "' (speed, stability, cost_of_transport)");
       }
       if (maximise) {
         spec->maximise = *maximise;
       }
       for (const auto& existing : c.objectives) {
         if (existing.name == spec->name) {
-          io_detail::failAt(source, node[i], path, "objective '" + name + "' given twice");
+          io_detail::failAt(source, node[i], path, "objective '" + excerpt(name) + "' given twice");
         }
       }
       c.objectives.push_back(*spec);
@@ -206,6 +210,9 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   c.population = integerIn(root, "population", c.isTestProblem() ? 100 : 8, 2, 10000);
   c.population_by_complexity = flag(root, "population_by_complexity", false);
   c.generations = integerIn(root, "generations", 8, 1, 100000);
+  if (root.has("evaluations") && root.has("generations")) {
+    root.fail("evaluations", "give either generations or evaluations, not both");
+  }
   if (root.has("evaluations")) {
     // An evaluation budget instead of a number of generations.
     const int budget = integerIn(root, "evaluations", 64, 1, 100000000);

@@ -136,7 +136,7 @@ std::optional<GroundHeightRule> readGroundHeight(MapReader& document) {
     height = io_detail::readNumber(node, "ground_height_mm", document.source());
   } catch (const ConfigError&) {
     document.fail("ground_height_mm",
-                  "expected a number (mm), 'thesis' or 'dyret2019', got '" + node.Scalar() + "'");
+                  "expected a number (mm), 'thesis' or 'dyret2019', got '" + excerpt(node.Scalar()) + "'");
   }
   if (height > -100.0 || height < -800.0) {
     document.fail("ground_height_mm", formatNumber(height) + " is outside [-800, -100] mm");
@@ -178,7 +178,7 @@ GaitFile readNativeGaitFile(const YAML::Node& document, const std::string& sourc
   root.allowOnly({"format", "controller", "gait", "morphology", "ground_height_mm", "provenance"});
   const std::string format = root.string("format");
   if (format != kGaitFormatVersion) {
-    root.fail("format", "unknown format version '" + format + "' (this program reads " +
+    root.fail("format", "unknown format version '" + excerpt(format) + "' (this program reads " +
                             kGaitFormatVersion + ")");
   }
   const std::string controller = root.string("controller");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/core/error.h"
+#include "engine/core/text_file.h"
 
 namespace dyret {
 
@@ -26,7 +27,7 @@ Morphology parseMorphologyOption(const std::string& text, const MorphologyLimits
     const auto result = std::from_chars(part.data(), part.data() + part.size(), value);
     if (part.empty() || result.ec != std::errc() || result.ptr != part.data() + part.size() ||
         !std::isfinite(value)) {
-      throw ConfigError(option_name + ": '" + text +
+      throw ConfigError(option_name + ": '" + excerpt(text) +
                         "' is not short, tall, F,T or eight numbers F,T per leg (FL, FR, BR, BL)");
     }
     values.push_back(value);

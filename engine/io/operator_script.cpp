@@ -31,7 +31,7 @@ std::vector<std::string> words(io_detail::MapReader& map, const std::string& key
       options += (options.empty() ? "" : ", ") + a;
     }
     if (!ok) {
-      map.fail(key, "'" + w + "' is not one of " + options);
+      map.fail(key, "'" + excerpt(w) + "' is not one of " + options);
     }
     out.push_back(w);
   };

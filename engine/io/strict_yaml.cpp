@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/core/error.h"
+#include "engine/core/text_file.h"
 
 namespace dyret::io_detail {
 
@@ -55,7 +56,8 @@ bool isBlank(const std::string& text) {
 }
 
 std::string joinPath(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
+  const std::string shown = excerpt(key, 40);
+  return path.empty() ? shown : path + "." + shown;
 }
 
 const char* nodeKind(const YAML::Node& node) {
@@ -226,7 +228,7 @@ double readNumber(const YAML::Node& node, const std::string& path, const std::st
     return t;
   }();
   if (lowered.find("nan") != std::string::npos || lowered.find("inf") != std::string::npos) {
-    failAt(source, node, path, "must be a finite number, got '" + text + "'");
+    failAt(source, node, path, "must be a finite number, got '" + excerpt(text) + "'");
   }
   double value = 0.0;
   const char* begin = text.data();
@@ -236,10 +238,10 @@ double readNumber(const YAML::Node& node, const std::string& path, const std::st
   }
   const auto result = std::from_chars(begin, end, value);
   if (result.ec != std::errc() || result.ptr != end || begin == end) {
-    failAt(source, node, path, "expected a number, got '" + text + "'");
+    failAt(source, node, path, "expected a number, got '" + excerpt(text) + "'");
   }
   if (!std::isfinite(value)) {
-    failAt(source, node, path, "must be a finite number, got '" + text + "'");
+    failAt(source, node, path, "must be a finite number, got '" + excerpt(text) + "'");
   }
   return value;
 }
@@ -253,7 +255,7 @@ std::int64_t readInteger(const YAML::Node& node, const std::string& path,
   std::int64_t value = 0;
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
   if (result.ec != std::errc() || result.ptr != text.data() + text.size() || text.empty()) {
-    failAt(source, node, path, "expected a whole number, got '" + text + "'");
+    failAt(source, node, path, "expected a whole number, got '" + excerpt(text) + "'");
   }
   return value;
 }

@@ -32,7 +32,7 @@ Surface parseSurfaceFile(const std::string& text, const std::string& source) {
                  "roughness_wavelength_m"});
   const std::string format = map.string("format");
   if (format != kSurfaceFormatVersion) {
-    map.fail("format", "unknown format version '" + format + "' (this program reads " +
+    map.fail("format", "unknown format version '" + excerpt(format) + "' (this program reads " +
                            kSurfaceFormatVersion + ")");
   }
   Surface s;
@@ -71,7 +71,7 @@ Surface resolveSurface(const std::string& name_or_path, const std::string& optio
   for (const Surface& s : surfacePresets()) {
     names += (names.empty() ? "" : ", ") + s.name;
   }
-  throw ConfigError(option_name + ": '" + name_or_path + "' is neither a surface (" + names +
+  throw ConfigError(option_name + ": '" + excerpt(name_or_path) + "' is neither a surface (" + names +
                     ") nor a surface file");
 }
 

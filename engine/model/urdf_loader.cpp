@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "engine/core/error.h"
+#include "engine/core/format.h"
 #include "engine/core/text_file.h"
 
 namespace dyret {
@@ -116,6 +117,43 @@ struct Tables {
   std::vector<Link> links;
   std::vector<Joint> joints;
 };
+
+/// Refuses physically impossible values that the URDF parser accepts (a nan or negative mass, a
+/// joint whose lower limit is above its upper one), naming the link or joint.
+void checkPlausible(const urdf::ModelInterface& model, const std::string& source) {
+  for (const auto& [name, link] : model.links_) {
+    if (!link->inertial) {
+      continue;
+    }
+    const auto& in = *link->inertial;
+    if (!std::isfinite(in.mass) || in.mass < 0.0) {
+      throw ModelError(source + ": link '" + excerpt(name) + "': mass " + formatNumber(in.mass) +
+                       " kg must be a finite number >= 0");
+    }
+    for (double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz}) {
+      if (!std::isfinite(v)) {
+        throw ModelError(source + ": link '" + excerpt(name) + "': inertia must be finite");
+      }
+    }
+  }
+  for (const auto& [name, joint] : model.joints_) {
+    if (!joint->limits) {
+      continue;
+    }
+    const auto& l = *joint->limits;
+    const bool limited = joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC;
+    if (!std::isfinite(l.lower) || !std::isfinite(l.upper) || (limited && l.lower > l.upper)) {
+      throw ModelError(source + ": joint '" + excerpt(name) + "': limits lower " +
+                       formatNumber(l.lower) + " and upper " + formatNumber(l.upper) +
+                       " must be finite with lower <= upper");
+    }
+    if (!std::isfinite(l.effort) || l.effort < 0.0 || !std::isfinite(l.velocity) ||
+        l.velocity < 0.0) {
+      throw ModelError(source + ": joint '" + excerpt(name) +
+                       "': effort and velocity limits must be finite and >= 0");
+    }
+  }
+}
 
 Tables buildTables(const urdf::ModelInterface& model, std::vector<std::string>* warnings) {
   Tables tables;
@@ -432,6 +470,7 @@ RobotModel parseRobotModel(const std::string& urdf_xml, const std::string& sourc
     warnings->insert(warnings->end(), messages.begin(), messages.end());
   }
 
+  checkPlausible(*model, source_name);
   Tables tables = buildTables(*model, warnings);
   LegFinder finder(tables, source_name);
   std::array<LegDescription, 4> legs;

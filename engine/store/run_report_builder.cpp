@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/evo/experiment.h"
+#include "engine/store/run_checks.h"
 #include "engine/store/run_session.h"
 
 namespace dyret {
@@ -20,12 +21,14 @@ RunReport buildRunReport(const RunStore& store) {
     report.gene_names = config.genome.geneNames();
   }
 
+  // Checked first: a tampered row is refused by name instead of breaking the sums below.
+  const StoredRun stored = readCheckedRun(store, config);
   std::map<std::int64_t, StoredIndividual> individuals;
-  for (auto& ind : store.individuals()) {
+  for (auto& ind : stored.individuals) {
     individuals[ind.id] = ind;
   }
   std::map<std::int64_t, std::vector<double>> told;
-  for (const StoredEvaluation& e : store.evaluations()) {
+  for (const StoredEvaluation& e : stored.evaluations) {
     if (e.kind != "evolution") {
       continue;
     }
@@ -44,7 +47,7 @@ RunReport buildRunReport(const RunStore& store) {
       report.evaluations.push_back({e.individual_id, ind.generation, objectives, ind.genes});
     }
   }
-  for (const StoredGeneration& g : store.generations()) {
+  for (const StoredGeneration& g : stored.generations) {
     ReportGeneration generation{g.index, g.evaluations, g.hypervolume, {}};
     for (std::int64_t id : g.population) {
       const auto& ind = individuals[id];

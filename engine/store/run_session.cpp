@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/run_json.h"
 #include "engine/model/urdf_loader.h"
+#include "engine/store/run_checks.h"
 
 namespace dyret {
 
@@ -32,20 +34,80 @@ std::unique_ptr<RobotModel> modelFor(const ExperimentConfig& config) {
   return std::make_unique<RobotModel>(loadRobotModel(bundledRobotUrdf()));
 }
 
+/// A kill between the separate transactions of an older version could leave out the
+/// individuals of a new generation and the row of the generation just completed; the state
+/// holds both, so they are written back.
+void repairOlderRun(RunStore& store, const ExperimentConfig& config, const Nsga2& nsga,
+                    const StoredRun& stored, const EvolutionRun& run) {
+  std::set<std::int64_t> known;
+  for (const StoredIndividual& ind : stored.individuals) {
+    known.insert(ind.id);
+  }
+  std::vector<Individual> missing;
+  for (const Individual& ind : nsga.population()) {
+    if (known.count(ind.id) == 0) {
+      missing.push_back(ind);
+    }
+  }
+  if (nsga.generation() < config.generations) {
+    for (const Individual& ind : nsga.pending()) {
+      if (known.count(ind.id) == 0) {
+        missing.push_back(ind);
+      }
+    }
+  }
+  std::optional<CompletedGeneration> generation;
+  if (nsga.generation() > 0 && static_cast<int>(stored.generations.size()) < nsga.generation()) {
+    // Nothing was told after it (the old version stopped there), so the archive is the one it
+    // completed with.
+    if (run.toldEvaluations() !=
+        static_cast<std::int64_t>(nsga.generation()) * config.resolvedPopulation()) {
+      store.fail("table generations: generation " + std::to_string(nsga.generation() - 1) +
+                 " is missing and cannot be rebuilt");
+    }
+    generation = CompletedGeneration{nsga.generation() - 1, run.toldEvaluations(),
+                                     run.archiveHypervolume(), {}};
+    for (const Individual& ind : nsga.population()) {
+      generation->population.push_back(ind.id);
+    }
+  }
+  if (missing.empty() && !generation) {
+    return;
+  }
+  std::string message = "written back after an interrupted older version:";
+  if (!missing.empty()) {
+    message += " " + std::to_string(missing.size()) + " individuals";
+  }
+  if (generation) {
+    message += " generation " + std::to_string(generation->index);
+  }
+  store.repair(missing, generation, message);
+}
+
 }  // namespace
 
 ExperimentConfig runConfig(const RunStore& store) {
   auto manifest = store.manifest();
   ExperimentConfig config =
       parseExperimentConfig(manifest["config"], store.path().string() + " (config)");
-  config.seed = std::stoull(manifest["seed"]);
-  config.threads = std::stoi(manifest["threads"]);
+  const auto number = [&](const char* key, std::uint64_t most) {
+    const std::string& text = manifest[key];
+    if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoull(text) > most) {
+      store.fail(std::string("table manifest, field ") + key + ": '" + text.substr(0, 20) +
+                 "' is not a number in 0.." + std::to_string(most));
+    }
+    return std::stoull(text);
+  };
+  config.seed = number("seed", 0x7fffffffffffffffULL);
+  config.threads = static_cast<int>(number("threads", 256));
   return config;
 }
 
 std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
                                      const ExperimentConfig& config, const std::string& config_text,
-                                     bool overwrite, const BackendFactory& backend) {
+                                     bool overwrite, const BackendFactory& backend,
+                                     const WriterPolicy& policy) {
   auto session = std::make_unique<RunSession>();
   session->config = config;
   session->model = modelFor(config);
@@ -60,41 +122,47 @@ std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
       {"problem", config.problem},
       {"libraries", DYRET_LIBRARY_VERSIONS},
       {"worst_objectives", numbersToJson(config.worstObjectives())}};
-  session->store = RunStore::create(path, config_text, manifest, overwrite);
   Nsga2Config nsga_config{config.resolvedPopulation(), config.variation};
   Nsga2 nsga(nsga_config, config.geneCount(), config.resolvedObjectives(), config.seed,
              constraintFor(config));
-  session->store->recordIndividuals(nsga.pending());
-  session->store->saveState(nsga.state());
-  session->store->recordEvent("start", 0, "run created");
+  session->store = RunStore::create(path, config_text, manifest, nsga.state(), overwrite, policy);
   session->run =
       std::make_unique<EvolutionRun>(config, std::move(nsga), *session->backend, *session->store);
   return session;
 }
 
 std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
-                                      std::optional<int> threads,
-                                      const BackendFactory& backend) {
+                                      std::optional<int> threads, const BackendFactory& backend,
+                                      const WriterPolicy& policy) {
   auto session = std::make_unique<RunSession>();
-  session->store = RunStore::open(path, false);
-  session->config = runConfig(*session->store);
+  // Everything is read and checked before the first write (taking the writer's place).
+  session->store = RunStore::open(path, RunAccess::kWrite);
+  RunStore& store = *session->store;
+  session->config = runConfig(store);
   if (threads) {
     session->config.threads = *threads;
   }
-  session->model = modelFor(session->config);
-  session->backend = backend ? backend(session->config, *session->model)
-                             : makeSimulationBackend(session->config, *session->model);
-
-  // The algorithm as it was after the last recorded evaluation (or at its start).
-  std::optional<Nsga2State> state = session->store->latestState();
   const ExperimentConfig& config = session->config;
+  const StoredRun stored = readCheckedRun(store, config);
+  // The algorithm as it was after the last recorded evaluation (or at its start).
+  std::optional<Nsga2State> state = store.latestState();
+  if (state) {
+    checkSavedState(store, config, *state, stored);
+  } else if (!stored.evaluations.empty()) {
+    store.fail("table algorithm_state: no saved state, but evaluations were made");
+  }
+  session->model = modelFor(config);
+  session->backend =
+      backend ? backend(config, *session->model) : makeSimulationBackend(config, *session->model);
+  store.becomeWriter(policy);
+
   Nsga2 nsga =
       state ? Nsga2(*state, constraintFor(config))
             : Nsga2(Nsga2Config{config.resolvedPopulation(), config.variation}, config.geneCount(),
                     config.resolvedObjectives(), config.seed, constraintFor(config));
   std::vector<std::vector<double>> told;
   std::map<std::int64_t, int> attempts;
-  for (const StoredEvaluation& e : session->store->evaluations()) {
+  for (const StoredEvaluation& e : stored.evaluations) {
     if (e.kind != "evolution") {
       continue;
     }
@@ -105,18 +173,20 @@ std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
       told.push_back(config.worstObjectives());
     }
   }
+  const bool finished = nsga.generation() >= config.generations;
   for (const Individual& ind : nsga.pending()) {
-    if (!ind.evaluated && nsga.generation() < config.generations) {
+    if (!ind.evaluated && !finished) {
       session->resumed_in_flight.push_back(ind.id);
     }
   }
-  session->store->recordEvent("resume", 0,
-                              std::to_string(session->resumed_in_flight.size()) +
-                                  " individuals of generation " +
-                                  std::to_string(nsga.generation()) + " still to evaluate");
   session->run =
-      std::make_unique<EvolutionRun>(config, std::move(nsga), *session->backend, *session->store,
+      std::make_unique<EvolutionRun>(config, std::move(nsga), *session->backend, store,
                                      std::move(told), std::move(attempts));
+  repairOlderRun(store, config, session->run->nsga(), stored, *session->run);
+  store.recordEvent("resume", 0,
+                    std::to_string(session->resumed_in_flight.size()) +
+                        " individuals of generation " +
+                        std::to_string(session->run->nsga().generation()) + " still to evaluate");
   return session;
 }
 

@@ -33,13 +33,19 @@ using BackendFactory = std::function<std::unique_ptr<EvaluationBackend>(
 /// @throws StoreError (file exists, cannot write), ModelError, ConfigError
 std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
                                      const ExperimentConfig& config, const std::string& config_text,
-                                     bool overwrite, const BackendFactory& backend = {});
+                                     bool overwrite, const BackendFactory& backend = {},
+                                     const WriterPolicy& policy = {});
 
 /// Reopens a run where it stopped: the saved algorithm state, the evaluations already made.
+/// The file is checked whole (quick_check, every row and the state against the config) before
+/// this process becomes its writer; what an older version's interrupted write left out is
+/// written back.
 /// @param threads overrides the config's thread count (results do not depend on it)
+/// @throws StoreError naming the file, table and field; or the process writing it
 std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
                                       std::optional<int> threads = {},
-                                      const BackendFactory& backend = {});
+                                      const BackendFactory& backend = {},
+                                      const WriterPolicy& policy = {});
 
 /// The config a run was made with (its text, then the seed and threads it ran with).
 ExperimentConfig runConfig(const RunStore& store);

@@ -73,7 +73,7 @@ std::filesystem::path writeFile(const std::filesystem::path& path, const std::st
 }
 
 std::vector<StoredEvent> events(const std::filesystem::path& run) {
-  return RunStore::open(run, true)->events();
+  return RunStore::open(run, RunAccess::kRead)->events();
 }
 
 /// Every attempt ends one way: scored, fell, invalid, paused, discarded or scored as fallen.

@@ -115,7 +115,7 @@ class MainWindowTest : public QObject {
     evolution->startRun(config.fileName(), dir + "/tiny.db");
     QTRY_VERIFY_WITH_TIMEOUT(!evolution->running(), 60000);
     evolution->refresh();
-    const auto store = dyret::RunStore::open((dir + "/tiny.db").toStdString(), true);
+    const auto store = dyret::RunStore::open((dir + "/tiny.db").toStdString(), dyret::RunAccess::kRead);
     const dyret::RunReport report = dyret::buildRunReport(*store);
     QCOMPARE(report.evaluations.size(), std::size_t(8));
     // The file is read on the reader thread; the plot follows.

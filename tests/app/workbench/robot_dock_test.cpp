@@ -68,7 +68,7 @@ class RobotDockTest : public QObject {
     QVERIFY2(!dock.running(), qPrintable(dock.panel()->stepText()));
     QVERIFY(readies >= 2);
     QVERIFY(dock.panel()->readingsShown() > 0);
-    const auto store = dyret::RunStore::open((dir + "/run.db").toStdString(), true);
+    const auto store = dyret::RunStore::open((dir + "/run.db").toStdString(), dyret::RunAccess::kRead);
     int told = 0;
     for (const auto& e : store->evaluations())
       told += e.disposition == "told" ? 1 : 0;
@@ -99,7 +99,7 @@ class RobotDockTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(dock.panel()->stepText() == "walk", 10000);
     QTest::keyClick(&dock, Qt::Key_Escape);
     QTRY_VERIFY_WITH_TIMEOUT(!dock.running(), 10000);
-    const auto store = dyret::RunStore::open((dir + "/run.db").toStdString(), true);
+    const auto store = dyret::RunStore::open((dir + "/run.db").toStdString(), dyret::RunAccess::kRead);
     bool stopped = false;
     for (const auto& e : store->events())
       stopped = stopped || e.kind == "emergency_stop";

@@ -27,7 +27,7 @@ std::string runToEnd(const std::filesystem::path& path, const std::string& text)
 TEST(RunStore, RecordsARunThatReportsAndResumesToTheSameEnd) {
   const auto dir = test::scratchDir("store-run");
   runToEnd(dir / "a.db", kZdtConfig);
-  const auto store = RunStore::open(dir / "a.db", true);
+  const auto store = RunStore::open(dir / "a.db", RunAccess::kRead);
   const RunReport report = buildRunReport(*store);
   EXPECT_TRUE(report.finished);
   EXPECT_EQ(report.generations.size(), 5U);
@@ -56,8 +56,8 @@ TEST(RunStore, RecordsARunThatReportsAndResumesToTheSameEnd) {
   auto resumed = resumeRun(dir / "b.db");
   EXPECT_FALSE(resumed->resumed_in_flight.empty());
   resumed->run->run();
-  const auto a = buildRunReport(*RunStore::open(dir / "a.db", true));
-  const auto b = buildRunReport(*RunStore::open(dir / "b.db", true));
+  const auto a = buildRunReport(*RunStore::open(dir / "a.db", RunAccess::kRead));
+  const auto b = buildRunReport(*RunStore::open(dir / "b.db", RunAccess::kRead));
   ASSERT_EQ(a.generations.size(), b.generations.size());
   for (std::size_t i = 0; i < a.generations.back().population.size(); ++i) {
     EXPECT_EQ(a.generations.back().population[i].id, b.generations.back().population[i].id);
@@ -70,12 +70,13 @@ TEST(RunStore, RecordsARunThatReportsAndResumesToTheSameEnd) {
 TEST(RunStore, RefusesToOverwriteAndRejectsBadFiles) {
   const auto dir = test::scratchDir("store-bad");
   runToEnd(dir / "run.db", kZdtConfig);
-  EXPECT_THROW(RunStore::create(dir / "run.db", kZdtConfig, {}, false), StoreError);
+  EXPECT_THROW(startRun(dir / "run.db", parseExperimentConfig(kZdtConfig, "t"), kZdtConfig, false),
+               StoreError);
 
   const auto expectRefused = [](const std::filesystem::path& path, const std::string& reason) {
     const auto size_before = std::filesystem::exists(path) ? std::filesystem::file_size(path) : 0;
     try {
-      RunStore::open(path, false);
+      RunStore::open(path, RunAccess::kAnnotate);
       ADD_FAILURE() << path << ": expected StoreError";
     } catch (const StoreError& e) {
       EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
@@ -96,7 +97,7 @@ TEST(RunStore, RefusesToOverwriteAndRejectsBadFiles) {
     std::ofstream(dir / "truncated.db", std::ios::binary) << bytes.substr(0, 1500);
   }
   try {
-    auto store = RunStore::open(dir / "truncated.db", true);
+    auto store = RunStore::open(dir / "truncated.db", RunAccess::kRead);
     EXPECT_THROW(buildRunReport(*store), Error);
   } catch (const StoreError&) {
     SUCCEED();  // refused at opening: fine too
@@ -135,7 +136,7 @@ TEST(RunStore, An8192EvaluationRunStaysSmall) {
     bytes += error ? 0 : size;
   }
   EXPECT_LT(bytes, 100u * 1024 * 1024);
-  EXPECT_EQ(buildRunReport(*RunStore::open(dir / "big.db", true)).evaluations.size(), 8192U);
+  EXPECT_EQ(buildRunReport(*RunStore::open(dir / "big.db", RunAccess::kRead)).evaluations.size(), 8192U);
 }
 
 }  // namespace
@@ -150,7 +151,7 @@ TEST(RunStore, KeepsRawSamplesWhenAsked) {
       "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 2\ngenerations: "
       "1\nkeep_samples: true\n";
   runToEnd(dir / "s.db", text);
-  const auto store = RunStore::open(dir / "s.db", true);
+  const auto store = RunStore::open(dir / "s.db", RunAccess::kRead);
   const auto evaluations = store->evaluations();
   ASSERT_EQ(evaluations.size(), 2U);
   const auto samples = store->samples(evaluations[0].id);
