@@ -16,16 +16,21 @@ function(dyret_configure_target target)
   endif()
 endfunction()
 
-# dyret_add_gtest(NAME SOURCES... [LIBS ...]): a GoogleTest executable whose tests CTest discovers.
+# dyret_add_gtest(NAME SOURCES... [LIBS ...] [LABELS ...]): a GoogleTest executable whose tests
+# CTest discovers; LABELS slow keeps them out of the quick `ctest -LE slow`.
 function(dyret_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   dyret_configure_target(${name})
   target_link_libraries(${name} PRIVATE dyret::engine GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     DYRET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     DYRET_RESOURCE_DIR_FOR_TESTS="${DYRET_SOURCE_RESOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(ARG_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 # dyret_add_qtest(NAME SOURCES... [LIBS ...]): a QtTest executable run by CTest (under xvfb-run in

@@ -220,6 +220,9 @@ void registerRunCommands(CLI::App& app) {
   r->hardware.addTo(*resume);
   resume->callback([r, resume_threads] {
     g_stop = g_emergency_stop = false;
+    if (resume_threads->count() > 0) {
+      checkRange(r->threads, 1, 256, "--threads", "");
+    }
     hw::SupervisedRobotBackend* robot_backend = nullptr;
     const BackendFactory backend = r->hardware.factory(&g_emergency_stop, &robot_backend);
     {
@@ -233,7 +236,6 @@ void registerRunCommands(CLI::App& app) {
     }
     std::optional<int> threads;
     if (resume_threads->count() > 0) {
-      checkRange(r->threads, 1, 256, "--threads", "");
       threads = r->threads;
     }
     if (r->hardware.hardware())

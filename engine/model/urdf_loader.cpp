@@ -27,8 +27,12 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
       messages.push_back(text);
     }
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      errors.push_back(text);
+    }
   }
   std::vector<std::string> messages;
+  std::vector<std::string> errors;  ///< urdfdom goes on past some (a bad mass drops it)
 };
 
 std::mutex& consoleBridgeMutex() {
@@ -38,7 +42,8 @@ std::mutex& consoleBridgeMutex() {
 
 /// Runs urdfdom with its console output redirected into `messages`.
 urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml,
-                                               std::vector<std::string>& messages) {
+                                               std::vector<std::string>& messages,
+                                               std::vector<std::string>& errors) {
   std::lock_guard lock(consoleBridgeMutex());
   CapturingOutputHandler handler;
   console_bridge::useOutputHandler(&handler);
@@ -50,6 +55,7 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml,
   }
   console_bridge::restorePreviousOutputHandler();
   messages = std::move(handler.messages);
+  errors = std::move(handler.errors);
   return model;
 }
 
@@ -462,7 +468,11 @@ RobotModel parseRobotModel(const std::string& urdf_xml, const std::string& sourc
     throw ModelError(source_name + ": not a text file (contains NUL bytes)");
   }
   std::vector<std::string> messages;
-  const auto model = parseWithUrdfdom(urdf_xml, messages);
+  std::vector<std::string> errors;
+  const auto model = parseWithUrdfdom(urdf_xml, messages, errors);
+  if (!errors.empty()) {
+    throw ModelError(source_name + ": invalid URDF: " + joinMessages(errors));
+  }
   if (!model || !model->getRoot()) {
     throw ModelError(source_name + ": invalid URDF: " + joinMessages(messages));
   }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <ctime>
 
 #include "engine/core/error.h"
@@ -202,6 +203,35 @@ auto parsed(const RunStore& store, const char* table, std::int64_t row, const ch
   }
 }
 
+/// The runs this process writes: two stores of one process on one file would both pass the
+/// owner check, so the process keeps its own list.
+class WrittenHere {
+ public:
+  static bool claim(const std::filesystem::path& path) {
+    std::lock_guard lock(mutex());
+    return paths().insert(key(path)).second;
+  }
+  static void release(const std::filesystem::path& path) {
+    std::lock_guard lock(mutex());
+    paths().erase(key(path));
+  }
+
+ private:
+  static std::string key(const std::filesystem::path& path) {
+    std::error_code error;
+    const auto canonical = std::filesystem::weakly_canonical(path, error);
+    return error ? path.string() : canonical.string();
+  }
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static std::set<std::string>& paths() {
+    static std::set<std::string> p;
+    return p;
+  }
+};
+
 }  // namespace
 
 std::string RunWriter::describe() const {
@@ -357,6 +387,9 @@ std::unique_ptr<RunStore> RunStore::create(const std::filesystem::path& path,
       new RunStore(connect(path, SQLITE_OPEN_READWRITE, false), path, RunAccess::kWrite));
   store->execute("PRAGMA journal_mode=WAL");
   store->execute("PRAGMA synchronous=NORMAL");
+  if (!WrittenHere::claim(path)) {
+    store->fail("already being written by this process");
+  }
   store->writer_ = true;
   const auto backend = manifest.find("backend");
   store->backend_ = backend == manifest.end() ? std::string() : backend->second;
@@ -377,8 +410,8 @@ std::unique_ptr<RunStore> RunStore::open(const std::filesystem::path& path, RunA
   } catch (const StoreError&) {
     // A run left in WAL mode on storage this user cannot write cannot make its -shm: with no
     // WAL content to miss, it reads as it is.
-    const int code = sqlite3_extended_errcode(store->db_);
-    if (access != RunAccess::kRead || (code & 0xff) != SQLITE_CANTOPEN ||
+    const int code = sqlite3_extended_errcode(store->db_) & 0xff;
+    if (access != RunAccess::kRead || (code != SQLITE_CANTOPEN && code != SQLITE_READONLY) ||
         sizeOr0(path.string() + "-wal") != 0) {
       throw;
     }
@@ -481,7 +514,11 @@ void RunStore::becomeWriter(const WriterPolicy& policy) {
   if (writer_) {
     return;
   }
-  {
+  if (!WrittenHere::claim(path_)) {
+    fail("already being written by this process (pid " + std::to_string(self_.pid) + " on " +
+         self_.host + "); one writer per run");
+  }
+  try {
     Write write(*this, false);
     execute(kWriterSchema);  // a schema 1 file becomes schema 2
     const std::optional<RunWriter> owner = writer(policy);
@@ -496,6 +533,9 @@ void RunStore::becomeWriter(const WriterPolicy& policy) {
     execute("INSERT OR REPLACE INTO manifest (key, value) VALUES ('schema_version', '" +
             std::to_string(kRunSchemaVersion) + "')");
     write.commit();
+  } catch (...) {
+    WrittenHere::release(path_);
+    throw;
   }
   execute("PRAGMA journal_mode=WAL");
   execute("PRAGMA synchronous=NORMAL");
@@ -540,6 +580,7 @@ void RunStore::stopWriting() noexcept {
     return;
   }
   writer_ = false;
+  WrittenHere::release(path_);
   try {
     std::lock_guard lock(write_mutex_);
     Transaction transaction(db_, path_);

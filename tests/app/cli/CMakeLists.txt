@@ -12,3 +12,15 @@ dyret_add_gtest(cli_hardware_tests SOURCES hardware_run_test.cpp
                 LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(cli_hardware_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
 add_dependencies(cli_hardware_tests dyret-cli)
+
+# Run files: one writer, read-only storage, bad values (quick).
+dyret_add_gtest(cli_run_integrity_tests SOURCES run_integrity_test.cpp
+                LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_compile_definitions(cli_run_integrity_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
+add_dependencies(cli_run_integrity_tests dyret-cli)
+
+# The kill campaign: every write point and random signals, each resumed to the same run (slow).
+dyret_add_gtest(cli_kill_campaign_tests SOURCES run_kill_campaign_test.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS slow)
+target_compile_definitions(cli_kill_campaign_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
+add_dependencies(cli_kill_campaign_tests dyret-cli)

@@ -59,6 +59,9 @@ TEST(Cli, BadArgumentsExitTwoWithTheReason) {
       {"gait trajectory /nonexistent.yaml --samples 0", "--samples"},
       {"model show /nonexistent.urdf", "no such file"},
       {"model show --morphology medium", "--morphology"},
+      {"model show --morphology ''", "--morphology"},
+      {"gait show x.yaml --morphology ''", "--morphology"},
+      {"evaluate x.yaml --morphology ''", "--morphology"},
   };
   for (const auto& c : cases) {
     const CliRun run = cli(c.args);

@@ -150,6 +150,13 @@ TEST(UrdfLoader, BadFilesGiveTheReason) {
       {"coxa pitching", quadruped("1 0 0"), "coxa joint axis"},
       {"no foot", replaced(quadruped(), "<sphere radius=\"0.01\"/>", "<box size=\"1 1 1\"/>"),
        "no foot"},
+      {"nan mass", replaced(quadruped(), "<mass value=\"1\"/>", "<mass value=\"nan\"/>"),
+       "mass [nan] is not a float"},
+      {"negative mass", replaced(quadruped(), "<mass value=\"1\"/>", "<mass value=\"-2\"/>"),
+       "link 'base': mass -2 kg"},
+      {"lower above upper",
+       replaced(quadruped(), "<limit lower=\"0\" upper=\"0.05\"", "<limit lower=\"0.05\" upper=\"0\""),
+       "lower 0.05 and upper 0"},
   };
   for (const auto& c : cases) {
     try {

@@ -3,12 +3,18 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 
 #include "engine/core/error.h"
 #include "engine/io/experiment_config.h"
 #include "engine/store/run_report_builder.h"
 #include "engine/store/run_session.h"
+#include "tests/support/run_file_edit.h"
 #include "tests/support/test_paths.h"
 
 namespace dyret {
@@ -163,6 +169,156 @@ TEST(RunStore, KeepsRawSamplesWhenAsked) {
   }
   EXPECT_NEAR(mean_az, 9.81, 0.5);  // gravity, on average
   EXPECT_GT(samples.back().time_s, samples.front().time_s);
+}
+
+}  // namespace
+}  // namespace dyret
+
+namespace dyret {
+namespace {
+
+/// A zdt1 run stopped after `evaluations` told evaluations (its store closed, as a stopped run).
+void runUntil(const std::filesystem::path& path, const std::string& text, int evaluations) {
+  auto session = startRun(path, parseExperimentConfig(text, "t"), text, true);
+  std::atomic<bool> stop{false};
+  session->run->run(&stop, [&](const RunProgress& p) {
+    if (p.evaluations >= evaluations) {
+      stop = true;
+    }
+  });
+}
+
+std::int64_t evolutionEvaluations(const std::filesystem::path& path) {
+  std::int64_t n = 0;
+  for (const auto& e : RunStore::open(path, RunAccess::kRead)->evaluations()) {
+    n += e.kind == "evolution" ? 1 : 0;
+  }
+  return n;
+}
+
+// Stop starts no further evaluation: with one thread, exactly the evaluations before the flag
+// (the generation has 10).
+TEST(RunStore, StopStartsNoFurtherEvaluation) {
+  const auto dir = test::scratchDir("store-stop");
+  runUntil(dir / "s.db", kZdtConfig, 3);
+  EXPECT_EQ(evolutionEvaluations(dir / "s.db"), 3);
+  auto resumed = resumeRun(dir / "s.db");
+  EXPECT_EQ(resumed->resumed_in_flight.size(), 7U);
+  resumed->run->run();
+  resumed.reset();
+  runToEnd(dir / "whole.db", kZdtConfig);
+  const auto a = buildRunReport(*RunStore::open(dir / "whole.db", RunAccess::kRead));
+  const auto b = buildRunReport(*RunStore::open(dir / "s.db", RunAccess::kRead));
+  EXPECT_EQ(a.final_hypervolume, b.final_hypervolume);
+  EXPECT_EQ(a.evaluations.size(), b.evaluations.size());
+  ASSERT_EQ(a.generations.size(), b.generations.size());
+  for (std::size_t g = 0; g < a.generations.size(); ++g) {
+    EXPECT_EQ(a.generations[g].hypervolume, b.generations[g].hypervolume) << g;
+  }
+}
+
+TEST(RunStore, OneWriterPerRun) {
+  const auto dir = test::scratchDir("store-writer");
+  runUntil(dir / "r.db", kZdtConfig, 4);
+  {
+    auto first = resumeRun(dir / "r.db");
+    const auto writer = RunStore::open(dir / "r.db", RunAccess::kRead)->writer();
+    ASSERT_TRUE(writer);
+    EXPECT_EQ(writer->process, currentProcess());
+    EXPECT_FALSE(writer->stale);
+    try {
+      resumeRun(dir / "r.db");
+      ADD_FAILURE() << "a second writer was let in";
+    } catch (const StoreError& e) {
+      EXPECT_NE(std::string(e.what()).find("one writer per run"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind((dir / "r.db").string(), 0), 0U) << e.what();
+    }
+    // Overwriting a run being written is refused too.
+    EXPECT_THROW(startRun(dir / "r.db", parseExperimentConfig(kZdtConfig, "t"), kZdtConfig, true),
+                 StoreError);
+  }
+  // Closed: no writer left, and the next resume is let in.
+  EXPECT_FALSE(RunStore::open(dir / "r.db", RunAccess::kRead)->writer());
+  EXPECT_NO_THROW(resumeRun(dir / "r.db"));
+}
+
+double nowSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::vector<std::string> eventKinds(const std::filesystem::path& path) {
+  std::vector<std::string> kinds;
+  for (const auto& e : RunStore::open(path, RunAccess::kRead)->events()) {
+    kinds.push_back(e.kind);
+  }
+  return kinds;
+}
+
+// A writer on another host is trusted while its heartbeat is fresh, taken over once it is
+// older than the policy allows; a dead process on this host is taken over at once.
+TEST(RunStore, StaleWritersAreTakenOverWithAnEvent) {
+  const auto dir = test::scratchDir("store-stale");
+  runUntil(dir / "r.db", kZdtConfig, 4);
+  const auto claim = [&](std::int64_t pid, const std::string& host, double heartbeat) {
+    test::editRunFile(dir / "r.db",
+                      "INSERT OR REPLACE INTO writer VALUES (1, " + std::to_string(pid) + ", '" +
+                          host + "', 'x', '2026-01-01T00:00:00Z', " + std::to_string(heartbeat) +
+                          ", 'dyret')");
+  };
+  claim(4242, "cluster-node-7", nowSeconds());
+  try {
+    resumeRun(dir / "r.db", {}, {}, WriterPolicy{60.0});
+    ADD_FAILURE() << "a live writer on another host was taken over";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("pid 4242 on cluster-node-7"), std::string::npos)
+        << e.what();
+  }
+  claim(4242, "cluster-node-7", nowSeconds() - 120.0);
+  EXPECT_NO_THROW(resumeRun(dir / "r.db", {}, {}, WriterPolicy{60.0}));
+  auto kinds = eventKinds(dir / "r.db");
+  EXPECT_EQ(std::count(kinds.begin(), kinds.end(), "takeover"), 1);
+
+  // A process of this host that has exited (reaped or not) holds nothing.
+  const pid_t child = fork();
+  if (child == 0) {
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  claim(child, currentProcess().host, nowSeconds());
+  EXPECT_NO_THROW(resumeRun(dir / "r.db"));
+  kinds = eventKinds(dir / "r.db");
+  EXPECT_EQ(std::count(kinds.begin(), kinds.end(), "takeover"), 2);
+}
+
+// A run that nobody writes is a single file in rollback-journal mode (no -wal, no -shm needed).
+TEST(RunStore, AClosedRunIsOnePlainFile) {
+  const auto dir = test::scratchDir("store-plain");
+  runToEnd(dir / "f.db", kZdtConfig);
+  EXPECT_FALSE(std::filesystem::exists(dir / "f.db-wal"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "f.db-shm"));
+  std::ifstream in(dir / "f.db", std::ios::binary);
+  std::string header(20, '\0');
+  in.read(header.data(), 20);
+  EXPECT_EQ(header[18], 1) << "file format write version: 1 = rollback journal, 2 = WAL";
+  // No temporary file is left beside it.
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+}
+
+TEST(RunStore, ReadersAndAnnotatorsDoNotWriteTheEvolution) {
+  const auto dir = test::scratchDir("store-access");
+  runUntil(dir / "r.db", kZdtConfig, 2);
+  const auto reader = RunStore::open(dir / "r.db", RunAccess::kRead);
+  EXPECT_THROW(reader->recordEvent("note", 1, "x"), StoreError);
+  const auto annotator = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
+  EXPECT_NO_THROW(annotator->recordEvent("note", 1, "slipped"));
+  // Opened for writing but not (yet) the writer: nothing of the evolution is written.
+  const auto writer = RunStore::open(dir / "r.db", RunAccess::kWrite);
+  EXPECT_THROW(writer->recordEvent("pause", 0, "x"), StoreError);
 }
 
 }  // namespace

@@ -1,0 +1,74 @@
+// Resuming runs: files an older version left between its separate transactions are repaired
+// and end as the uninterrupted run.
+#include "engine/store/run_session.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+
+#include "engine/io/experiment_config.h"
+#include "engine/store/run_report_builder.h"
+#include "tests/support/run_file_edit.h"
+#include "tests/support/test_paths.h"
+
+namespace dyret {
+namespace {
+
+const std::string kConfig =
+    "format: dyret-experiment/1\nproblem: zdt1\ngenes: 6\npopulation: 10\ngenerations: 5\nseed: 8\n"
+    "reference: [11, 11]\n";
+
+std::string reportOf(const std::filesystem::path& path) {
+  const RunReport r = buildRunReport(*RunStore::open(path, RunAccess::kRead));
+  std::string text = std::to_string(r.final_hypervolume) + " " + std::to_string(r.evaluations.size());
+  for (const auto& g : r.generations) {
+    text += " | " + std::to_string(g.index) + ":" + std::to_string(g.hypervolume) + ":" +
+            std::to_string(g.evaluations);
+    for (const auto& ind : g.population) {
+      text += " " + std::to_string(ind.id) + "/" + std::to_string(ind.generation) + "/" +
+              std::to_string(ind.genes.size());
+    }
+  }
+  return text;
+}
+
+// The older version wrote the generation's last evaluation, then the generation row, then the
+// next generation's individuals, each in its own transaction; killed after the first, its file
+// lacks the other two. (This version writes all three together.)
+TEST(RunSession, RepairsWhatAnOlderVersionLeftBetweenItsTransactions) {
+  const auto dir = test::scratchDir("session-repair");
+  {
+    auto whole = startRun(dir / "whole.db", parseExperimentConfig(kConfig, "t"), kConfig, true);
+    whole->run->run();
+  }
+  {
+    auto session = startRun(dir / "old.db", parseExperimentConfig(kConfig, "t"), kConfig, true);
+    std::atomic<bool> stop{false};
+    session->run->run(&stop, [&](const RunProgress& p) {
+      if (p.evaluations >= 20) {
+        stop = true;  // right after the evaluation that completed generation 1
+      }
+    });
+  }
+  test::editRunFile(dir / "old.db",
+                    "DELETE FROM generations WHERE idx = 1; "
+                    "DELETE FROM individuals WHERE generation = 2; "
+                    "UPDATE manifest SET value = '1' WHERE key = 'schema_version'; "
+                    "DROP TABLE writer;");
+  auto resumed = resumeRun(dir / "old.db");
+  resumed->run->run();
+  resumed.reset();
+  EXPECT_EQ(reportOf(dir / "old.db"), reportOf(dir / "whole.db"));
+  const auto store = RunStore::open(dir / "old.db", RunAccess::kRead);
+  const auto events = store->events();
+  const auto repair = std::find_if(events.begin(), events.end(),
+                                   [](const StoredEvent& e) { return e.kind == "repair"; });
+  ASSERT_NE(repair, events.end());
+  EXPECT_NE(repair->message.find("10 individuals"), std::string::npos) << repair->message;
+  EXPECT_NE(repair->message.find("generation 1"), std::string::npos) << repair->message;
+  EXPECT_EQ(store->manifest()["schema_version"], std::to_string(kRunSchemaVersion));
+}
+
+}  // namespace
+}  // namespace dyret
