@@ -220,6 +220,7 @@ void EvolutionDock::showLoaded(const QString& path, const PlotData& plot_data,
       text += tr(" - finished");
     }
     status_->setText(text);
+    status_->setToolTip(summary.writer_detail);
   }
   ++refresh_count_;
   if (refresh_again_) {

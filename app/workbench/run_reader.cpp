@@ -31,7 +31,10 @@ void RunReader::read(const QString& path) {
     summary.finished = report.finished;
     if (const auto writer = store->writer();
         writer && !writer->stale && writer->process != currentProcess()) {
-      summary.writer = QString::fromStdString(writer->describe());
+      summary.writer = tr("pid %1 on %2")
+                           .arg(writer->process.pid)
+                           .arg(QString::fromStdString(writer->process.host));
+      summary.writer_detail = QString::fromStdString(writer->describe());
     }
     const PlotData data = plotDataFromReport(report);
     busy_ = false;

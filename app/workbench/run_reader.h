@@ -16,8 +16,9 @@ struct RunFileSummary {
   int generations_planned{0};
   double final_hypervolume{0.0};
   bool finished{false};
-  /// The process writing the run, when one does ("pid 12 on lab-pc (since ...)"); empty if none.
+  /// The process writing the run, when another one does ("pid 12 on lab-pc"); empty if none.
   QString writer;
+  QString writer_detail;  ///< with when it started and its last heartbeat
 };
 
 /// Reads a run file (read-only, beside whoever writes it) and turns it into plot data on its own

@@ -1,26 +1,29 @@
 // Edits a run file behind the store's back, as a damaged disk or a curious user would.
 #pragma once
 
-#include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 
 namespace dyret::test {
 
-/// Runs SQL on a run file directly (a test failure when it does not run).
+/// Runs SQL on a run file directly. @throws std::runtime_error when it does not run
 inline void editRunFile(const std::filesystem::path& path, const std::string& sql) {
   sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  sqlite3_open(path.c_str(), &db);
   char* error = nullptr;
   const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error);
-  EXPECT_EQ(rc, SQLITE_OK) << sql << ": " << (error != nullptr ? error : "");
+  const std::string message = error != nullptr ? error : "";
   sqlite3_free(error);
   sqlite3_close(db);
+  if (rc != SQLITE_OK) {
+    throw std::runtime_error(path.string() + ": " + sql + ": " + message);
+  }
 }
 
 /// A digest of a file and its -wal (what "nothing was written" compares).

@@ -1,5 +1,6 @@
 dyret_add_qtest(main_window_test SOURCES main_window_test.cpp LIBS dyret_workbench_app)
 dyret_add_qtest(new_run_dialog_test SOURCES new_run_dialog_test.cpp LIBS dyret_workbench_app)
+dyret_add_qtest(evolution_dock_test SOURCES evolution_dock_test.cpp LIBS dyret_workbench_app SQLite::SQLite3)
 dyret_add_qtest(robot_dock_test SOURCES robot_dock_test.cpp LIBS dyret_workbench_app)
 
 # The real executable starts, shows the bundled robot and closes by itself with exit code 0.
