@@ -27,7 +27,12 @@ std::string formatFixed(double value, int decimals) {
   }
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
-  return buffer;
+  const std::string text = buffer;
+  // A value that rounds to zero prints without a sign ("-0.00" reads as a mistake).
+  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) {
+    return text.substr(1);
+  }
+  return text;
 }
 
 }  // namespace dyret

@@ -149,11 +149,17 @@ class Transaction {
   }
   Transaction(const Transaction&) = delete;
   Transaction& operator=(const Transaction&) = delete;
-  void commit() {
-    CrashPoints::beforeCommit();
+  /// @param crash_point false for writes whose timing is not the run's (the heartbeat), so the
+  /// crash points count the same writes in every run
+  void commit(bool crash_point = true) {
+    if (crash_point) {
+      CrashPoints::beforeCommit();
+    }
     run(db_, path_, "COMMIT");
     committed_ = true;
-    CrashPoints::afterCommit();
+    if (crash_point) {
+      CrashPoints::afterCommit();
+    }
   }
 
  private:
@@ -259,7 +265,7 @@ class RunStore::Write {
       store.fail("another process took over this run while this one was stalled; it stops here");
     }
   }
-  void commit() { transaction_.commit(); }
+  void commit(bool crash_point = true) { transaction_.commit(crash_point); }
 
  private:
   std::lock_guard<std::mutex> lock_;
@@ -561,7 +567,7 @@ void RunStore::heartbeat() {
     Statement(db_, path_, "UPDATE writer SET heartbeat = ? WHERE id = 1")
         .bind(1, unixSeconds())
         .step();
-    write.commit();
+    write.commit(false);
   } catch (const std::exception&) {
     // Busy or taken over: the next evaluation's write reports it.
   }

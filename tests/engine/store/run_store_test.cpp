@@ -313,7 +313,13 @@ TEST(RunStore, ReadersAndAnnotatorsDoNotWriteTheEvolution) {
   const auto dir = test::scratchDir("store-access");
   runUntil(dir / "r.db", kZdtConfig, 2);
   const auto reader = RunStore::open(dir / "r.db", RunAccess::kRead);
-  EXPECT_THROW(reader->recordEvent("note", 1, "x"), StoreError);
+  try {
+    reader->recordEvent("note", 1, "x");
+    ADD_FAILURE() << "a reader wrote";
+  } catch (const StoreError& e) {
+    // SQLite's own words ("attempt to write a readonly database"), after the run file's name.
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "r.db").string() + ": ", 0), 0U) << e.what();
+  }
   const auto annotator = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
   EXPECT_NO_THROW(annotator->recordEvent("note", 1, "slipped"));
   // Opened for writing but not (yet) the writer: nothing of the evolution is written.
