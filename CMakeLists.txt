@@ -27,6 +27,9 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Bullet in single precision, through pkg-config (Debian's CMake config has relative paths).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+# PNG plots without a GUI stack (engine/raster): headers only, the libraries are loaded when a
+# PNG is drawn.
+pkg_check_modules(RSVG REQUIRED librsvg-2.0 cairo)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
 

@@ -77,6 +77,7 @@ target_sources(dyret_engine PRIVATE
   hw/supervisor.cpp
   hw/xsens_protocol.cpp
   io/run_json.cpp
+  raster/svg_to_png.cpp
   stats/nonparametric.cpp
   store/run_report_builder.cpp
   store/run_session.cpp
@@ -89,7 +90,9 @@ target_sources(dyret_engine PRIVATE
 target_include_directories(dyret_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyret_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET Threads::Threads SQLite::SQLite3)
+  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET Threads::Threads SQLite::SQLite3 ${CMAKE_DL_LIBS})
+# librsvg and cairo: their headers only (engine/raster loads them when a PNG is drawn).
+target_include_directories(dyret_engine PRIVATE ${RSVG_INCLUDE_DIRS})
 target_compile_definitions(dyret_engine PRIVATE
   DYRET_SOURCE_RESOURCE_DIR="${DYRET_SOURCE_RESOURCE_DIR}"
   DYRET_INSTALL_RESOURCE_DIR="${DYRET_INSTALL_RESOURCE_DIR}"

@@ -24,8 +24,8 @@ jobs="${DYRET_JOBS:-$(nproc)}"
 # Build tools and libraries (see README "Dependencies" for why each one).
 packages=(
   cmake g++ make pkg-config
-  libgtest-dev googletest libbenchmark-dev
-  libeigen3-dev libbullet-dev liburdfdom-dev libyaml-cpp-dev libsqlite3-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev googletest
+  libeigen3-dev libbullet-dev liburdfdom-dev libyaml-cpp-dev libsqlite3-dev libcli11-dev nlohmann-json3-dev librsvg2-dev
 )
 if [[ "$build_gui" == "ON" ]]; then
   packages+=(

@@ -17,8 +17,3 @@ dyret_configure_target(dyret-cli)
 target_link_libraries(dyret-cli PRIVATE dyret::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dyret-cli PRIVATE DYRET_VERSION="${PROJECT_VERSION}")
 install(TARGETS dyret-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-if(DYRET_BUILD_GUI)
-  # PNG plots: the engine's SVG rasterised by QtSvg on the offscreen platform.
-  target_compile_definitions(dyret-cli PRIVATE DYRET_CLI_PNG)
-  target_link_libraries(dyret-cli PRIVATE Qt5::Gui Qt5::Svg)
-endif()

@@ -74,23 +74,17 @@ class ProgressBar {
 void runToEnd(RunSession& session) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  std::string stopped_because;
-  try {
+  RunEnding ending;
+  {
     ProgressBar bar;
-    session.run->run(&g_stop, [&bar](const RunProgress& p) { bar(p); });
-  } catch (const hw::SupervisorStopped& e) {
-    stopped_because = e.what();
+    ending = runToTheEnd(
+        session, &g_stop, [&bar](const RunProgress& p) { bar(p); }, "stopped by a signal");
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (!stopped_because.empty()) {
-    session.store->recordEvent("pause", 0, stopped_because + "; resume to continue");
+  if (!ending.finished) {
     std::fprintf(stderr, "dyret-cli: %s; the run is saved, resume it to continue\n",
-                 stopped_because.c_str());
-  } else if (g_stop) {
-    session.store->recordEvent("pause", 0, "stopped by a signal; resume to continue");
-  } else if (session.run->finished()) {
-    session.store->recordEvent("finish", 0, "all generations evaluated");
+                 ending.why.c_str());
   }
   const RunReport report = buildRunReport(*session.store);
   std::printf(

@@ -4,13 +4,7 @@
 #include "engine/core/error.h"
 #include "engine/evo/run_report.h"
 #include "engine/io/svg_plot.h"
-
-#ifdef DYRET_CLI_PNG
-#include <QGuiApplication>
-#include <QImage>
-#include <QPainter>
-#include <QSvgRenderer>
-#endif
+#include "engine/raster/svg_to_png.h"
 
 namespace dyret::cli {
 
@@ -36,26 +30,7 @@ void writeRunPlot(const RunReport& report, const std::string& path) {
   if (!endsWith(path, ".png")) {
     throw ConfigError("--plot: '" + path + "' is neither FILE.svg nor FILE.png");
   }
-#ifdef DYRET_CLI_PNG
-  // Rasterise the SVG with Qt on the offscreen platform: no display needed.
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  int argc = 1;
-  char name[] = "dyret-cli";
-  char* argv[] = {name, nullptr};
-  QGuiApplication app(argc, argv);
-  QSvgRenderer renderer(QByteArray::fromStdString(svg));
-  QImage image(renderer.defaultSize() * 2, QImage::Format_ARGB32);
-  image.fill(Qt::white);
-  QPainter painter(&image);
-  renderer.render(&painter);
-  painter.end();
-  if (!image.save(QString::fromStdString(path), "PNG")) {
-    throw ConfigError("--plot: " + path + " cannot be written");
-  }
-#else
-  throw ConfigError(
-      "--plot: PNG needs the workbench built with its GUI (DYRET_BUILD_GUI=ON); use FILE.svg");
-#endif
+  writeSvgAsPng(svg, path);
 }
 
 }  // namespace dyret::cli

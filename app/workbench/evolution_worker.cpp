@@ -8,16 +8,15 @@ namespace dyret {
 
 namespace {
 
-void runSession(RunSession& session, std::atomic<bool>& stop, EvolutionWorker& worker) {
-  session.run->run(&stop, [&worker](const RunProgress& p) {
-    emit worker.progress(p.generation, p.generations, p.evaluations, p.evaluations_total,
-                         p.hypervolume);
-  });
-  if (stop) {
-    session.store->recordEvent("pause", 0, "paused from the workbench");
-  } else if (session.run->finished()) {
-    session.store->recordEvent("finish", 0, "all generations evaluated");
-  }
+bool runSession(RunSession& session, std::atomic<bool>& stop, EvolutionWorker& worker) {
+  return runToTheEnd(
+             session, &stop,
+             [&worker](const RunProgress& p) {
+               emit worker.progress(p.generation, p.generations, p.evaluations,
+                                    p.evaluations_total, p.hypervolume);
+             },
+             "paused from the workbench")
+      .finished;
 }
 
 }  // namespace
@@ -33,8 +32,7 @@ void EvolutionWorker::start(const QString& config_text, const QString& source,
       // Closed before saying so: the file has no writer once "stopped" arrives.
       auto session = startRun(run_path.toStdString(),
                               parseExperimentConfig(text, source.toStdString()), text, false);
-      runSession(*session, stop_, *this);
-      finished = session->run->finished();
+      finished = runSession(*session, stop_, *this);
     }
     emit stopped(run_path, finished);
   } catch (const std::exception& e) {
@@ -48,8 +46,7 @@ void EvolutionWorker::resume(const QString& run_path) {
     bool finished = false;
     {
       auto session = resumeRun(run_path.toStdString());
-      runSession(*session, stop_, *this);
-      finished = session->run->finished();
+      finished = runSession(*session, stop_, *this);
     }
     emit stopped(run_path, finished);
   } catch (const std::exception& e) {

@@ -104,23 +104,14 @@ void RobotRunWorker::run(const QString& run_path,
       readout.walking = supervisor.step() == hw::SupervisorStep::kWalk;
       emit scene(hw::sceneOfReading(*session->model, r), readout);
     });
-    std::string why;
-    try {
-      session->run->run(&stop_, [&](const RunProgress& p) {
-        done = int(p.evaluations);
-        emit progress(done, total);
-      });
-    } catch (const hw::SupervisorStopped& e) {
-      why = e.what();
-      store.recordEvent("pause", 0, why + "; resume to continue");
-    }
-    if (why.empty() && stop_) {
-      store.recordEvent("pause", 0, "stopped from the workbench");
-      why = "stopped from the workbench";
-    } else if (session->run->finished()) {
-      store.recordEvent("finish", 0, "all generations evaluated");
-    }
-    emit stopped(run_path, session->run->finished(), QString::fromStdString(why));
+    const RunEnding ending = runToTheEnd(
+        *session, &stop_,
+        [&](const RunProgress& p) {
+          done = int(p.evaluations);
+          emit progress(done, total);
+        },
+        "stopped from the workbench");
+    emit stopped(run_path, ending.finished, QString::fromStdString(ending.why));
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
   }

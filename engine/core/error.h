@@ -33,6 +33,13 @@ class HardwareError : public Error {
   using Error::Error;
 };
 
+/// An evaluation was stopped at once (the operator, the emergency stop): the run stops there,
+/// the individual in flight stays unevaluated, and resuming evaluates it again.
+class EvaluationStopped : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A run database is corrupt, foreign or of a newer schema.
 class StoreError : public Error {
  public:

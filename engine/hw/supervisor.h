@@ -42,9 +42,9 @@ using SupervisorEventSink =
 
 /// The run stops here (operator's choice, emergency stop); the in-flight individual stays
 /// unevaluated, so resuming evaluates it again.
-class SupervisorStopped : public Error {
+class SupervisorStopped : public EvaluationStopped {
  public:
-  using Error::Error;
+  using EvaluationStopped::EvaluationStopped;
 };
 
 /// Runs evaluations on a robot with a person watching: set the leg lengths, move the legs one at

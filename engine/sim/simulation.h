@@ -62,6 +62,8 @@ class Simulation {
   SceneSnapshot snapshot() const;
   LiveReadout readout() const;
   const Candidate& candidate() const { return candidate_; }
+  /// Gait periods walked since the walk started (0 while the legs step to the start pose).
+  double phase() const { return phase_; }
   double timeS() const;
   double tickS() const;
 

@@ -86,6 +86,27 @@ void repairOlderRun(RunStore& store, const ExperimentConfig& config, const Nsga2
 
 }  // namespace
 
+RunEnding runToTheEnd(RunSession& session, const std::atomic<bool>* stop,
+                      const std::function<void(const RunProgress&)>& progress,
+                      const std::string& stopped_by) {
+  RunEnding ending;
+  try {
+    session.run->run(stop, progress);
+  } catch (const EvaluationStopped& e) {
+    ending.why = e.what();
+  }
+  if (ending.why.empty() && !session.run->finished()) {
+    ending.why = stopped_by;
+  }
+  if (!ending.why.empty()) {
+    session.store->recordEvent("pause", 0, ending.why + "; resume to continue");
+  } else {
+    ending.finished = true;
+    session.store->recordEvent("finish", 0, "all generations evaluated");
+  }
+  return ending;
+}
+
 ExperimentConfig runConfig(const RunStore& store) {
   auto manifest = store.manifest();
   ExperimentConfig config =

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -46,6 +47,20 @@ std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
                                       std::optional<int> threads = {},
                                       const BackendFactory& backend = {},
                                       const WriterPolicy& policy = {});
+
+/// How a run session ended.
+struct RunEnding {
+  bool finished{false};
+  std::string why;  ///< why it stopped before the end ("" when finished)
+};
+
+/// Runs a session until its last generation or a stop, and records how it ended: a "finish"
+/// event, or a "pause" with the reason. A stop is the flag (`stopped_by` says whose) or a
+/// backend's EvaluationStopped (its message says why); either way no further evaluation starts
+/// and the run stays resumable.
+RunEnding runToTheEnd(RunSession& session, const std::atomic<bool>* stop,
+                      const std::function<void(const RunProgress&)>& progress,
+                      const std::string& stopped_by);
 
 /// The config a run was made with (its text, then the seed and threads it ran with).
 ExperimentConfig runConfig(const RunStore& store);

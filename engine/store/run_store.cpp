@@ -364,6 +364,12 @@ std::unique_ptr<RunStore> RunStore::create(const std::filesystem::path& path,
       building->insertWriter();
       write.commit();
     }
+  } catch (const StoreError& e) {
+    // Named as the run the user asked for, not the temporary file.
+    discard();
+    const std::string what = e.what();
+    const std::string reason = what.substr(std::min(what.size(), temporary.string().size() + 2));
+    throw StoreError(path.string() + ": cannot create the run file (" + reason + ")");
   } catch (...) {
     discard();
     throw;

@@ -55,6 +55,10 @@ TEST(CliRuns, EvolveReportAndRefuseToOverwrite) {
       cli("report " + (dir / "z.db").string() + " --plot " + (dir / "z.svg").string()).exit_code,
       0);
   EXPECT_NE(slurp(dir / "z.svg").find("<svg"), std::string::npos);
+  // PNG from the same SVG, drawn without any GUI library (librsvg, loaded for it).
+  const CliRun png = cli("report " + (dir / "z.db").string() + " --plot " + (dir / "z.png").string());
+  EXPECT_EQ(png.exit_code, 0) << png.err;
+  EXPECT_EQ(slurp(dir / "z.png").substr(1, 3), "PNG");
   // Same seed, same run; an existing file is refused.
   const CliRun again = cli("evolve " + config.string() + " --out " + (dir / "z.db").string());
   EXPECT_EQ(again.exit_code, 2);
@@ -68,6 +72,7 @@ TEST(CliRuns, EvolveReportAndRefuseToOverwrite) {
 TEST(CliRuns, BadInputExitsTwo) {
   const auto dir = test::scratchDir("cli-run-bad");
   const auto bad = writeConfig(dir, "bad.yaml", "population: lots\n");
+  const auto good = writeConfig(dir, "good.yaml", "problem: zdt1\npopulation: 4\ngenerations: 2\n");
   std::ofstream(dir / "junk.db")
       << "not a database, just text, and long enough to look like a file";
   const struct {
@@ -76,6 +81,8 @@ TEST(CliRuns, BadInputExitsTwo) {
   } cases[] = {
       {"evolve " + bad.string() + " --out " + (dir / "x.db").string(), "bad.yaml:2: population"},
       {"evolve /nonexistent.yaml --out " + (dir / "x.db").string(), "no such file"},
+      {"evolve " + good.string() + " --out /nonexistent/dir/x.db",
+       "/nonexistent/dir/x.db: cannot create the run file"},
       {"resume " + (dir / "junk.db").string(), "junk.db"},
       {"report /nonexistent.db", "no such run file"},
       {"report " + (dir / "junk.db").string() + " --plot x.gif", "junk.db"},

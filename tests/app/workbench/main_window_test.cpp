@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QtTest>
 
 #include "app/workbench/main_window.h"
@@ -182,6 +183,7 @@ class MainWindowTest : public QObject {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.robot() == nullptr);
+    QVERIFY(window.statusBar()->currentMessage().contains("/nonexistent/robot.urdf: no such file"));
     QVERIFY(window.close());
   }
 };

@@ -61,11 +61,19 @@ TEST(Simulation, LegLengthsMoveAtAboutOneMillimetrePerSecond) {
 
 TEST(Simulation, GaitChangesOnTheFlyKeepThePhase) {
   Simulation sim(dyretModel(), Candidate{}, *findSurfacePreset("lab-carpet"));
-  sim.advance(1.0);
+  sim.setWalking(true);
+  // The legs step to the start pose one at a time, then the walk begins (at most 1 s per call).
+  for (int second = 0; second < 30 && sim.phase() < 0.1; ++second) {
+    sim.advance(1.0);
+  }
+  const double before = sim.phase();
+  ASSERT_GT(before, 0.0) << "walking by now";
   HighLevelGait faster;
   faster.frequency_hz = 0.4;
   sim.setGait(faster);
-  sim.advance(1.0);
+  EXPECT_EQ(sim.phase(), before) << "a new gait continues where the old one was";
+  const int ticks = sim.advance(1.0);
+  EXPECT_NEAR(sim.phase() - before, 0.4 * ticks * sim.tickS(), 1e-9) << "at the new frequency";
   sim.setSurface(*findSurfacePreset("concrete"));
   sim.setVoltage(12.0);
   sim.advance(1.0);
