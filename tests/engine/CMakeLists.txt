@@ -43,6 +43,9 @@ dyret_add_gtest(engine_eval_tests SOURCES
   eval/objectives_test.cpp
   eval/protocol_test.cpp)
 
+dyret_add_gtest(engine_eval_memory_tests LABELS slow SOURCES
+  eval/evaluation_memory_test.cpp)
+
 dyret_add_gtest(engine_gait_pose_tests SOURCES
   gait/start_pose_adjuster_test.cpp)
 

@@ -7,9 +7,16 @@ dyret_add_gtest(cli_run_tests SOURCES run_commands_test.cpp LIBS nlohmann_json::
 target_compile_definitions(cli_run_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
 add_dependencies(cli_run_tests dyret-cli)
 
-# Supervised evolution against the emulated robot (robot-emulator + evolve --backend hardware).
+# Whole dyret runs, killed and resumed, and the P3 preset end to end (slow).
+dyret_add_gtest(cli_run_slow_tests SOURCES run_commands_slow_test.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS slow)
+target_compile_definitions(cli_run_slow_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
+add_dependencies(cli_run_slow_tests dyret-cli)
+
+# Supervised evolution against the emulated robot (robot-emulator + evolve --backend hardware;
+# slow: whole robot runs in lockstep).
 dyret_add_gtest(cli_hardware_tests SOURCES hardware_run_test.cpp
-                LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+                LIBS nlohmann_json::nlohmann_json SQLite::SQLite3 LABELS slow)
 target_compile_definitions(cli_hardware_tests PRIVATE DYRET_CLI_PATH="$<TARGET_FILE:dyret-cli>")
 add_dependencies(cli_hardware_tests dyret-cli)
 

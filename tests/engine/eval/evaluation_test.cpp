@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "engine/core/process_memory.h"
 #include "engine/io/gait_file.h"
 #include "engine/model/urdf_loader.h"
 #include "tests/support/test_paths.h"
@@ -122,22 +121,6 @@ TEST(Evaluation, SurfacesAndVoltageChangeTheOutcome) {
   low.voltage_v = 10.0;
   const EvaluationResult low_voltage = evaluateInSimulation(dyretModel(), c, protocol, low, 1);
   EXPECT_NE(carpet.energy_j, low_voltage.energy_j);
-}
-
-// Fresh worlds must not leak: after a warm-up, resident memory grows less than 5 %.
-TEST(Evaluation, RepeatedEvaluationsDoNotLeak) {
-  const Candidate c = preset("p2-base");
-  const EvaluationProtocol short_walk{"short", 1000.0, 0.5, false, false, 0.0, 0.6};
-  for (int i = 0; i < 30; ++i) {
-    evaluateInSimulation(dyretModel(), c, short_walk, labCarpet(), i);
-  }
-  const std::size_t warm = residentMemoryBytes();
-  for (int i = 0; i < 300; ++i) {
-    evaluateInSimulation(dyretModel(), c, short_walk, labCarpet(), i);
-  }
-  const std::size_t after = residentMemoryBytes();
-  ASSERT_GT(warm, 0U);
-  EXPECT_LT((double(after) - double(warm)) / double(warm), 0.05) << warm << " -> " << after;
 }
 
 }  // namespace
