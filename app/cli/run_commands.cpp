@@ -327,7 +327,8 @@ void registerRunCommands(CLI::App& app) {
     provenance.generation = individual.generation;
     const auto specs = config.resolvedObjectives();
     for (const StoredEvaluation& ev : store->evaluations()) {
-      if (ev.individual_id == individual.id && ev.kind == "evolution" && ev.disposition == "told") {
+      if (ev.individual_id == individual.id && ev.kind == EvaluationKind::kEvolution &&
+          ev.disposition == Disposition::kTold) {
         for (std::size_t k = 0; k < specs.size(); ++k) {
           provenance.objectives[specs[k].name] = ev.objectives[k];
         }

@@ -103,7 +103,10 @@ EvolutionDock::EvolutionDock(QWidget* parent)
   connect(resume_, &QPushButton::clicked, this, [this] {
     if (!run_path_.isEmpty()) {
       setRunning(true);
-      QMetaObject::invokeMethod(worker_, "resume", Qt::QueuedConnection, Q_ARG(QString, run_path_));
+      worker_->prepareRun();
+      QMetaObject::invokeMethod(
+          worker_, [worker = worker_, path = run_path_] { worker->resume(path); },
+          Qt::QueuedConnection);
     }
   });
   connect(plot_, &ParetoPlot::individualSelected, this, &EvolutionDock::selectIndividual);
@@ -160,8 +163,13 @@ void EvolutionDock::startRunFromText(const QString& config_text, const QString& 
   shown_writer_.clear();
   ended_here_ = false;
   setRunning(true);
-  QMetaObject::invokeMethod(worker_, "start", Qt::QueuedConnection, Q_ARG(QString, config_text),
-                            Q_ARG(QString, source), Q_ARG(QString, run_path));
+  worker_->prepareRun();
+  QMetaObject::invokeMethod(
+      worker_,
+      [worker = worker_, config_text, source, run_path] {
+        worker->start(config_text, source, run_path);
+      },
+      Qt::QueuedConnection);
   refresh_timer_.start();
   emit message(tr("Evolving into %1").arg(run_path));
 }

@@ -23,7 +23,6 @@ bool runSession(RunSession& session, std::atomic<bool>& stop, EvolutionWorker& w
 
 void EvolutionWorker::start(const QString& config_text, const QString& source,
                             const QString& run_path) {
-  stop_ = false;
   // No exception may leave a slot.
   try {
     const std::string text = config_text.toStdString();
@@ -41,7 +40,6 @@ void EvolutionWorker::start(const QString& config_text, const QString& source,
 }
 
 void EvolutionWorker::resume(const QString& run_path) {
-  stop_ = false;
   try {
     bool finished = false;
     {

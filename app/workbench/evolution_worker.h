@@ -14,6 +14,9 @@ class EvolutionWorker : public QObject {
  public:
   /// Asks the running evolution to stop after the evaluations in flight (any thread).
   void requestStop() { stop_ = true; }
+  /// Clears an earlier stop; called (from the GUI thread) when a run is queued, so a stop
+  /// pressed before the run's slot starts still counts.
+  void prepareRun() { stop_ = false; }
 
  public slots:
   /// Creates a run from a config text (`source`: the file it came from, for messages) and

@@ -42,6 +42,14 @@
 
 namespace dyret {
 
+template <typename Change>
+void MainWindow::onSimulation(Change change) {
+  if (worker_ != nullptr) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, change] { change(*w); }, Qt::QueuedConnection);
+  }
+}
+
 namespace {
 /// Bump when the docks change, so an old saved layout is not restored onto new widgets.
 constexpr int kLayoutVersion = 3;
@@ -279,23 +287,22 @@ void MainWindow::buildToolBar() {
   // The worker exists after startSimulation(); connect through lambdas that look it up then.
   connect(play_, &QAction::toggled, this, [this](bool paused) {
     play_->setText(paused ? tr("Play") : tr("Pause"));
-    QMetaObject::invokeMethod(worker_, "setPaused", Qt::QueuedConnection, Q_ARG(bool, paused));
+    onSimulation([paused](SimulationWorker& w) { w.setPaused(paused); });
   });
   connect(step, &QAction::triggered, this,
-          [this] { QMetaObject::invokeMethod(worker_, "stepOnce", Qt::QueuedConnection); });
+          [this] { onSimulation([](SimulationWorker& w) { w.stepOnce(); }); });
   connect(reset, &QAction::triggered, this,
-          [this] { QMetaObject::invokeMethod(worker_, "reset", Qt::QueuedConnection); });
+          [this] { onSimulation([](SimulationWorker& w) { w.reset(); }); });
   connect(walk, &QAction::toggled, this, [this](bool on) {
-    QMetaObject::invokeMethod(worker_, "setWalking", Qt::QueuedConnection, Q_ARG(bool, on));
+    onSimulation([on](SimulationWorker& w) { w.setWalking(on); });
   });
   connect(speed, qOverload<int>(&QComboBox::activated), this, [this, speed](int index) {
-    QMetaObject::invokeMethod(worker_, "setSpeedFactor", Qt::QueuedConnection,
-                              Q_ARG(double, speed->itemData(index).toDouble()));
+    const double factor = speed->itemData(index).toDouble();
+    onSimulation([factor](SimulationWorker& w) { w.setSpeedFactor(factor); });
   });
   connect(surface_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     const Surface surface = surfacePresets()[static_cast<std::size_t>(index)];
-    QMetaObject::invokeMethod(worker_, "setSurface", Qt::QueuedConnection,
-                              Q_ARG(dyret::Surface, surface));
+    onSimulation([surface](SimulationWorker& w) { w.setSurface(surface); });
     statusBar()->showMessage(tr("Surface: %1").arg(QString::fromStdString(surface.name)));
   });
 }
@@ -357,12 +364,12 @@ void MainWindow::editorChanged() {
   }
   spline_->markProblemPoints(bad_points);
   if (worker_) {
-    QMetaObject::invokeMethod(worker_, "setGait", Qt::QueuedConnection,
-                              Q_ARG(dyret::GaitParams, gait));
-    QMetaObject::invokeMethod(worker_, "setMorphology", Qt::QueuedConnection,
-                              Q_ARG(dyret::Morphology, morphology));
-    QMetaObject::invokeMethod(worker_, "setVoltage", Qt::QueuedConnection,
-                              Q_ARG(double, voltage_ ? voltage_->value() : 14.8));
+    const double voltage = voltage_ ? voltage_->value() : 14.8;
+    onSimulation([gait, morphology, voltage](SimulationWorker& w) {
+      w.setGait(gait);
+      w.setMorphology(morphology);
+      w.setVoltage(voltage);
+    });
   }
 }
 
@@ -398,8 +405,7 @@ void MainWindow::loadCandidate(const GaitParams& gait, const Morphology& morphol
   showGait(gait);
   undo_->clear();
   morphology_panel_->setMorphology(morphology);
-  QMetaObject::invokeMethod(worker_, "load", Qt::QueuedConnection, Q_ARG(dyret::GaitParams, gait),
-                            Q_ARG(dyret::Morphology, morphology));
+  onSimulation([gait, morphology](SimulationWorker& w) { w.load(gait, morphology); });
   editorChanged();
 }
 

@@ -88,6 +88,11 @@ class MainWindow : public QMainWindow {
   QDoubleSpinBox* voltage_{nullptr};
   QThread simulation_thread_;
   SimulationWorker* worker_{nullptr};
+
+  /// Runs `change` on the simulation's thread, after what was asked before (typed, unlike a slot
+  /// named in a string).
+  template <typename Change>
+  void onSimulation(Change change);
 };
 
 }  // namespace dyret

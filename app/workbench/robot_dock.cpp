@@ -154,19 +154,27 @@ void RobotDock::startRun(const QString& config_text, const QString& source,
   settings.setValue("robot/pose", pose_->text());
   setRunning(true);
   panel_->setLinkStatus(tr("connecting..."), false);
-  QMetaObject::invokeMethod(worker_, "start", Qt::QueuedConnection, Q_ARG(QString, config_text),
-                            Q_ARG(QString, source), Q_ARG(QString, run_path),
-                            Q_ARG(dyret::hw::HardwarePorts, ports()),
-                            Q_ARG(bool, lockstep_->isChecked()));
+  worker_->prepareRun();
+  QMetaObject::invokeMethod(
+      worker_,
+      [worker = worker_, config_text, source, run_path, ports = ports(),
+       lockstep = lockstep_->isChecked()] {
+        worker->start(config_text, source, run_path, ports, lockstep);
+      },
+      Qt::QueuedConnection);
   emit runOpened(run_path);
 }
 
 void RobotDock::resumeRun(const QString& run_path) {
   setRunning(true);
   panel_->setLinkStatus(tr("connecting..."), false);
-  QMetaObject::invokeMethod(worker_, "resume", Qt::QueuedConnection, Q_ARG(QString, run_path),
-                            Q_ARG(dyret::hw::HardwarePorts, ports()),
-                            Q_ARG(bool, lockstep_->isChecked()));
+  worker_->prepareRun();
+  QMetaObject::invokeMethod(
+      worker_,
+      [worker = worker_, run_path, ports = ports(), lockstep = lockstep_->isChecked()] {
+        worker->resume(run_path, ports, lockstep);
+      },
+      Qt::QueuedConnection);
   emit runOpened(run_path);
 }
 

@@ -63,9 +63,7 @@ void RobotRunWorker::addNote(const QString& text) {
 
 void RobotRunWorker::run(const QString& run_path,
                          const std::function<std::unique_ptr<RunSession>()>& open) {
-  emergency_stop_ = false;
   operator_fall_ = false;
-  stop_ = false;
   operator_.reset();
   backend_ = nullptr;
   // No exception may leave a slot.

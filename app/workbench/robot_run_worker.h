@@ -32,6 +32,12 @@ class RobotRunWorker : public QObject {
   void emergencyStop() { emergency_stop_ = true; }
   /// Stop after the evaluation in flight.
   void requestStop() { stop_ = true; }
+  /// Clears an earlier stop and emergency stop; called (from the GUI thread) when a run is
+  /// queued, so a stop pressed before the run's slot starts still counts.
+  void prepareRun() {
+    stop_ = false;
+    emergency_stop_ = false;
+  }
   void signalFall() { operator_fall_ = true; }
   void clearFall() { operator_fall_ = false; }
   /// An operator's note for the individual being evaluated (recorded on the run's thread).

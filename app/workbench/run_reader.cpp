@@ -14,7 +14,7 @@ bool RunReader::request(const QString& path) {
   if (!busy_.compare_exchange_strong(expected, true)) {
     return false;
   }
-  QMetaObject::invokeMethod(this, "read", Qt::QueuedConnection, Q_ARG(QString, path));
+  QMetaObject::invokeMethod(this, [this, path] { read(path); }, Qt::QueuedConnection);
   return true;
 }
 

@@ -22,6 +22,16 @@ std::string_view dispositionName(Disposition disposition) {
   return "told";
 }
 
+std::optional<Disposition> dispositionNamed(std::string_view name) {
+  for (Disposition d : {Disposition::kTold, Disposition::kRetry, Disposition::kScoredWorst,
+                        Disposition::kDiscarded}) {
+    if (dispositionName(d) == name) {
+      return d;
+    }
+  }
+  return std::nullopt;
+}
+
 EvolutionRun::EvolutionRun(ExperimentConfig config, Nsga2 nsga, EvaluationBackend& backend,
                            RunRecorder& recorder, std::vector<std::vector<double>> told_objectives,
                            std::map<std::int64_t, int> attempts)

@@ -17,6 +17,8 @@ namespace dyret {
 /// What became of one evaluation.
 enum class Disposition { kTold, kRetry, kScoredWorst, kDiscarded };
 std::string_view dispositionName(Disposition disposition);
+/// The disposition of a name dispositionName() gives; nullopt for any other text.
+std::optional<Disposition> dispositionNamed(std::string_view name);
 
 /// A generation that an evaluation completed: its survivors and the archive's hypervolume.
 struct CompletedGeneration {

@@ -65,12 +65,8 @@ StoredRun readCheckedRun(const RunStore& store, const ExperimentConfig& config) 
     ids.insert(ind.id);
   }
   for (const StoredEvaluation& e : run.evaluations) {
-    if (e.kind == "reevaluation") {
+    if (e.kind == EvaluationKind::kReevaluation) {
       continue;
-    }
-    if (e.kind != "evolution") {
-      store.fail(rowOf("evaluations", e.id, "kind") + "unknown kind '" + e.kind.substr(0, 30) +
-                 "'");
     }
     if (ids.count(e.individual_id) == 0) {
       store.fail(rowOf("evaluations", e.id, "individual_id") + "no individual " +
@@ -79,20 +75,12 @@ StoredRun readCheckedRun(const RunStore& store, const ExperimentConfig& config) 
     if (e.attempt < 1) {
       store.fail(rowOf("evaluations", e.id, "attempt") + "must be at least 1");
     }
-    const bool told = e.disposition == "told";
-    if (!told && e.disposition != "retry" && e.disposition != "scored_worst" &&
-        e.disposition != "discarded") {
-      store.fail(rowOf("evaluations", e.id, "disposition") + "unknown disposition '" +
-                 e.disposition.substr(0, 30) + "'");
-    }
-    if (told && !objectivesValid(e.objectives, objectives)) {
+    if (e.disposition == Disposition::kTold && !objectivesValid(e.objectives, objectives)) {
       store.fail(rowOf("evaluations", e.id, "objectives") + "needs " +
                  std::to_string(objectives) + " finite values (has " +
                  std::to_string(e.objectives.size()) + ")");
     }
-    if (told || e.disposition == "scored_worst") {
-      ++run.told;
-    }
+    run.told += e.told() ? 1 : 0;
   }
   for (std::size_t k = 0; k < run.generations.size(); ++k) {
     const StoredGeneration& g = run.generations[k];

@@ -29,19 +29,17 @@ RunReport buildRunReport(const RunStore& store) {
   }
   std::map<std::int64_t, std::vector<double>> told;
   for (const StoredEvaluation& e : stored.evaluations) {
-    if (e.kind != "evolution") {
+    if (e.kind != EvaluationKind::kEvolution) {
       continue;
     }
-    if (e.disposition == "retry") {
+    if (e.disposition == Disposition::kRetry) {
       ++report.retries;
-    } else if (e.disposition == "discarded") {
+    } else if (e.disposition == Disposition::kDiscarded) {
       ++report.discarded;
     } else {
-      if (e.disposition == "scored_worst") {
-        ++report.scored_worst;
-      }
-      const auto objectives =
-          e.disposition == "scored_worst" ? config.worstObjectives() : e.objectives;
+      const bool worst = e.disposition == Disposition::kScoredWorst;
+      report.scored_worst += worst ? 1 : 0;
+      const auto objectives = worst ? config.worstObjectives() : e.objectives;
       told[e.individual_id] = objectives;
       const auto& ind = individuals[e.individual_id];
       report.evaluations.push_back({e.individual_id, ind.generation, objectives, ind.genes});

@@ -184,14 +184,12 @@ std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
   std::vector<std::vector<double>> told;
   std::map<std::int64_t, int> attempts;
   for (const StoredEvaluation& e : stored.evaluations) {
-    if (e.kind != "evolution") {
+    if (e.kind != EvaluationKind::kEvolution) {
       continue;
     }
     attempts[e.individual_id] = std::max(attempts[e.individual_id], e.attempt);
-    if (e.disposition == "told") {
-      told.push_back(e.objectives);
-    } else if (e.disposition == "scored_worst") {
-      told.push_back(config.worstObjectives());
+    if (e.told()) {
+      told.push_back(e.disposition == Disposition::kTold ? e.objectives : config.worstObjectives());
     }
   }
   const bool finished = nsga.generation() >= config.generations;

@@ -12,6 +12,7 @@
 #include <ctime>
 
 #include "engine/core/error.h"
+#include "engine/core/text_file.h"
 #include "engine/io/run_json.h"
 #include "engine/store/crash_points.h"
 
@@ -782,11 +783,11 @@ std::optional<Nsga2State> RunStore::latestState() const {
              numbersFromJson);
   for (const StoredEvaluation& e : evaluations()) {
     const auto it = untold.find(e.individual_id);
-    if (e.kind != "evolution" || it == untold.end()) {
+    if (!e.told() || it == untold.end()) {
       continue;
     }
-    if (e.disposition == "told" || e.disposition == "scored_worst") {
-      it->second->objectives = e.disposition == "told" ? e.objectives : worst;
+    {
+      it->second->objectives = e.disposition == Disposition::kTold ? e.objectives : worst;
       it->second->evaluated = true;
       untold.erase(it);
     }
@@ -835,11 +836,19 @@ std::vector<StoredEvaluation> RunStore::evaluations() const {
     StoredEvaluation e;
     e.id = statement.integer(0);
     e.individual_id = statement.integer(1);
-    e.kind = statement.text(2);
+    const std::string kind = statement.text(2);
+    const std::string disposition = statement.text(6);
+    if (kind == "reevaluation" && disposition == "sample") {
+      e.kind = EvaluationKind::kReevaluation;
+    } else if (const auto d = dispositionNamed(disposition); kind == "evolution" && d) {
+      e.disposition = *d;
+    } else {
+      fail("table evaluations, row " + std::to_string(e.id) + ", field kind/disposition: '" +
+           excerpt(kind, 20) + "'/'" + excerpt(disposition, 20) + "' is not an evaluation's");
+    }
     e.attempt = static_cast<int>(statement.integer(3));
     e.status = statement.text(4);
     e.reason = statement.text(5);
-    e.disposition = statement.text(6);
     e.objectives = parsed(*this, "evaluations", e.id, "objectives", statement.text(7),
                           numbersFromJson);
     e.measurements = parsed(*this, "evaluations", e.id, "measurements", statement.text(8),

@@ -32,20 +32,30 @@ struct StoredIndividual {
   std::vector<std::int64_t> parents;
 };
 
+enum class EvaluationKind {
+  kEvolution,    ///< made by the evolution, with a disposition
+  kReevaluation  ///< a sample taken afterwards (disposition "sample" in the file, kTold here)
+};
+
 struct StoredEvaluation {
   std::int64_t id{0};
   std::int64_t individual_id{0};
-  std::string kind;  ///< "evolution" or "reevaluation"
+  EvaluationKind kind{EvaluationKind::kEvolution};
   int attempt{1};
   std::string status;
   std::string reason;
-  std::string disposition;
+  Disposition disposition{Disposition::kTold};
   std::vector<double> objectives;
   std::map<std::string, double> measurements;
   std::string backend;
   std::string environment;  ///< JSON: surface, voltage, ... for re-evaluations
   double wall_s{0.0};
   std::string finished_at;
+  /// Counts in the evolution: told, or scored as the worst.
+  bool told() const {
+    return kind == EvaluationKind::kEvolution &&
+           (disposition == Disposition::kTold || disposition == Disposition::kScoredWorst);
+  }
 };
 
 struct StoredGeneration {

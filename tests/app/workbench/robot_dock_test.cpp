@@ -71,7 +71,7 @@ class RobotDockTest : public QObject {
     const auto store = dyret::RunStore::open((dir + "/run.db").toStdString(), dyret::RunAccess::kRead);
     int told = 0;
     for (const auto& e : store->evaluations())
-      told += e.disposition == "told" ? 1 : 0;
+      told += e.disposition == dyret::Disposition::kTold ? 1 : 0;
     QCOMPARE(told, 2);
     bool noted = false;
     for (const auto& e : store->events()) {

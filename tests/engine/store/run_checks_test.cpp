@@ -79,7 +79,7 @@ TEST(RunChecks, TamperedRunsAreRefusedByNameAndNeverWritten) {
        {"algorithm_state", "damaged"}, false},
       {"unknown-disposition",
        "UPDATE evaluations SET disposition = 'lost' WHERE id = 4",
-       {"table evaluations", "row 4", "disposition"}, true},
+       {"table evaluations", "row 4", "disposition", "'lost'"}, true},
       {"missing-individual",
        "DELETE FROM individuals WHERE id = (SELECT individual_id FROM evaluations WHERE id = 5)",
        {"table evaluations", "row 5", "individual_id"}, true},

@@ -191,7 +191,7 @@ void runUntil(const std::filesystem::path& path, const std::string& text, int ev
 std::int64_t evolutionEvaluations(const std::filesystem::path& path) {
   std::int64_t n = 0;
   for (const auto& e : RunStore::open(path, RunAccess::kRead)->evaluations()) {
-    n += e.kind == "evolution" ? 1 : 0;
+    n += e.kind == EvaluationKind::kEvolution ? 1 : 0;
   }
   return n;
 }
