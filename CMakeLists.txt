@@ -39,7 +39,8 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${CMAKE_CU
 if(NOT DYRET_GIT_COMMIT)
   set(DYRET_GIT_COMMIT "unknown")
 endif()
-set(DYRET_LIBRARY_VERSIONS "bullet ${BULLET_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, urdfdom ${urdfdom_VERSION}, sqlite ${SQLite3_VERSION}, eigen ${Eigen3_VERSION}")
+pkg_check_modules(URDFDOM_PC QUIET urdfdom)
+set(DYRET_LIBRARY_VERSIONS "bullet ${BULLET_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, urdfdom ${URDFDOM_PC_VERSION}, sqlite ${SQLite3_VERSION}, eigen ${Eigen3_VERSION}")
 
 if(DYRET_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Svg Test)

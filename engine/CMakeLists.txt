@@ -4,6 +4,7 @@ add_library(dyret::engine ALIAS dyret_engine)
 dyret_configure_target(dyret_engine)
 
 target_sources(dyret_engine PRIVATE
+  core/build_info.cpp
   core/format.cpp
   core/leg.cpp
   core/parallel_for.cpp
@@ -38,7 +39,7 @@ target_sources(dyret_engine PRIVATE
   sim/physics_world.cpp
   sim/sensor_suite.cpp
   sim/servo_model.cpp
-  sim/simulation.cpp
+  eval/live_simulation.cpp
   sim/surface.cpp
   sim/terrain.cpp
   eval/batch_evaluator.cpp
@@ -61,10 +62,10 @@ target_sources(dyret_engine PRIVATE
   hw/actuator_board.cpp
   hw/byte_link.cpp
   hw/dynamixel_protocol.cpp
-  hw/hardware_backend.cpp
+  robot_run/hardware_backend.cpp
   hw/hardware_robot.cpp
   hw/imu_client.cpp
-  hw/interrupted_attempts.cpp
+  robot_run/interrupted_attempts.cpp
   hw/mx_control_table.cpp
   hw/pose_stream.cpp
   hw/pseudo_terminal.cpp
@@ -76,7 +77,7 @@ target_sources(dyret_engine PRIVATE
   hw/simulated_robot.cpp
   hw/supervisor.cpp
   hw/xsens_protocol.cpp
-  io/run_json.cpp
+  store/run_json.cpp
   raster/svg_to_png.cpp
   stats/nonparametric.cpp
   store/run_report_builder.cpp

@@ -6,8 +6,8 @@
 #include <QPoint>
 #include <optional>
 
+#include "engine/eval/live_readout.h"
 #include "engine/sim/scene_snapshot.h"
-#include "engine/sim/simulation.h"
 #include "widgets/orbit_camera.h"
 
 namespace dyret {

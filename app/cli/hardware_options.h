@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "engine/hw/hardware_backend.h"
+#include "engine/robot_run/hardware_backend.h"
 #include "engine/store/run_session.h"
 
 namespace CLI {

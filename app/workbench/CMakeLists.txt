@@ -25,8 +25,7 @@ add_library(dyret_workbench_app STATIC
 )
 dyret_configure_target(dyret_workbench_app)
 set_target_properties(dyret_workbench_app PROPERTIES AUTOMOC ON)
-target_link_libraries(dyret_workbench_app PUBLIC dyret::widgets dyret::engine Qt5::Widgets
-                      PRIVATE PkgConfig::BULLET SQLite::SQLite3)
+target_link_libraries(dyret_workbench_app PUBLIC dyret::widgets dyret::engine Qt5::Widgets)
 target_compile_definitions(dyret_workbench_app PUBLIC DYRET_VERSION="${PROJECT_VERSION}")
 
 add_executable(dyret-workbench main.cpp)

@@ -19,6 +19,7 @@
 #include "app/workbench/gait_edit_command.h"
 #include "app/workbench/robot_dock.h"
 #include "app/workbench/simulation_worker.h"
+#include "engine/core/build_info.h"
 #include "engine/core/error.h"
 #include "engine/gait/gait_fields.h"
 #include "engine/io/gait_file.h"
@@ -32,12 +33,9 @@
 #include "widgets/robot_view.h"
 #include "widgets/spline_editor.h"
 
-#include <LinearMath/btScalar.h>
-#include <sqlite3.h>
 #include <QMessageBox>
 #include <QUndoStack>
 
-#include "engine/store/run_session.h"
 #include "widgets/pareto_plot.h"
 
 namespace dyret {
@@ -120,9 +118,8 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
     QMessageBox::about(this, tr("About DyRET Workbench"),
                        tr("<b>DyRET Workbench %1</b><p>Design, evolve and supervise gaits and leg "
                           "lengths of the DyRET "
-                          "quadruped.</p><p>Qt %2, Bullet %3, SQLite %4, %5</p>")
-                           .arg(DYRET_VERSION, qVersion(), QString::number(btGetVersion()),
-                                sqlite3_libversion(), QString::fromStdString(programVersion())));
+                          "quadruped.</p><p>Qt %2; %3</p>")
+                           .arg(DYRET_VERSION, qVersion(), QString::fromStdString(buildInfo())));
   });
   try {
     robot_ = std::make_unique<RobotModel>(loadRobotModel(urdf_path.toStdString()));

@@ -7,7 +7,7 @@
 #include "engine/gait/gait_params.h"
 #include "engine/model/morphology.h"
 #include "engine/sim/scene_snapshot.h"
-#include "engine/sim/simulation.h"
+#include "engine/eval/live_simulation.h"
 #include "engine/sim/surface.h"
 
 Q_DECLARE_METATYPE(dyret::SceneSnapshot)

@@ -5,7 +5,7 @@
 
 #include "engine/hw/hardware_robot.h"
 #include "engine/sim/scene_snapshot.h"
-#include "engine/sim/simulation.h"
+#include "engine/eval/live_simulation.h"
 
 class QCheckBox;
 class QLineEdit;

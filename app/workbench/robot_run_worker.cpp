@@ -2,7 +2,7 @@
 
 #include "app/workbench/panel_operator.h"
 #include "engine/core/error.h"
-#include "engine/hw/hardware_backend.h"
+#include "engine/robot_run/hardware_backend.h"
 #include "engine/hw/robot_pose_scene.h"
 #include "engine/io/experiment_config.h"
 

@@ -8,12 +8,12 @@
 #include <mutex>
 #include <vector>
 
-#include "engine/hw/hardware_backend.h"
+#include "engine/robot_run/hardware_backend.h"
 #include "engine/hw/hardware_robot.h"
 #include "engine/hw/robot_backend.h"
 #include "engine/model/morphology.h"
 #include "engine/sim/scene_snapshot.h"
-#include "engine/sim/simulation.h"
+#include "engine/eval/live_simulation.h"
 #include "engine/store/run_session.h"
 #include "widgets/supervisor_panel.h"
 

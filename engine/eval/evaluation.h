@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/eval/protocol.h"
+#include "engine/gait/candidate.h"
 #include "engine/gait/gait_params.h"
 #include "engine/gait/ground_height.h"
 #include "engine/gait/leg_phases.h"
@@ -19,13 +20,6 @@ namespace dyret {
 
 class PhysicsWorld;
 class SensorSuite;
-
-/// What is evaluated: a gait on a body.
-struct Candidate {
-  GaitParams gait{HighLevelGait{}};
-  Morphology morphology;
-  GroundHeightRule ground;
-};
 
 /// Where it is evaluated.
 struct EvaluationEnvironment {

@@ -7,7 +7,7 @@
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
 #include "engine/io/experiment_config.h"
-#include "engine/io/run_json.h"
+#include "engine/store/run_json.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_checks.h"
 

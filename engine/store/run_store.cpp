@@ -13,7 +13,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/text_file.h"
-#include "engine/io/run_json.h"
+#include "engine/store/run_json.h"
 #include "engine/store/crash_points.h"
 
 namespace dyret {

@@ -33,13 +33,13 @@ dyret_add_gtest(engine_sim_tests SOURCES
   sim/imu_model_test.cpp
   sim/physics_world_test.cpp
   sim/servo_model_test.cpp
-  sim/simulation_test.cpp
   sim/surface_test.cpp
   sim/terrain_test.cpp)
 
 dyret_add_gtest(engine_eval_tests SOURCES
   eval/batch_evaluator_test.cpp
   eval/evaluation_test.cpp
+  eval/live_simulation_test.cpp
   eval/objectives_test.cpp
   eval/protocol_test.cpp)
 
@@ -79,3 +79,8 @@ dyret_add_gtest(engine_hw_protocol_tests SOURCES
 
 dyret_add_gtest(engine_hw_robot_tests SOURCES
   hw/emulated_robot_test.cpp)
+
+# The engine's modules include only the modules their README.md allows (no cycles).
+add_test(NAME engine_module_order
+         COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_module_order.cmake)

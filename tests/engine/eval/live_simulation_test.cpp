@@ -1,4 +1,4 @@
-#include "engine/sim/simulation.h"
+#include "engine/eval/live_simulation.h"
 
 #include <gtest/gtest.h>
 

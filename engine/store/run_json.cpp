@@ -1,4 +1,4 @@
-#include "engine/io/run_json.h"
+#include "engine/store/run_json.h"
 
 #include <nlohmann/json.hpp>
 

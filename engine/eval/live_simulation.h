@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "engine/eval/evaluation.h"
+#include "engine/eval/live_readout.h"
 #include "engine/gait/gait_planner.h"
 #include "engine/gait/start_pose_adjuster.h"
 #include "engine/sim/physics_world.h"
@@ -13,19 +14,6 @@
 #include "engine/sim/sensor_suite.h"
 
 namespace dyret {
-
-/// Figures of the walk being shown, over the last few seconds.
-struct LiveReadout {
-  double time_s{0.0};
-  double speed_m_per_min{0.0};
-  double stability{0.0};
-  std::optional<double> cost_of_transport;
-  double power_w{0.0};
-  double tilt_rad{0.0};
-  bool fallen{false};
-  bool walking{false};
-  std::array<LegExtension, 4> extensions{};
-};
 
 /// A live simulation for the workbench's 3D view: one robot walking a gait that can change at
 /// any moment (phase-continuous when the frequency changes), leg lengths that move at the

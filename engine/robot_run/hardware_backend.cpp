@@ -1,8 +1,8 @@
-#include "engine/hw/hardware_backend.h"
+#include "engine/robot_run/hardware_backend.h"
 
 #include <chrono>
 
-#include "engine/hw/interrupted_attempts.h"
+#include "engine/robot_run/interrupted_attempts.h"
 
 namespace dyret::hw {
 

@@ -1,4 +1,4 @@
-#include "engine/hw/interrupted_attempts.h"
+#include "engine/robot_run/interrupted_attempts.h"
 
 #include <map>
 
