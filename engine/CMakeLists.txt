@@ -80,6 +80,8 @@ target_sources(dyret_engine PRIVATE
   store/run_json.cpp
   raster/svg_to_png.cpp
   stats/nonparametric.cpp
+  store/reevaluation.cpp
+  store/run_comparison.cpp
   store/run_report_builder.cpp
   store/run_session.cpp
   store/crash_points.cpp

@@ -63,6 +63,7 @@ dyret_add_gtest(engine_stats_tests SOURCES
   stats/nonparametric_test.cpp)
 
 dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
+  store/reevaluation_test.cpp
   store/run_checks_test.cpp
   store/run_session_test.cpp
   store/run_store_test.cpp

@@ -1,0 +1,67 @@
+#include "engine/store/reevaluation.h"
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/error.h"
+#include "engine/core/format.h"
+#include "engine/core/resource_paths.h"
+#include "engine/core/text_file.h"
+#include "engine/model/urdf_loader.h"
+#include "engine/store/run_session.h"
+
+namespace dyret {
+
+std::vector<std::vector<double>> Reevaluation::samples() const {
+  std::vector<std::vector<double>> out(objectives.size());
+  for (const EvaluationOutcome& outcome : outcomes) {
+    for (std::size_t k = 0; k < objectives.size() && k < outcome.objectives.size(); ++k) {
+      out[k].push_back(outcome.objectives[k]);
+    }
+  }
+  return out;
+}
+
+Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
+  const ExperimentConfig config = runConfig(store);
+  const std::string run = store.path().string();
+  if (config.isTestProblem()) {
+    throw ConfigError(run + ": re-evaluation is for DyRET runs (a " + config.problem +
+                      " run is exact)");
+  }
+  const auto individual = store.individual(request.individual);
+  if (!individual) {
+    throw ConfigError("--individual: run " + run + " has no individual " +
+                      std::to_string(request.individual));
+  }
+  Reevaluation result;
+  result.environment.surface = request.surface.value_or(config.surface);
+  result.environment.voltage_v = request.voltage_v.value_or(config.voltage_v);
+  if (!(result.environment.voltage_v >= 10.0 && result.environment.voltage_v <= 16.0)) {
+    throw ConfigError("--voltage: " + formatNumber(result.environment.voltage_v) +
+                      " is outside [10, 16] V");
+  }
+  result.environment.terrain_seed = config.seed;
+  result.protocol = request.protocol.empty() ? config.protocol : request.protocol;
+  const auto protocol = findProtocol(result.protocol);
+  if (!protocol) {
+    throw ConfigError("--protocol: '" + excerpt(result.protocol) + "' is not p1, p3, p4 or final");
+  }
+  result.objectives = config.resolvedObjectives();
+  const RobotModel model = loadRobotModel(bundledRobotUrdf());
+  const Candidate candidate = config.genome.decode(individual->genes);
+  const nlohmann::json environment = {{"surface", result.environment.surface.name},
+                                      {"voltage_v", result.environment.voltage_v},
+                                      {"protocol", result.protocol}};
+  for (int i = 0; i < request.times; ++i) {
+    const EvaluationResult walked =
+        evaluateInSimulation(model, candidate, *protocol, result.environment,
+                             1000003ULL * (i + 1) + static_cast<std::uint64_t>(request.individual));
+    EvaluationOutcome outcome = dyretOutcome(walked, config);
+    outcome.wall_s = walked.wall_s;
+    store.recordReevaluation(request.individual, outcome, environment.dump(), "simulation");
+    result.outcomes.push_back(std::move(outcome));
+  }
+  return result;
+}
+
+}  // namespace dyret
