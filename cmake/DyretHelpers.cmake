@@ -24,7 +24,6 @@ function(dyret_add_gtest name)
   dyret_configure_target(${name})
   target_link_libraries(${name} PRIVATE dyret::engine GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
-    DYRET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     DYRET_RESOURCE_DIR_FOR_TESTS="${DYRET_SOURCE_RESOURCE_DIR}")
   if(ARG_LABELS)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
@@ -42,7 +41,6 @@ function(dyret_add_qtest name)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE Qt5::Test ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
-    DYRET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     DYRET_RESOURCE_DIR_FOR_TESTS="${DYRET_SOURCE_RESOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -13,6 +13,7 @@
 #include "engine/io/json_reports.h"
 #include "engine/io/morphology_option.h"
 #include "engine/io/surface_file.h"
+#include "engine/model/supply_voltage.h"
 #include "engine/model/urdf_loader.h"
 
 namespace dyret::cli {
@@ -22,7 +23,7 @@ void registerEvaluateCommand(CLI::App& app) {
     std::string file;
     std::string morphology;
     std::string surface = "lab-carpet";
-    double voltage_v = 14.8;
+    double voltage_v = kNominalSupplyV;
     std::string protocol = "p3";
     std::int64_t seed = 1;
     std::int64_t terrain_seed = 1;
@@ -47,7 +48,7 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->add_option("--time-step", o->time_step_s, "physics time step (s, 1e-4..0.01)");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o] {
-    checkRange(o->voltage_v, 10.0, 16.0, "--voltage", "V");
+    checkRange(o->voltage_v, kMinSupplyV, kMaxSupplyV, "--voltage", "V");
     checkRange(o->time_step_s, 1e-4, 0.01, "--time-step", "s");
     checkRange(double(o->seed), 0, 9007199254740992.0, "--seed", "");
     checkRange(double(o->terrain_seed), 0, 9007199254740992.0, "--terrain-seed", "");

@@ -14,6 +14,7 @@
 #include "engine/io/json_reports.h"
 #include "engine/io/morphology_option.h"
 #include "engine/kinematics/gait_analysis.h"
+#include "engine/model/supply_voltage.h"
 
 namespace dyret::cli {
 
@@ -110,7 +111,7 @@ void registerGaitCommands(CLI::App& app) {
   struct ShowOptions {
     std::string file;
     std::string morphology;
-    double voltage_v = 14.8;
+    double voltage_v = kNominalSupplyV;
     int samples = 1000;
     bool json = false;
   };
@@ -127,7 +128,7 @@ void registerGaitCommands(CLI::App& app) {
   show->add_option("--samples", show_options->samples, "samples per period (8..100000)");
   show->add_flag("--json", show_options->json, "print the analysis as JSON");
   show->callback([show_options] {
-    checkRange(show_options->voltage_v, 10.0, 16.0, "--voltage", "V");
+    checkRange(show_options->voltage_v, kMinSupplyV, kMaxSupplyV, "--voltage", "V");
     checkRange(show_options->samples, 8, 100000, "--samples", "");
     const GaitFile file = loadGaitFile(show_options->file, dyretLimits());
     const Morphology morphology = morphologyFor(file, show_options->morphology);

@@ -13,6 +13,7 @@
 #include "engine/hw/robot_emulator.h"
 #include "engine/io/emulator_faults_file.h"
 #include "engine/io/surface_file.h"
+#include "engine/model/supply_voltage.h"
 #include "engine/model/urdf_loader.h"
 
 namespace dyret::cli {
@@ -44,7 +45,7 @@ void registerRobotEmulatorCommand(CLI::App& app) {
     std::string faults;
     std::string urdf;
     std::string surface = "lab-carpet";
-    double voltage_v = 14.8;
+    double voltage_v = kNominalSupplyV;
     double actuator_speed = 1.0;
     int pose_port = 0;
     std::string report;
@@ -66,7 +67,7 @@ void registerRobotEmulatorCommand(CLI::App& app) {
   cmd->add_option("--report", o->report,
                   "keep a JSON file of the checked commands and fired faults up to date");
   cmd->callback([o] {
-    checkRange(o->voltage_v, 10.0, 16.0, "--voltage", "V");
+    checkRange(o->voltage_v, kMinSupplyV, kMaxSupplyV, "--voltage", "V");
     checkRange(o->actuator_speed, 0.1, 100.0, "--actuator-speed", "mm/s");
     checkRange(o->pose_port, 0, 65535, "--pose-port", "");
     hw::EmulatorOptions options;

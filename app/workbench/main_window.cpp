@@ -25,6 +25,7 @@
 #include "engine/io/gait_file.h"
 #include "engine/kinematics/gait_analysis.h"
 #include "engine/model/morphology.h"
+#include "engine/model/supply_voltage.h"
 #include "engine/model/urdf_loader.h"
 #include "widgets/feasibility_panel.h"
 #include "widgets/gait_panel.h"
@@ -265,9 +266,9 @@ void MainWindow::buildToolBar() {
   bar->addWidget(new QLabel(tr(" Surface "), bar));
   bar->addWidget(surface_);
   voltage_ = new QDoubleSpinBox(bar);
-  voltage_->setRange(10.0, 16.0);
+  voltage_->setRange(kMinSupplyV, kMaxSupplyV);
   voltage_->setSingleStep(0.1);
-  voltage_->setValue(14.8);
+  voltage_->setValue(kNominalSupplyV);
   voltage_->setSuffix(" V");
   bar->addWidget(new QLabel(tr(" Voltage "), bar));
   bar->addWidget(voltage_);
@@ -329,7 +330,7 @@ void MainWindow::editorChanged() {
   // Feasibility, shown in place: the sliders of what is wrong turn red.
   const GaitPlanner planner(gait, morphology);
   const GaitAnalysis analysis = analyzeGait(planner, legGeometries(*robot_, morphology),
-                                            voltage_ ? voltage_->value() : 14.8, 400);
+                                            voltage_ ? voltage_->value() : kNominalSupplyV, 400);
   feasibility_->showAnalysis(analysis);
   std::set<std::string> problems;
   if (!analysis.within_speed_cap) {
@@ -361,7 +362,7 @@ void MainWindow::editorChanged() {
   }
   spline_->markProblemPoints(bad_points);
   if (worker_) {
-    const double voltage = voltage_ ? voltage_->value() : 14.8;
+    const double voltage = voltage_ ? voltage_->value() : kNominalSupplyV;
     onSimulation([gait, morphology, voltage](SimulationWorker& w) {
       w.setGait(gait);
       w.setMorphology(morphology);

@@ -21,6 +21,7 @@
 #include "engine/core/text_file.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/experiment_overrides.h"
+#include "engine/model/supply_voltage.h"
 #include "engine/sim/surface.h"
 
 namespace dyret {
@@ -64,7 +65,7 @@ NewRunDialog::NewRunDialog(const QString& runs_folder, QWidget* parent)
   for (const Surface& s : surfacePresets()) {
     surface_->addItem(QString::fromStdString(s.name));
   }
-  voltage_->setRange(11.1, 14.8);
+  voltage_->setRange(kMinSupplyV, kMaxSupplyV);
   voltage_->setDecimals(1);
   voltage_->setSingleStep(0.1);
   voltage_->setSuffix(" V");

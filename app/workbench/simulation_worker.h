@@ -7,6 +7,7 @@
 
 #include "app/workbench/metatypes.h"
 #include "engine/model/robot_model.h"
+#include "engine/model/supply_voltage.h"
 
 namespace dyret {
 
@@ -44,7 +45,7 @@ class SimulationWorker : public QObject {
   const RobotModel& model_;
   Candidate candidate_;
   Surface surface_{*findSurfacePreset("lab-carpet")};
-  double voltage_v_{14.8};
+  double voltage_v_{kNominalSupplyV};
   std::unique_ptr<Simulation> simulation_;
   QTimer* timer_{nullptr};
   QElapsedTimer clock_;

@@ -13,6 +13,7 @@
 #include "engine/gait/leg_phases.h"
 #include "engine/model/morphology.h"
 #include "engine/model/robot_model.h"
+#include "engine/model/supply_voltage.h"
 #include "engine/sim/sim_config.h"
 #include "engine/sim/surface.h"
 
@@ -24,7 +25,7 @@ class SensorSuite;
 /// Where it is evaluated.
 struct EvaluationEnvironment {
   Surface surface;
-  double voltage_v{14.8};
+  double voltage_v{kNominalSupplyV};
   std::uint64_t terrain_seed{1};  ///< the rough ground's bumps (the noise seed is separate)
   SimConfig sim;
   /// Keep the raw sensor samples of the walks in the result (run stores can save them).

@@ -8,6 +8,7 @@
 #include "engine/eval/protocol.h"
 #include "engine/evo/dyret_genome.h"
 #include "engine/evo/nsga2.h"
+#include "engine/model/supply_voltage.h"
 #include "engine/sim/surface.h"
 
 namespace dyret {
@@ -29,7 +30,7 @@ struct ExperimentConfig {
   std::vector<ObjectiveSpec> objectives;  ///< empty: the problem's defaults
   std::string protocol{"p3"};
   Surface surface;
-  double voltage_v{14.8};
+  double voltage_v{kNominalSupplyV};
   int population{8};
   int generations{8};  ///< including the initial random generation
   bool population_by_complexity{false};

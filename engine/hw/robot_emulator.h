@@ -16,12 +16,13 @@
 #include "engine/hw/simulated_robot.h"
 #include "engine/hw/xsens_protocol.h"
 #include "engine/model/robot_model.h"
+#include "engine/model/supply_voltage.h"
 
 namespace dyret::hw {
 
 struct EmulatorOptions {
   Surface surface;
-  double voltage_v{14.8};
+  double voltage_v{kNominalSupplyV};
   /// Leg-length actuator speed (mm/s): the robot's is about 1; faster rehearsals may raise it.
   double actuator_speed_mm_per_s{1.0};
   std::vector<EmulatorFault> faults;

@@ -11,6 +11,7 @@
 #include "engine/hw/operator.h"
 #include "engine/hw/robot_backend.h"
 #include "engine/hw/safety_gates.h"
+#include "engine/model/supply_voltage.h"
 
 namespace dyret::hw {
 
@@ -30,7 +31,7 @@ std::string_view stepName(SupervisorStep step);
 struct SupervisorOptions {
   EvaluationProtocol protocol;
   SafetyLimits limits;
-  double voltage_v{14.8};
+  double voltage_v{kNominalSupplyV};
   bool limp_after_fall{true};    ///< false: hold the last pose
   double cooldown_poll_s{10.0};  ///< how often temperatures are read while cooling down
   int max_attempts{10};          ///< per individual, whatever the operator says

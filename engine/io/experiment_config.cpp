@@ -6,6 +6,7 @@
 #include "engine/evo/test_problems.h"
 #include "engine/io/strict_yaml.h"
 #include "engine/io/surface_file.h"
+#include "engine/model/supply_voltage.h"
 
 namespace dyret {
 
@@ -206,7 +207,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   } catch (const ConfigError& e) {
     root.fail("surface", std::string(e.what()).substr(std::string("surface: ").size()));
   }
-  c.voltage_v = numberIn(root, "voltage", 14.8, 10.0, 16.0);
+  c.voltage_v = numberIn(root, "voltage", kNominalSupplyV, kMinSupplyV, kMaxSupplyV);
   c.population = integerIn(root, "population", c.isTestProblem() ? 100 : 8, 2, 10000);
   c.population_by_complexity = flag(root, "population_by_complexity", false);
   c.generations = integerIn(root, "generations", 8, 1, 100000);

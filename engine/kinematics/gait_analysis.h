@@ -5,6 +5,7 @@
 
 #include "engine/gait/gait_planner.h"
 #include "engine/kinematics/leg_kinematics.h"
+#include "engine/model/supply_voltage.h"
 
 namespace dyret {
 
@@ -55,7 +56,7 @@ std::array<LegGeometry, 4> dyretLegGeometries(const Morphology& morphology);
 /// Samples one period at `samples` evenly spaced gait phases: IK of every foot target, joint
 /// speeds from the differences between neighbouring samples (wrapping around the period).
 GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometry, 4>& legs,
-                         double voltage_v = 14.8, int samples = 1000,
+                         double voltage_v = kNominalSupplyV, int samples = 1000,
                          const LegJointLimits& limits = {});
 
 }  // namespace dyret

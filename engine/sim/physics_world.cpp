@@ -13,6 +13,7 @@
 
 #include "engine/core/demand.h"
 #include "engine/model/servo_spec.h"
+#include "engine/model/supply_voltage.h"
 #include "engine/sim/bullet_conversions.h"
 #include "engine/sim/servo_model.h"
 #include "engine/sim/terrain.h"
@@ -174,8 +175,8 @@ struct PhysicsWorld::Impl {
   std::array<std::array<double, 3>, 4> targets{};
   std::array<std::array<double, 2>, 4> extension_goal_m{};
   std::array<std::array<double, 2>, 4> extension_setpoint_m{};
-  std::array<ServoModel, 3> servos{ServoModel(kMx64at, 14.8), ServoModel(kMx106, 14.8),
-                                   ServoModel(kMx106, 14.8)};
+  std::array<ServoModel, 3> servos{ServoModel(kMx64at, kNominalSupplyV), ServoModel(kMx106, kNominalSupplyV),
+                                   ServoModel(kMx106, kNominalSupplyV)};
   bool torque_enabled{true};
   Eigen::Vector3d base_push_n{Eigen::Vector3d::Zero()};  ///< external force on the body (world)
   bool stepped{false};

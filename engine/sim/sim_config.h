@@ -1,5 +1,7 @@
 #pragma once
 
+#include "engine/model/supply_voltage.h"
+
 namespace dyret {
 
 /// Physics and servo settings of a simulation. Plain values with in-class defaults.
@@ -20,7 +22,7 @@ struct SimConfig {
   double servo_stiffness_nm_per_rad{50.0};
   double servo_holding_torque_nm{0.2};
   /// Servo supply voltage (V), 10-16.
-  double voltage_v{14.8};
+  double voltage_v{kNominalSupplyV};
   /// Which links collide with the ground: the feet and the body plate only (fast), or all.
   bool all_links_collide{false};
   /// Leg extensions as prismatic joints that move at the model's velocity limit (live

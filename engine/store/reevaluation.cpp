@@ -6,6 +6,7 @@
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
 #include "engine/core/text_file.h"
+#include "engine/model/supply_voltage.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_session.h"
 
@@ -36,7 +37,7 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
   Reevaluation result;
   result.environment.surface = request.surface.value_or(config.surface);
   result.environment.voltage_v = request.voltage_v.value_or(config.voltage_v);
-  if (!(result.environment.voltage_v >= 10.0 && result.environment.voltage_v <= 16.0)) {
+  if (!(result.environment.voltage_v >= kMinSupplyV && result.environment.voltage_v <= kMaxSupplyV)) {
     throw ConfigError("--voltage: " + formatNumber(result.environment.voltage_v) +
                       " is outside [10, 16] V");
   }
