@@ -16,6 +16,7 @@ add_library(dyret_workbench_app STATIC
   new_run_dialog.h
   run_reader.cpp
   run_reader.h
+  responsiveness_benchmark.cpp
   responsiveness_probe.cpp
   responsiveness_probe.h
   main_window.h

@@ -1,23 +1,15 @@
 // dyret-workbench: the desktop application.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QStatusBar>
 #include <QTimer>
-
 #include <iostream>
 
-#include "app/workbench/evolution_dock.h"
 #include "app/workbench/main_window.h"
-#include "app/workbench/responsiveness_probe.h"
-
-#include <QDir>
-#include <QFile>
-#include <QIcon>
-#include <algorithm>
+#include "app/workbench/responsiveness_benchmark.h"
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
-#include "engine/core/text_file.h"
-#include "engine/io/experiment_overrides.h"
 
 int main(int argc, char** argv) {
   // Without a display Qt would abort; say what is missing instead.
@@ -102,41 +94,7 @@ int main(int argc, char** argv) {
                 << "' is not a number of seconds in 2..600\n";
       return 2;
     }
-    window.show();
-    auto* probe = new dyret::ResponsivenessProbe(window.robotView(), &window);
-    // The P3 preset on one evolution thread: the evolution has the other core to itself.
-    QString config;
-    try {
-      const auto preset = dyret::resourceDir() / "experiments" / "p3-14v8.yaml";
-      config = QString::fromStdString(dyret::overrideExperimentKeys(
-          dyret::readWholeFile(preset).value_or(""), preset.string(), {{"threads", "1"}}));
-    } catch (const dyret::Error& e) {
-      std::cerr << "dyret-workbench: " << e.what() << "\n";
-      return 2;
-    }
-    const QString run =
-        QDir::tempPath() +
-        QString("/dyret-responsiveness-%1.db").arg(QCoreApplication::applicationPid());
-    QFile::remove(run);
-    QTimer::singleShot(1000, &window, [&window, probe, config, run] {
-      window.evolutionDock()->startRunFromText(config, "p3-14v8.yaml", run);
-      probe->start();
-    });
-    QTimer::singleShot(1000 + seconds * 1000, &window, [probe, run] {
-      auto fps = probe->framesPerSecond();
-      std::sort(fps.begin(), fps.end());
-      const double median_fps = fps.empty() ? 0.0 : fps[fps.size() / 2];
-      const double min_fps = fps.empty() ? 0.0 : fps.front();
-      std::cout << "{\"ui_max_stall_ms\": " << probe->maxStallMs()
-                << ", \"ui_median_stall_ms\": " << probe->medianStallMs()
-                << ", \"view_fps_median\": " << median_fps << ", \"view_fps_min\": " << min_fps
-                << "}" << std::endl;
-      QFile::remove(run);
-      QFile::remove(run + "-wal");
-      QFile::remove(run + "-shm");
-      QApplication::exit(0);
-    });
-    return app.exec();
+    return dyret::runResponsivenessBenchmark(window, seconds);
   }
   if (parser.isSet(open_option)) {
     window.openRun(parser.value(open_option));

@@ -332,19 +332,7 @@ void MainWindow::editorChanged() {
   const GaitAnalysis analysis = analyzeGait(planner, legGeometries(*robot_, morphology),
                                             voltage_ ? voltage_->value() : kNominalSupplyV, 400);
   feasibility_->showAnalysis(analysis);
-  std::set<std::string> problems;
-  if (!analysis.within_speed_cap) {
-    problems.insert(std::holds_alternative<HighLevelGait>(gait) ? "step_length_mm"
-                                                                : "ground_front_y_mm");
-    problems.insert("frequency_hz");
-  }
-  if (!analysis.within_servo_limits) {
-    problems.insert("frequency_hz");
-  }
-  if (!analysis.reachable) {
-    problems.insert(std::holds_alternative<HighLevelGait>(gait) ? "step_height_mm" : "air2_mm");
-  }
-  gait_panel_->markProblems(problems);
+  gait_panel_->markProblems(fieldsAtFault(gait, analysis));
   // The control point nearest to the first unreachable foot target turns red.
   std::vector<int> bad_points;
   if (analysis.first_unreachable) {

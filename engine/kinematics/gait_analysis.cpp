@@ -95,4 +95,20 @@ GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometr
   return analysis;
 }
 
+std::set<std::string> fieldsAtFault(const GaitParams& gait, const GaitAnalysis& analysis) {
+  const bool high_level = std::holds_alternative<HighLevelGait>(gait);
+  std::set<std::string> fields;
+  if (!analysis.within_speed_cap) {
+    fields.insert(high_level ? "step_length_mm" : "ground_front_y_mm");
+    fields.insert("frequency_hz");
+  }
+  if (!analysis.within_servo_limits) {
+    fields.insert("frequency_hz");
+  }
+  if (!analysis.reachable) {
+    fields.insert(high_level ? "step_height_mm" : "air2_mm");
+  }
+  return fields;
+}
+
 }  // namespace dyret

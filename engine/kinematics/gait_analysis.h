@@ -2,6 +2,8 @@
 
 #include <array>
 #include <optional>
+#include <set>
+#include <string>
 
 #include "engine/gait/gait_planner.h"
 #include "engine/kinematics/leg_kinematics.h"
@@ -58,5 +60,10 @@ std::array<LegGeometry, 4> dyretLegGeometries(const Morphology& morphology);
 GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometry, 4>& legs,
                          double voltage_v = kNominalSupplyV, int samples = 1000,
                          const LegJointLimits& limits = {});
+
+/// The gait fields (gait_fields.h paths) an editor should mark for what the analysis found:
+/// the step (or ground points) and frequency for the speed cap, the frequency for the servos,
+/// the lift (or highest air point) for an unreachable foot target.
+std::set<std::string> fieldsAtFault(const GaitParams& gait, const GaitAnalysis& analysis);
 
 }  // namespace dyret

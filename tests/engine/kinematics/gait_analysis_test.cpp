@@ -70,3 +70,33 @@ TEST(GaitAnalysis, LowerVoltageLowersTheServoLimit) {
 
 }  // namespace
 }  // namespace dyret
+
+#include "engine/gait/gait_fields.h"
+
+namespace dyret {
+namespace {
+
+// What an editor marks is named as the gait's own fields are (a renamed field breaks this).
+TEST(GaitAnalysis, FieldsAtFaultAreFieldsOfTheGait) {
+  GaitAnalysis broken;
+  broken.within_speed_cap = false;
+  broken.within_servo_limits = false;
+  broken.reachable = false;
+  for (const GaitParams gait : {GaitParams{HighLevelGait{}}, GaitParams{VariableComplexityGait{}}}) {
+    const auto fields = fieldsAtFault(gait, broken);
+    EXPECT_EQ(fields.size(), 3U);
+    for (const std::string& name : fields) {
+      bool known = false;
+      for (const GaitField& field : gaitFields(gait)) {
+        known = known || field.key == name;
+      }
+      EXPECT_TRUE(known) << name;
+    }
+  }
+  GaitAnalysis fine;
+  fine.within_speed_cap = fine.within_servo_limits = fine.reachable = true;
+  EXPECT_TRUE(fieldsAtFault(HighLevelGait{}, fine).empty());
+}
+
+}  // namespace
+}  // namespace dyret
