@@ -178,6 +178,11 @@ void checkSavedState(const RunStore& store, const ExperimentConfig& config,
     fail("generation", std::to_string(state.generation) + ", but table generations has " +
                            std::to_string(run.generations.size()) + " rows");
   }
+  if (static_cast<int>(run.generations.size()) == state.generation - 1 && evaluated > 0) {
+    fail("generation", "generation " + std::to_string(state.generation - 1) +
+                           " has no row, yet the next one has told members (nothing to rebuild "
+                           "it from)");
+  }
 }
 
 }  // namespace dyret

@@ -7,9 +7,9 @@
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
 #include "engine/io/experiment_config.h"
-#include "engine/store/run_json.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_checks.h"
+#include "engine/store/run_json.h"
 
 namespace dyret {
 
