@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "tests/support/cli_runner.h"
+#include "tests/support/experiment_file.h"
 #include "tests/support/run_outcome.h"
 #include "tests/support/test_paths.h"
 
@@ -19,12 +20,7 @@ namespace {
 using test::cli;
 using test::CliRun;
 
-std::filesystem::path writeConfig(const std::filesystem::path& dir, const std::string& name,
-                                  const std::string& body) {
-  const auto path = dir / name;
-  std::ofstream(path) << "format: dyret-experiment/1\n" << body;
-  return path;
-}
+using test::writeConfig;
 
 // kill -9 at several moments loses at most the evaluations in flight: resume ends exactly as an
 // uninterrupted run with the same seed.

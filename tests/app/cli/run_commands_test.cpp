@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/cli_runner.h"
+#include "tests/support/experiment_file.h"
 #include "tests/support/run_outcome.h"
 #include "tests/support/test_paths.h"
 
@@ -16,12 +17,7 @@ using test::cli;
 using test::CliRun;
 using test::slurp;
 
-std::filesystem::path writeConfig(const std::filesystem::path& dir, const std::string& name,
-                                  const std::string& body) {
-  const auto path = dir / name;
-  std::ofstream(path) << "format: dyret-experiment/1\n" << body;
-  return path;
-}
+using test::writeConfig;
 
 TEST(CliRuns, EvolveReportAndRefuseToOverwrite) {
   const auto dir = test::scratchDir("cli-evolve");

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "tests/support/cli_runner.h"
+#include "tests/support/experiment_file.h"
 #include "tests/support/run_file_edit.h"
 #include "tests/support/run_report_json.h"
 #include "tests/support/test_paths.h"
@@ -23,12 +24,7 @@ namespace {
 using test::cli;
 using test::CliRun;
 
-std::filesystem::path writeConfig(const std::filesystem::path& dir, const std::string& name,
-                                  const std::string& body) {
-  const auto path = dir / name;
-  std::ofstream(path) << "format: dyret-experiment/1\n" << body;
-  return path;
-}
+using test::writeConfig;
 
 bool waitFor(const std::function<bool()>& condition, int timeout_ms) {
   for (int waited = 0; waited < timeout_ms; waited += 20) {

@@ -16,6 +16,7 @@
 
 #include "engine/store/crash_points.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/experiment_file.h"
 #include "tests/support/run_report_json.h"
 #include "tests/support/test_paths.h"
 
@@ -25,12 +26,7 @@ namespace {
 using test::cli;
 using test::CliRun;
 
-std::filesystem::path writeConfig(const std::filesystem::path& dir, const std::string& name,
-                                  const std::string& body) {
-  const auto path = dir / name;
-  std::ofstream(path) << "format: dyret-experiment/1\n" << body;
-  return path;
-}
+using test::writeConfig;
 
 /// dyret-cli with the store's crash point set (DYRET_STORE_CRASH_AT) for this call only.
 CliRun cliCrashingAt(const std::string& point, const std::string& args) {

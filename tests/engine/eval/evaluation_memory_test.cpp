@@ -3,29 +3,14 @@
 
 #include "engine/core/process_memory.h"
 #include "engine/eval/evaluation.h"
-#include "engine/io/gait_file.h"
-#include "engine/model/urdf_loader.h"
-#include "tests/support/test_paths.h"
+#include "tests/support/evaluation_fixtures.h"
 
 namespace dyret {
 namespace {
 
-const RobotModel& dyretModel() {
-  static const RobotModel model = loadRobotModel(test::bundledUrdf());
-  return model;
-}
-
-Candidate preset(const std::string& name) {
-  const GaitFile file = loadGaitFile(test::gaitPreset(name));
-  return Candidate{file.gait, file.morphology, file.groundRule()};
-}
-
-EvaluationEnvironment labCarpet() {
-  EvaluationEnvironment environment;
-  environment.surface = *findSurfacePreset("lab-carpet");
-  environment.voltage_v = 14.8;
-  return environment;
-}
+using test::dyretModel;
+using test::labCarpet;
+using test::preset;
 
 // Fresh worlds must not leak: after a warm-up, resident memory grows less than 5 %.
 TEST(Evaluation, RepeatedEvaluationsDoNotLeak) {

@@ -6,27 +6,15 @@
 
 #include "engine/io/gait_file.h"
 #include "engine/model/urdf_loader.h"
+#include "tests/support/evaluation_fixtures.h"
 #include "tests/support/test_paths.h"
 
 namespace dyret {
 namespace {
 
-const RobotModel& dyretModel() {
-  static const RobotModel model = loadRobotModel(test::bundledUrdf());
-  return model;
-}
-
-Candidate preset(const std::string& name) {
-  const GaitFile file = loadGaitFile(test::gaitPreset(name));
-  return Candidate{file.gait, file.morphology, file.groundRule()};
-}
-
-EvaluationEnvironment labCarpet() {
-  EvaluationEnvironment environment;
-  environment.surface = *findSurfacePreset("lab-carpet");
-  environment.voltage_v = 14.8;
-  return environment;
-}
+using test::dyretModel;
+using test::labCarpet;
+using test::preset;
 
 void expectFinite(const EvaluationResult& r) {
   for (double v :
