@@ -54,6 +54,10 @@ RunReport buildRunReport(const RunStore& store) {
     report.generations.push_back(std::move(generation));
   }
   report.finished = static_cast<int>(report.generations.size()) >= config.generations;
+  // In individual order, not the order evaluations finished (which depends on the threads and on
+  // where a run was stopped): the same run reports the same front and best, bit for bit.
+  std::stable_sort(report.evaluations.begin(), report.evaluations.end(),
+                   [](const ReportIndividual& a, const ReportIndividual& b) { return a.id < b.id; });
 
   // The archive's front and its hypervolume.
   std::vector<std::vector<double>> points;
