@@ -166,7 +166,7 @@ std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
   const ExperimentConfig& config = session->config;
   const StoredRun stored = readCheckedRun(store, config);
   // The algorithm as it was after the last recorded evaluation (or at its start).
-  std::optional<Nsga2State> state = store.latestState();
+  std::optional<Nsga2State> state = store.latestState(stored.evaluations);
   if (state) {
     checkSavedState(store, config, *state, stored);
   } else if (!stored.evaluations.empty()) {

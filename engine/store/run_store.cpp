@@ -169,6 +169,12 @@ class Transaction {
   bool committed_{false};
 };
 
+/// A StoreError's message without the "PATH: " it starts with.
+std::string reasonOf(const StoreError& error, const std::filesystem::path& path) {
+  const std::string what = error.what();
+  return what.substr(std::min(what.size(), path.string().size() + 2));
+}
+
 /// A file name as an SQLite URI (for immutable=1): %, ? and # escaped.
 std::string uriFor(const std::filesystem::path& path) {
   std::string uri = "file:";
@@ -368,9 +374,8 @@ std::unique_ptr<RunStore> RunStore::create(const std::filesystem::path& path,
   } catch (const StoreError& e) {
     // Named as the run the user asked for, not the temporary file.
     discard();
-    const std::string what = e.what();
-    const std::string reason = what.substr(std::min(what.size(), temporary.string().size() + 2));
-    throw StoreError(path.string() + ": cannot create the run file (" + reason + ")");
+    throw StoreError(path.string() + ": cannot create the run file (" + reasonOf(e, temporary) +
+                     ")");
   } catch (...) {
     discard();
     throw;
@@ -443,12 +448,10 @@ void RunStore::checkReadable() {
   try {
     values = manifest();
   } catch (const StoreError& e) {
-    const std::string what = e.what();
-    if (what.find("no such table") != std::string::npos) {
+    if (std::string(e.what()).find("no such table") != std::string::npos) {
       fail("not a DyRET run (no manifest)");
     }
-    const std::string reason = what.substr(std::min(what.size(), path_.string().size() + 2));
-    fail("not a readable run database (" + reason + ")");
+    fail("not a readable run database (" + reasonOf(e, path_) + ")");
   }
   if (values["format"] != kRunFormat) {
     fail("not a DyRET run (format '" + values["format"].substr(0, 40) + "')");
@@ -756,7 +759,8 @@ std::string RunStore::configText() const {
   return manifest()["config"];
 }
 
-std::optional<Nsga2State> RunStore::latestState() const {
+std::optional<Nsga2State> RunStore::latestState(
+    const std::vector<StoredEvaluation>& evaluations) const {
   Statement statement(db_, path_, "SELECT state FROM algorithm_state WHERE id = 1");
   if (!statement.step()) {
     return std::nullopt;
@@ -781,7 +785,7 @@ std::optional<Nsga2State> RunStore::latestState() const {
       parsed(*this, "manifest", 0, "worst_objectives",
              worst_text == manifest_values.end() ? std::string() : worst_text->second,
              numbersFromJson);
-  for (const StoredEvaluation& e : evaluations()) {
+  for (const StoredEvaluation& e : evaluations) {
     const auto it = untold.find(e.individual_id);
     if (!e.told() || it == untold.end()) {
       continue;

@@ -143,8 +143,8 @@ class RunStore : public RunRecorder {
   std::string configText() const;
   std::map<std::string, std::string> manifest() const;
   /// The algorithm as it was after the last recorded evaluation: the saved state and the
-  /// evaluations told since.
-  std::optional<Nsga2State> latestState() const;
+  /// evaluations told since (`evaluations`: this run's, as evaluations() reads them).
+  std::optional<Nsga2State> latestState(const std::vector<StoredEvaluation>& evaluations) const;
   std::vector<StoredIndividual> individuals() const;
   std::optional<StoredIndividual> individual(std::int64_t id) const;
   std::vector<StoredEvaluation> evaluations() const;

@@ -91,6 +91,16 @@ Nsga2 nsgaFor(const ExperimentConfig& config) {
                config.resolvedObjectives(), config.seed);
 }
 
+/// The steps of a whole run of `config` whose individual `failing`'s first attempt fails.
+std::vector<MemoryRecorder::Step> stepsOfARun(const ExperimentConfig& config, std::int64_t failing) {
+  FakeBackend backend;
+  backend.failing = {failing};
+  MemoryRecorder recorder;
+  EvolutionRun run(config, nsgaFor(config), backend, recorder);
+  run.run();
+  return recorder.steps;
+}
+
 TEST(EvolutionRun, RecordsEachEvaluationWithWhatItChanged) {
   const ExperimentConfig config = zdtConfig();
   FakeBackend backend;
@@ -146,42 +156,28 @@ TEST(EvolutionRun, FailedEvaluationsFollowThePolicy) {
     // Retried once, then told.
     ExperimentConfig config = zdtConfig();
     config.policy.retries = 1;
-    FakeBackend backend;
-    backend.failing = {2};
-    MemoryRecorder recorder;
-    EvolutionRun run(config, nsgaFor(config), backend, recorder);
-    run.run();
-    ASSERT_EQ(recorder.steps.size(), 19U);
-    const auto retry = std::find_if(recorder.steps.begin(), recorder.steps.end(),
+    const auto steps = stepsOfARun(config, 2);
+    ASSERT_EQ(steps.size(), 19U);
+    const auto retry = std::find_if(steps.begin(), steps.end(),
                                     [](const auto& s) { return s.id == 2 && s.attempt == 1; });
-    ASSERT_NE(retry, recorder.steps.end());
+    ASSERT_NE(retry, steps.end());
     EXPECT_EQ(retry->disposition, Disposition::kRetry);
     EXPECT_EQ(retry->events, std::vector<std::string>{"retry"});
   }
   {
     // Scored as the reference.
-    const ExperimentConfig config = zdtConfig("worst");
-    FakeBackend backend;
-    backend.failing = {3};
-    MemoryRecorder recorder;
-    EvolutionRun run(config, nsgaFor(config), backend, recorder);
-    run.run();
-    EXPECT_EQ(recorder.steps.size(), 18U);
-    EXPECT_EQ(recorder.steps[2].disposition, Disposition::kScoredWorst);
+    const auto steps = stepsOfARun(zdtConfig("worst"), 3);
+    EXPECT_EQ(steps.size(), 18U);
+    EXPECT_EQ(steps[2].disposition, Disposition::kScoredWorst);
   }
   {
     // Discarded: a new individual is drawn in its place, with the same step.
-    const ExperimentConfig config = zdtConfig("discard");
-    FakeBackend backend;
-    backend.failing = {4};
-    MemoryRecorder recorder;
-    EvolutionRun run(config, nsgaFor(config), backend, recorder);
-    run.run();
-    ASSERT_EQ(recorder.steps.size(), 19U);
-    EXPECT_EQ(recorder.steps[3].disposition, Disposition::kDiscarded);
-    ASSERT_EQ(recorder.steps[3].created.size(), 1U);
-    const std::int64_t fresh = recorder.steps[3].created[0];
-    EXPECT_TRUE(std::any_of(recorder.steps.begin(), recorder.steps.end(),
+    const auto steps = stepsOfARun(zdtConfig("discard"), 4);
+    ASSERT_EQ(steps.size(), 19U);
+    EXPECT_EQ(steps[3].disposition, Disposition::kDiscarded);
+    ASSERT_EQ(steps[3].created.size(), 1U);
+    const std::int64_t fresh = steps[3].created[0];
+    EXPECT_TRUE(std::any_of(steps.begin(), steps.end(),
                             [fresh](const auto& s) { return s.id == fresh; }));
   }
 }
