@@ -41,6 +41,7 @@ dyret_add_gtest(engine_eval_tests SOURCES
   eval/evaluation_test.cpp
   eval/live_simulation_test.cpp
   eval/objectives_test.cpp
+  eval/protocol_runner_test.cpp
   eval/protocol_test.cpp)
 
 dyret_add_gtest(engine_eval_memory_tests LABELS slow SOURCES
@@ -79,7 +80,8 @@ dyret_add_gtest(engine_hw_protocol_tests SOURCES
   hw/xsens_protocol_test.cpp)
 
 dyret_add_gtest(engine_hw_robot_tests SOURCES
-  hw/emulated_robot_test.cpp)
+  hw/emulated_robot_test.cpp
+  hw/supervisor_test.cpp)
 
 # The engine's modules include only the modules their README.md allows (no cycles).
 add_test(NAME engine_module_order

@@ -1,0 +1,73 @@
+// The simulated evaluation gives the same bits through the protocol runner as the evaluation
+// loop it replaced: the digests below were taken from that loop (commit b99c33b) and cover
+// walks there and back, the forward-axis protocol, a fall, a low voltage, rough ground with the
+// raw samples kept, and the observer's calls.
+#include <gtest/gtest.h>
+
+
+#include "engine/eval/evaluation.h"
+#include "tests/support/evaluation_fixtures.h"
+#include "tests/support/result_digest.h"
+
+namespace dyret {
+namespace {
+
+using test::dyretModel;
+using test::labCarpet;
+using test::preset;
+
+struct GoldenCase {
+  const char* name;
+  Candidate candidate;
+  const char* protocol;
+  EvaluationEnvironment environment;
+  std::uint64_t noise_seed;
+  std::uint64_t digest;
+};
+
+Candidate fallingGait() {
+  HighLevelGait wild;
+  wild.step_length_mm = 300;
+  wild.frequency_hz = 2.0;
+  wild.step_height_mm = 100;
+  return Candidate{wild, Morphology{}, {}};
+}
+
+EvaluationEnvironment at(double voltage_v) {
+  EvaluationEnvironment e = labCarpet();
+  e.voltage_v = voltage_v;
+  return e;
+}
+
+EvaluationEnvironment gravelWithSamples() {
+  EvaluationEnvironment e = labCarpet();
+  e.surface = *findSurfacePreset("gravel");
+  e.terrain_seed = 7;
+  e.keep_samples = true;
+  return e;
+}
+
+TEST(ProtocolRunner, SimulatedEvaluationsGiveTheSameBitsAsBefore) {
+  const std::vector<GoldenCase> cases = {
+      {"p2-base p3", preset("p2-base"), "p3", labCarpet(), 1, 0xadcd930da14dcd39ULL},
+      {"p2-base-tall p4", preset("p2-base-tall"), "p4", labCarpet(), 3, 0x084f6287dbfb7ee2ULL},
+      {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0x2a9b49723a0a7f4bULL},
+      {"falling p3", fallingGait(), "p3", labCarpet(), 1, 0x153b604ded2a8c3dULL},
+      {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5, 0x9dd1f2d8772569a7ULL},
+  };
+  for (const GoldenCase& c : cases) {
+    int observed = 0;
+    const EvaluationResult r =
+        evaluateInSimulation(dyretModel(), c.candidate, *findProtocol(c.protocol), c.environment,
+                             c.noise_seed, [&](const PhysicsWorld&, const SensorSuite&) {
+                               ++observed;
+                             });
+    test::Digest d;
+    d.add(test::digestOf(r));
+    d.add(observed);
+    EXPECT_EQ(d.value(), c.digest) << c.name << ": digest 0x" << std::hex << d.value() << " " << statusName(r.status) << " " << r.reason;
+  }
+}
+
+}  // namespace
+}  // namespace dyret
