@@ -44,8 +44,11 @@ target_sources(dyret_engine PRIVATE
   sim/terrain.cpp
   eval/batch_evaluator.cpp
   eval/evaluation.cpp
+  eval/fall_rule.cpp
   eval/objectives.cpp
   eval/protocol.cpp
+  eval/protocol_runner.cpp
+  eval/simulation_backend.cpp
   eval/simulation_benchmark.cpp
   evo/dyret_genome.cpp
   evo/evaluation_backend.cpp

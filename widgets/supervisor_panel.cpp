@@ -226,7 +226,7 @@ void SupervisorPanel::setLinkStatus(const QString& status, bool ok) {
 }
 
 void SupervisorPanel::showReading(const SupervisedReading& s) {
-  const hw::RobotReading& r = s.reading;
+  const RobotReading& r = s.reading;
   for (std::size_t i = 0; i < 12; ++i) {
     const double t = r.temperature_c[i];
     servos_[i]->setText(QString("%1 °C %2 V").arg(t, 0, 'f', 0).arg(r.voltage_v[i], 0, 'f', 1));

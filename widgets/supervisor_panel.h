@@ -3,7 +3,7 @@
 #include <QWidget>
 #include <array>
 
-#include "engine/hw/robot_backend.h"
+#include "engine/eval/robot_backend.h"
 #include "engine/model/morphology.h"
 
 class QDoubleSpinBox;
@@ -15,7 +15,7 @@ namespace dyret {
 
 /// What the supervisor panel shows of a reading, with the run's progress.
 struct SupervisedReading {
-  hw::RobotReading reading;
+  RobotReading reading;
   Morphology commanded;
   int evaluations_done{0};
   int evaluations_total{0};

@@ -78,7 +78,7 @@ void RobotRunWorker::run(const QString& run_path,
     int done = int(session->run->toldEvaluations());
     const auto started = std::chrono::steady_clock::now();
     const int done_at_start = done;
-    supervisor.setObserver([&](const hw::RobotReading& r, const Morphology& commanded) {
+    supervisor.setObserver([&](const RobotReading& r, const Morphology& commanded) {
       {
         std::lock_guard<std::mutex> lock(notes_mutex_);
         for (const std::string& note : notes_) {

@@ -10,7 +10,7 @@
 
 #include "engine/robot_run/hardware_backend.h"
 #include "engine/hw/hardware_robot.h"
-#include "engine/hw/robot_backend.h"
+#include "engine/eval/robot_backend.h"
 #include "engine/model/morphology.h"
 #include "engine/sim/scene_snapshot.h"
 #include "engine/eval/live_simulation.h"

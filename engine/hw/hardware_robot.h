@@ -9,7 +9,7 @@
 #include "engine/hw/byte_link.h"
 #include "engine/hw/imu_client.h"
 #include "engine/hw/pose_stream.h"
-#include "engine/hw/robot_backend.h"
+#include "engine/eval/robot_backend.h"
 #include "engine/hw/servo_bus.h"
 #include "engine/model/robot_model.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "engine/hw/robot_backend.h"
+#include "engine/eval/robot_backend.h"
 #include "engine/model/robot_model.h"
 #include "engine/sim/scene_snapshot.h"
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/hw/robot_backend.h"
+#include "engine/eval/robot_backend.h"
 #include "engine/model/robot_model.h"
 
 namespace dyret::hw {

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "engine/hw/robot_backend.h"
+#include "engine/eval/robot_backend.h"
 #include "engine/model/robot_model.h"
 #include "engine/sim/physics_world.h"
 #include "engine/sim/sensor_suite.h"

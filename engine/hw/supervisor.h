@@ -9,7 +9,7 @@
 #include "engine/eval/evaluation.h"
 #include "engine/eval/protocol.h"
 #include "engine/hw/operator.h"
-#include "engine/hw/robot_backend.h"
+#include "engine/eval/robot_backend.h"
 #include "engine/hw/safety_gates.h"
 #include "engine/model/supply_voltage.h"
 

@@ -7,7 +7,7 @@
 #include "engine/evo/experiment.h"
 #include "engine/hw/hardware_robot.h"
 #include "engine/hw/operator.h"
-#include "engine/hw/robot_backend.h"
+#include "engine/eval/robot_backend.h"
 #include "engine/hw/supervisor.h"
 #include "engine/store/run_store.h"
 

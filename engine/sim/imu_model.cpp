@@ -19,6 +19,11 @@ double tiltOf(const Eigen::Matrix3d& rotation) {
   return std::acos(std::clamp(rotation(2, 2), -1.0, 1.0));
 }
 
+double tiltOf(const Attitude& attitude) {
+  return std::acos(
+      std::clamp(std::cos(attitude.roll_rad) * std::cos(attitude.pitch_rad), -1.0, 1.0));
+}
+
 ImuSample ImuModel::sample(double time_s, const Eigen::Matrix3d& base_rotation,
                            const Eigen::Vector3d& velocity_change_m_per_s, double interval_s,
                            const Eigen::Vector3d& angular_velocity_world) {

@@ -17,6 +17,8 @@ struct Attitude {
 Attitude attitudeOf(const Eigen::Matrix3d& rotation);
 /// Angle between the body's up axis and the world's (rad): 0 upright, pi/2 on its side.
 double tiltOf(const Eigen::Matrix3d& rotation);
+/// The same angle from an IMU's roll and pitch (the Xsens' Euler angles): acos(cos r cos p).
+double tiltOf(const Attitude& attitude);
 
 /// One IMU reading, body frame, like the robot's Xsens: specific force (gravity included, so an
 /// IMU at rest reads +9.81 m/s^2 up), angular velocity, attitude.

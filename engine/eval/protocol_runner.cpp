@@ -1,0 +1,225 @@
+#include "engine/eval/protocol_runner.h"
+
+#include <cmath>
+
+#include "engine/eval/objectives.h"
+#include "engine/gait/start_pose_adjuster.h"
+#include "engine/kinematics/robot_ik.h"
+
+namespace dyret {
+
+ProtocolRunner::ProtocolRunner(RobotBackend& robot, const RobotModel& model,
+                               const EvaluationProtocol& protocol, ProtocolHooks& hooks,
+                               bool keep_samples)
+    : robot_(robot),
+      model_(model),
+      protocol_(protocol),
+      hooks_(hooks),
+      keep_samples_(keep_samples),
+      fall_rule_(protocol.fall_tilt_rad) {}
+
+std::array<Eigen::Vector3d, 4> ProtocolRunner::restFeet(const Candidate& candidate) {
+  const GaitPlanner rest(candidate.gait, candidate.morphology, candidate.ground);
+  std::array<Eigen::Vector3d, 4> feet;
+  for (Leg leg : kAllLegs) {
+    feet[legIndex(leg)] = rest.restTarget(leg);
+  }
+  return feet;
+}
+
+RobotReading ProtocolRunner::period(const Morphology& morphology,
+                                    const std::array<Eigen::Vector3d, 4>& feet) {
+  hooks_.beforePeriod();
+  const int unreachable = solveRobotIk(model_, morphology, feet, ik_angles_);
+  robot_.commandJoints(hooks_.filter(ik_angles_, unreachable));
+  RobotReading reading = robot_.read();
+  if (reading.energy_meter_j) {
+    last_energy_meter_j_ = reading.energy_meter_j;
+  }
+  hooks_.observe(reading, morphology);
+  return reading;
+}
+
+std::optional<ProtocolRunner::Interruption> ProtocolRunner::check(const RobotReading& reading) {
+  if (auto seen = hooks_.fallSeen()) {
+    return Interruption{ProtocolOutcome::End::kFell, *seen};
+  }
+  for (const TiltSample& sample : reading.tilt) {
+    if (walking_) {
+      walk_max_tilt_ = std::max(walk_max_tilt_, sample.tilt_rad);  // NaN leaves it as it is
+    }
+    if (auto fall = fall_rule_.check(sample)) {
+      return Interruption{fall->kind == Fall::Kind::kDiverged ? ProtocolOutcome::End::kDiverged
+                                                              : ProtocolOutcome::End::kFell,
+                          fall->reason};
+    }
+  }
+  if (auto problem = hooks_.problem(reading)) {
+    return Interruption{ProtocolOutcome::End::kProblem, *problem};
+  }
+  return std::nullopt;
+}
+
+WalkMeasurement ProtocolRunner::walk(const Candidate& candidate, const GaitPlanner& planner,
+                                     std::optional<Interruption>& interruption) {
+  WalkMeasurement m;
+  m.direction = planner.direction();
+  m.ended_by = WalkEnd::kTimeout;
+  walking_ = true;
+  walk_max_tilt_ = 0.0;
+  std::vector<ImuSample> imu;
+  std::vector<MocapSample> mocap;
+  std::optional<Eigen::Vector3d> start = robot_.bodyPosition();
+  const double energy_start = last_energy_meter_j_.value_or(0.0);
+  double summed_energy = 0.0;
+  const double period_s = robot_.controlPeriodS();
+  const double forward_sign = planner.direction() == WalkDirection::kForward ? 1.0 : -1.0;
+  double phase = 0.0;
+  double elapsed = 0.0;
+  for (;;) {
+    feet_ = planner.footTargets(phase);
+    const RobotReading r = period(candidate.morphology, feet_);
+    phase += planner.frequencyHz() * period_s;
+    elapsed += period_s;
+    summed_energy += r.power_w * period_s;
+    imu.insert(imu.end(), r.imu.begin(), r.imu.end());
+    if (keep_samples_) {
+      mocap.insert(mocap.end(), r.mocap.begin(), r.mocap.end());
+    }
+    if (r.position_m) {
+      if (!start) {
+        start = *r.position_m;
+      }
+      const Eigen::Vector3d moved = *r.position_m - *start;
+      m.distance_m =
+          protocol_.forward_axis_only ? forward_sign * moved.y() : std::hypot(moved.x(), moved.y());
+    }
+    interruption = check(r);
+    if (interruption) {
+      break;
+    }
+    if (r.position_m && m.distance_m >= protocol_.distance_m) {
+      m.ended_by = WalkEnd::kDistance;
+      break;
+    }
+    if (elapsed >= protocol_.timeout_s - 1e-9) {
+      break;
+    }
+  }
+  walking_ = false;
+  if (keep_samples_) {
+    for (std::size_t i = 0; i < imu.size(); ++i) {
+      const ImuSample& s = imu[i];
+      const Eigen::Vector3d p = i < mocap.size() ? mocap[i].position_m : Eigen::Vector3d::Zero();
+      samples_.push_back(SensorSample{
+          float(s.time_s),
+          float(s.attitude.roll_rad),
+          float(s.attitude.pitch_rad),
+          float(s.attitude.yaw_rad),
+          {float(s.linear_acceleration_m_per_s2.x()), float(s.linear_acceleration_m_per_s2.y()),
+           float(s.linear_acceleration_m_per_s2.z())},
+          {float(s.angular_velocity_rad_per_s.x()), float(s.angular_velocity_rad_per_s.y()),
+           float(s.angular_velocity_rad_per_s.z())},
+          {float(p.x()), float(p.y()), float(p.z())}});
+    }
+  }
+  m.duration_s = elapsed;
+  m.energy_j = last_energy_meter_j_ ? *last_energy_meter_j_ - energy_start : summed_energy;
+  m.max_tilt_rad = walk_max_tilt_;
+  m.imu_samples = static_cast<int>(imu.size());
+  if (interruption) {
+    if (interruption->end == ProtocolOutcome::End::kFell ||
+        interruption->end == ProtocolOutcome::End::kDiverged) {
+      m.ended_by = WalkEnd::kFall;
+      m.stability = kFallenStability;
+      m.speed_m_per_min = 0.0;
+    }
+    return m;
+  }
+  if (!start) {
+    // No pose at all: someone measures the distance.
+    const auto measured = hooks_.measuredDistanceM();
+    if (!measured) {
+      interruption = Interruption{ProtocolOutcome::End::kUnmeasured, "no distance measured"};
+      return m;
+    }
+    m.distance_m = *measured;
+  }
+  m.stability = stabilityObjective(imu);
+  m.speed_m_per_min = speedMPerMin(m.distance_m, m.duration_s);
+  return m;
+}
+
+ProtocolOutcome ProtocolRunner::run(const Candidate& candidate) {
+  samples_.clear();
+  feet_ = restFeet(candidate);
+  ProtocolOutcome outcome;
+  EvaluationResult& result = outcome.result;
+  std::optional<Interruption> stop;
+
+  hooks_.enter(ProtocolStage::kSettle, WalkDirection::kForward);
+  const int settle_periods = static_cast<int>(std::lround(protocol_.settle_s / robot_.controlPeriodS()));
+  for (int t = 0; t < settle_periods && !stop; ++t) {
+    stop = check(period(candidate.morphology, feet_));
+  }
+  std::vector<WalkDirection> directions = {WalkDirection::kForward};
+  if (protocol_.walk_back) {
+    directions.push_back(WalkDirection::kReverse);
+  }
+  for (WalkDirection direction : directions) {
+    if (stop) {
+      break;
+    }
+    const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.ground, direction);
+    hooks_.enter(ProtocolStage::kStartPose, direction);
+    StartPoseAdjuster adjuster(feet_, planner.footTargets(0.0));
+    std::array<Eigen::Vector3d, 4> targets;
+    while (!stop && adjuster.next(targets)) {
+      feet_ = targets;
+      stop = check(period(candidate.morphology, feet_));
+    }
+    if (stop) {
+      break;
+    }
+    if (direction == WalkDirection::kForward) {
+      hooks_.beforeFirstWalk();
+    }
+    hooks_.enter(ProtocolStage::kWalk, direction);
+    result.walks.push_back(walk(candidate, planner, stop));
+  }
+  result.samples = std::move(samples_);
+  samples_.clear();
+
+  if (stop && (stop->end == ProtocolOutcome::End::kProblem ||
+               stop->end == ProtocolOutcome::End::kUnmeasured)) {
+    return ProtocolOutcome{stop->end, stop->reason, {}};
+  }
+  sumWalks(result);
+  if (stop && stop->end == ProtocolOutcome::End::kDiverged) {
+    outcome.end = ProtocolOutcome::End::kDiverged;
+    outcome.reason = stop->reason;
+    result = EvaluationResult{};
+    result.status = EvaluationStatus::kInvalid;
+    result.reason = stop->reason;
+    result.ended_by = WalkEnd::kFall;
+    result.stability = kFallenStability;
+    return outcome;
+  }
+  if (stop) {
+    outcome.end = ProtocolOutcome::End::kFell;
+    outcome.reason = stop->reason;
+    result.status = EvaluationStatus::kFell;
+    result.reason = stop->reason;
+    result.ended_by = WalkEnd::kFall;
+    result.stability = kFallenStability;
+    result.speed_m_per_min = 0.0;
+    result.cost_of_transport.reset();
+    return outcome;
+  }
+  hooks_.enter(ProtocolStage::kScore, directions.back());
+  scoreUprightWalks(result, model_.totalMassKg());
+  outcome.end = ProtocolOutcome::End::kWalked;
+  return outcome;
+}
+
+}  // namespace dyret

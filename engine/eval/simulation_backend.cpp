@@ -1,0 +1,97 @@
+#include "engine/eval/simulation_backend.h"
+
+#include <cmath>
+
+#include "engine/eval/protocol_runner.h"
+#include "engine/kinematics/robot_ik.h"
+#include "engine/sim/imu_model.h"
+
+namespace dyret {
+
+namespace {
+
+SimConfig withVoltage(SimConfig config, double voltage_v) {
+  config.voltage_v = voltage_v;
+  return config;
+}
+
+}  // namespace
+
+SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& candidate,
+                                     const EvaluationEnvironment& environment,
+                                     std::uint64_t noise_seed, const FallRule& fall_rule,
+                                     const EvaluationObserver& observer)
+    : config_(withVoltage(environment.sim, environment.voltage_v)),
+      fall_rule_(fall_rule),
+      observer_(observer),
+      sensors_(config_, noise_seed) {
+  solveRobotIk(model, candidate.morphology, ProtocolRunner::restFeet(candidate), start_angles_);
+  // Standing on the ground, clear of the roughest bumps.
+  const double clearance = 0.002 + 3.0 * environment.surface.roughness_rms_m;
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = standingBaseHeightM(model, candidate.morphology, start_angles_, clearance);
+  world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, environment.surface,
+                                          environment.terrain_seed, config_, base, start_angles_);
+  steps_per_period_ = std::max(
+      1, static_cast<int>(std::lround(1.0 / (config_.control_rate_hz * config_.time_step_s))));
+  sensors_.setRecording(true);  // cleared at every read()
+}
+
+SimulationBackend::~SimulationBackend() = default;
+
+double SimulationBackend::controlPeriodS() const {
+  return steps_per_period_ * config_.time_step_s;
+}
+
+void SimulationBackend::setTorque(bool on) {
+  world_->setTorqueEnabled(on);
+}
+
+void SimulationBackend::commandJoints(const std::array<LegAngles, 4>& goals) {
+  world_->setJointTargets(goals);
+  for (int s = 0; s < steps_per_period_ && !fallen_; ++s) {
+    world_->step();
+    ++steps_;
+    const PhysicsState& state = world_->state();
+    sensors_.update(state);
+    TiltSample sample{state.time_s, tiltOf(state.base_pose.linear()), state.body_on_ground};
+    if (!state.base_pose.matrix().allFinite()) {
+      sample.tilt_rad = std::nan("");
+    }
+    tilt_.push_back(sample);
+    fallen_ = fall_rule_.check(sample).has_value();
+  }
+  if (observer_) {
+    observer_(*world_, sensors_);
+  }
+}
+
+RobotReading SimulationBackend::read() {
+  const PhysicsState& state = world_->state();
+  RobotReading r;
+  r.time_s = state.time_s;
+  r.power_w = sensors_.powerW();
+  r.energy_meter_j = sensors_.energyJ();
+  for (std::size_t l = 0; l < 4; ++l) {
+    r.joint_angles[l] = {state.joints[l][0].position_rad, state.joints[l][1].position_rad,
+                         state.joints[l][2].position_rad};
+    for (std::size_t j = 0; j < 3; ++j) {
+      r.temperature_c[l * 3 + j] = sensors_.temperaturesC()[l][j];
+      r.voltage_v[l * 3 + j] = config_.voltage_v;
+    }
+    r.leg_length_mm[l] = state.extensions[l];
+  }
+  r.imu = sensors_.imuSamples();
+  r.mocap = sensors_.mocapSamples();
+  r.tilt = std::move(tilt_);
+  tilt_.clear();
+  r.position_m = sensors_.lastMocap().position_m;
+  sensors_.clearRecording();
+  return r;
+}
+
+std::optional<Eigen::Vector3d> SimulationBackend::bodyPosition() const {
+  return world_->state().base_pose.translation();
+}
+
+}  // namespace dyret
