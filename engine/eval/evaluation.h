@@ -78,18 +78,13 @@ struct EvaluationResult {
   std::vector<SensorSample> samples;  ///< only with EvaluationEnvironment::keep_samples
 };
 
-/// Adds up the walks' distance, duration, energy and largest tilt into the result.
-void sumWalks(EvaluationResult& result);
-/// Scores summed walks that all ended upright, as every backend does: speed and stability
-/// averaged over the walks, cost of transport over all of them.
-void scoreUprightWalks(EvaluationResult& result, double mass_kg);
-
 /// Watches an evaluation (the 3D view replaying an individual); called every control tick.
 using EvaluationObserver = std::function<void(const PhysicsWorld&, const SensorSuite&)>;
 
-/// Evaluates a candidate in a fresh simulated world: stand, settle, move the legs one at a time
-/// to the start pose, walk (and walk back where the protocol says), score. The result depends
-/// only on the arguments, bit for bit, whatever the thread.
+/// Evaluates a candidate in a fresh simulated world (a SimulationBackend walked by the
+/// ProtocolRunner): stand, settle, move the legs one at a time to the start pose, walk (and walk
+/// back where the protocol says), score. The result depends only on the arguments, bit for bit,
+/// whatever the thread.
 EvaluationResult evaluateInSimulation(const RobotModel& model, const Candidate& candidate,
                                       const EvaluationProtocol& protocol,
                                       const EvaluationEnvironment& environment,

@@ -8,6 +8,40 @@
 
 namespace dyret {
 
+namespace {
+
+/// Adds up the walks' distance, duration, energy and largest tilt into the result.
+void sumWalks(EvaluationResult& result) {
+  for (const WalkMeasurement& w : result.walks) {
+    result.distance_m += w.distance_m;
+    result.duration_s += w.duration_s;
+    result.energy_j += w.energy_j;
+    result.max_tilt_rad = std::max(result.max_tilt_rad, w.max_tilt_rad);
+  }
+}
+
+/// Scores summed walks that all ended upright: speed and stability averaged over the walks, cost
+/// of transport over all of them.
+void scoreUprightWalks(EvaluationResult& result, double mass_kg) {
+  result.status = EvaluationStatus::kOk;
+  result.ended_by = WalkEnd::kDistance;
+  double speed = 0.0;
+  double stability = 0.0;
+  for (const WalkMeasurement& w : result.walks) {
+    speed += w.speed_m_per_min;
+    stability += w.stability;
+    if (w.ended_by == WalkEnd::kTimeout) {
+      result.ended_by = WalkEnd::kTimeout;
+    }
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(result.walks.size(), 1));
+  result.speed_m_per_min = speed / n;
+  result.stability = stability / n;
+  result.cost_of_transport = costOfTransport(result.energy_j, mass_kg, result.distance_m);
+}
+
+}  // namespace
+
 ProtocolRunner::ProtocolRunner(RobotBackend& robot, const RobotModel& model,
                                const EvaluationProtocol& protocol, ProtocolHooks& hooks,
                                bool keep_samples)

@@ -6,6 +6,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/format.h"
+#include "engine/eval/fall_rule.h"
 #include "engine/hw/safety_gates.h"
 
 namespace dyret::hw {
@@ -248,6 +249,7 @@ RobotReading HardwareRobot::read() {
     }
   }
   period_pending_ = false;
+  r.tilt = tiltSamplesOf(r.imu);  // the robot knows its tilt from the IMU only
   if (!r.imu.empty())
     newest_imu_s_ = std::max(newest_imu_s_, r.imu.back().time_s);
   if (last_pose_) {

@@ -15,7 +15,6 @@ struct SafetyLimits {
   double cooldown_to_c{50.0};  ///< ... and the robot rests limp until every servo is below this
   double voltage_min_v{11.1};  ///< outside this range: a warning
   double voltage_max_v{14.8};
-  double fall_tilt_rad{0.6};  ///< the IMU tilting further than this is a fall
   double leg_length_timeout_s{90.0};
   double leg_length_tolerance_mm{1.0};
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/core/error.h"
+#include "engine/eval/fall_rule.h"
 #include "engine/kinematics/robot_ik.h"
 
 namespace dyret::hw {
@@ -97,6 +98,7 @@ RobotReading SimulatedRobot::read() {
   }
   // The period's samples; the recording is cleared so an emulator running for hours stays small.
   r.imu = sensors_->imuSamples();
+  r.tilt = tiltSamplesOf(r.imu);  // as the robot: from the IMU, not the simulation's truth
   if (!sensors_->mocapSamples().empty()) {
     r.position_m = sensors_->mocapSamples().back().position_m;
   }

@@ -36,11 +36,6 @@ std::string_view stepName(SupervisorStep step) {
 
 namespace {
 
-double tiltOfImu(const ImuSample& s) {
-  return std::acos(
-      std::clamp(std::cos(s.attitude.roll_rad) * std::cos(s.attitude.pitch_rad), -1.0, 1.0));
-}
-
 bool lengthsReached(const RobotReading& r, const Morphology& goal, double tolerance_mm) {
   for (std::size_t l = 0; l < 4; ++l) {
     if (std::abs(r.leg_length_mm[l].femur_mm - goal.legs()[l].femur_mm) > tolerance_mm ||
@@ -70,7 +65,8 @@ Supervisor::Supervisor(RobotBackend& robot, const RobotModel& model, Operator& o
       options_(std::move(options)),
       events_(std::move(events)),
       emergency_stop_(emergency_stop),
-      gate_(model, options_.voltage_v, robot.controlPeriodS()) {}
+      gate_(model, options_.voltage_v, robot.controlPeriodS()),
+      runner_(robot, model, options_.protocol, *this) {}
 
 void Supervisor::record(const std::string& kind, std::int64_t individual, const std::string& text) {
   if (events_) {
@@ -98,19 +94,6 @@ void Supervisor::torqueOffQuietly() {
   }
 }
 
-RobotReading Supervisor::tick(const Morphology& morphology,
-                              const std::array<Eigen::Vector3d, 4>& feet) {
-  checkEmergencyStop();
-  const int unreachable = solveRobotIk(model_, morphology, feet, ik_angles_);
-  gate_.holdUnreachable(unreachable);
-  robot_.commandJoints(gate_.filter(ik_angles_));
-  RobotReading reading = robot_.read();
-  if (observer_) {
-    observer_(reading, morphology);
-  }
-  return reading;
-}
-
 std::optional<Supervisor::Attempt> Supervisor::checkProblems(const RobotReading& reading,
                                                              std::int64_t individual) {
   if (auto warning = voltageWarning(reading, options_.limits)) {
@@ -129,21 +112,79 @@ std::optional<Supervisor::Attempt> Supervisor::checkProblems(const RobotReading&
   return a;
 }
 
+void Supervisor::enter(ProtocolStage stage, WalkDirection direction) {
+  const char* way = direction == WalkDirection::kForward ? "forward" : "back";
+  switch (stage) {
+    case ProtocolStage::kSettle:
+      while_ = "while settling";
+      break;
+    case ProtocolStage::kStartPose:
+      while_ = "while moving to the start pose";
+      setStep(SupervisorStep::kStartPose, "moving the legs one at a time to the start pose");
+      break;
+    case ProtocolStage::kWalk:
+      while_ = std::string("while walking ") + way;
+      setStep(SupervisorStep::kWalk, std::string("walking ") + way);
+      break;
+    case ProtocolStage::kScore:
+      setStep(SupervisorStep::kScore, "scoring");
+      break;
+  }
+}
+
+std::array<LegAngles, 4> Supervisor::filter(const std::array<LegAngles, 4>& goals,
+                                            int unreachable) {
+  gate_.holdUnreachable(unreachable);
+  return gate_.filter(goals);
+}
+
+void Supervisor::observe(const RobotReading& reading, const Morphology& commanded) {
+  if (observer_) {
+    observer_(reading, commanded);
+  }
+}
+
+std::optional<std::string> Supervisor::fallSeen() {
+  if (operator_fall_ != nullptr && operator_fall_->load()) {
+    return std::string("the operator saw a fall");
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Supervisor::problem(const RobotReading& reading) {
+  problem_ = checkProblems(reading, current_individual_);
+  if (!problem_) {
+    return std::nullopt;
+  }
+  return problem_->reason;
+}
+
+void Supervisor::beforeFirstWalk() {
+  const std::int64_t individual = current_individual_;
+  setStep(SupervisorStep::kWaitReady, "robot at the start line? press Ready");
+  const bool go = operator_.ready(individualName(individual));
+  checkEmergencyStop();  // pressed while the question was open
+  if (!go) {
+    throw SupervisorStopped("the operator stopped the run before " + individualName(individual));
+  }
+}
+
+std::optional<double> Supervisor::measuredDistanceM() {
+  setStep(SupervisorStep::kScore, "measure the distance walked");
+  const auto d = operator_.measuredDistanceM(individualName(current_individual_));
+  checkEmergencyStop();
+  return d;
+}
+
 Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t individual) {
   const double period = robot_.controlPeriodS();
-  const EvaluationProtocol& protocol = options_.protocol;
-  const GaitPlanner rest(candidate.gait, candidate.morphology, candidate.ground);
-  std::array<Eigen::Vector3d, 4> feet;
-  for (Leg leg : kAllLegs) {
-    feet[legIndex(leg)] = rest.restTarget(leg);
-  }
   try {
     if (!gate_started_) {
       // First attempt, or after a fall or a pause: the operator has set the robot upright, so
       // torque goes on and the joints are ramped from where they are.
       robot_.setTorque(true);
       gate_.start(robot_.read().joint_angles);
-      ik_angles_ = gate_.lastGoals();
+      runner_.setJointAngles(gate_.lastGoals());
       gate_started_ = true;
     }
     // 1. Leg lengths, holding the rest pose meanwhile.
@@ -152,8 +193,9 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
                 formatFixed(candidate.morphology.legs()[0].femur_mm, 1) + "/" +
                 formatFixed(candidate.morphology.legs()[0].tibia_mm, 1) + " mm (about 1 mm/s)");
     robot_.commandLegLengths(candidate.morphology);
+    const auto rest = ProtocolRunner::restFeet(candidate);
     for (double waited = 0.0;; waited += period) {
-      const RobotReading r = tick(candidate.morphology, feet);
+      const RobotReading r = runner_.period(candidate.morphology, rest);
       if (auto p = checkProblems(r, individual))
         return *p;
       // Done when the lengths are there and the joints have reached the rest pose.
@@ -168,120 +210,24 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
                 {}};
       }
     }
-    // 2. Torque on at the start of the track (the operator has put the robot there), settle.
+    // 2. Torque on at the start of the track (the operator has put the robot there); from here
+    // the protocol runner walks it: settle, start pose, the operator's go, walk, back, score.
     robot_.setTorque(true);
     gate_.start(robot_.read().joint_angles);
-    // From here on the robot stands: tilting over is a fall in any step.
-    const auto fell = [&](const RobotReading& r,
-                          const std::string& when) -> std::optional<Attempt> {
-      if (operator_fall_ != nullptr && operator_fall_->load()) {
-        return Attempt{End::kFell, "the operator saw a fall " + when, {}};
-      }
-      if (r.imu.empty() || tiltOfImu(r.imu.back()) <= options_.limits.fall_tilt_rad) {
-        return std::nullopt;
-      }
-      return Attempt{End::kFell,
-                     "the IMU tilted " + formatFixed(tiltOfImu(r.imu.back()), 2) + " rad (limit " +
-                         formatFixed(options_.limits.fall_tilt_rad, 2) + ") " + when,
-                     {}};
-    };
-    const int settle_ticks = int(std::lround(protocol.settle_s / period));
-    for (int t = 0; t < settle_ticks; ++t) {
-      const RobotReading r = tick(candidate.morphology, feet);
-      if (auto f = fell(r, "while settling"))
-        return *f;
-      if (auto p = checkProblems(r, individual))
-        return *p;
+    problem_.reset();
+    ProtocolOutcome outcome = runner_.run(candidate);
+    switch (outcome.end) {
+      case ProtocolOutcome::End::kWalked:
+        return {End::kScored, "", std::move(outcome.result)};
+      case ProtocolOutcome::End::kFell:
+      case ProtocolOutcome::End::kDiverged:
+        return {End::kFell, outcome.reason + " " + while_, {}};
+      case ProtocolOutcome::End::kProblem:
+        return *problem_;
+      case ProtocolOutcome::End::kUnmeasured:
+        return {End::kUnscored, outcome.reason, {}};
     }
-
-    std::vector<WalkDirection> directions = {WalkDirection::kForward};
-    if (protocol.walk_back)
-      directions.push_back(WalkDirection::kReverse);
-    EvaluationResult result;
-    for (WalkDirection direction : directions) {
-      const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.ground, direction);
-      // 3. One leg at a time to the start pose.
-      setStep(SupervisorStep::kStartPose, "moving the legs one at a time to the start pose");
-      StartPoseAdjuster adjuster(feet, planner.footTargets(0.0));
-      std::array<Eigen::Vector3d, 4> targets;
-      while (adjuster.next(targets)) {
-        feet = targets;
-        const RobotReading r = tick(candidate.morphology, feet);
-        if (auto f = fell(r, "while moving to the start pose"))
-          return *f;
-        if (auto p = checkProblems(r, individual))
-          return *p;
-      }
-      // 4. The operator's go.
-      if (direction == WalkDirection::kForward) {
-        setStep(SupervisorStep::kWaitReady, "robot at the start line? press Ready");
-        const bool go = operator_.ready(individualName(individual));
-        checkEmergencyStop();  // pressed while the question was open
-        if (!go) {
-          throw SupervisorStopped("the operator stopped the run before " +
-                                  individualName(individual));
-        }
-      }
-      // 5. Walk.
-      setStep(
-          SupervisorStep::kWalk,
-          std::string("walking ") + (direction == WalkDirection::kForward ? "forward" : "back"));
-      WalkMeasurement m;
-      m.direction = direction;
-      m.ended_by = WalkEnd::kTimeout;
-      std::vector<ImuSample> imu;
-      std::optional<Eigen::Vector3d> start;
-      double phase = 0.0;
-      double elapsed = 0.0;
-      const double forward_sign = direction == WalkDirection::kForward ? 1.0 : -1.0;
-      while (true) {
-        feet = planner.footTargets(phase);
-        const RobotReading r = tick(candidate.morphology, feet);
-        phase += planner.frequencyHz() * period;
-        elapsed += period;
-        m.energy_j += r.power_w * period;
-        for (const ImuSample& s : r.imu) {
-          imu.push_back(s);
-          m.max_tilt_rad = std::max(m.max_tilt_rad, tiltOfImu(s));
-        }
-        if (auto f = fell(r, "after " + formatFixed(elapsed, 1) + " s of walking"))
-          return *f;
-        if (auto p = checkProblems(r, individual))
-          return *p;
-        if (r.position_m) {
-          if (!start)
-            start = *r.position_m;
-          const Eigen::Vector3d moved = *r.position_m - *start;
-          m.distance_m = protocol.forward_axis_only ? forward_sign * moved.y()
-                                                    : std::hypot(moved.x(), moved.y());
-          if (m.distance_m >= protocol.distance_m) {
-            m.ended_by = WalkEnd::kDistance;
-            break;
-          }
-        }
-        if (elapsed >= protocol.timeout_s - 1e-9)
-          break;
-      }
-      m.duration_s = elapsed;
-      m.imu_samples = int(imu.size());
-      if (!start) {
-        // No pose source: the operator measures the distance.
-        setStep(SupervisorStep::kScore, "measure the distance walked");
-        const auto d = operator_.measuredDistanceM(individualName(individual));
-        checkEmergencyStop();
-        if (!d)
-          return {End::kUnscored, "no distance measured", {}};
-        m.distance_m = *d;
-      }
-      m.stability = stabilityObjective(imu);
-      m.speed_m_per_min = speedMPerMin(m.distance_m, m.duration_s);
-      result.walks.push_back(m);
-    }
-    // 6. Score as the simulation does.
-    setStep(SupervisorStep::kScore, "scoring");
-    sumWalks(result);
-    scoreUprightWalks(result, model_.totalMassKg());
-    return {End::kScored, "", result};
+    return {End::kUnscored, outcome.reason, {}};
   } catch (const HardwareError& e) {
     return {End::kProblem, std::string("link lost: ") + e.what(), {}};
   }

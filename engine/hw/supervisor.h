@@ -8,6 +8,7 @@
 #include "engine/core/error.h"
 #include "engine/eval/evaluation.h"
 #include "engine/eval/protocol.h"
+#include "engine/eval/protocol_runner.h"
 #include "engine/hw/operator.h"
 #include "engine/eval/robot_backend.h"
 #include "engine/hw/safety_gates.h"
@@ -48,10 +49,11 @@ class SupervisorStopped : public EvaluationStopped {
   using EvaluationStopped::EvaluationStopped;
 };
 
-/// Runs evaluations on a robot with a person watching: set the leg lengths, move the legs one at
-/// a time to the start pose, wait for ready, walk (and back where the protocol says), score;
-/// pauses on falls and problems and asks the operator; every gate event is recorded.
-class Supervisor {
+/// Runs evaluations on a robot with a person watching: sets the leg lengths, then the protocol
+/// runner walks the protocol (start pose, walk, back, score) with the supervisor's safety gates
+/// and its operator as the runner's hooks; pauses on falls and problems and asks the operator;
+/// every gate event is recorded.
+class Supervisor : private ProtocolHooks {
  public:
   Supervisor(RobotBackend& robot, const RobotModel& model, Operator& op, SupervisorOptions options,
              SupervisorEventSink events, const std::atomic<bool>* emergency_stop = nullptr);
@@ -82,9 +84,19 @@ class Supervisor {
   struct Stop {};  // thrown inside an attempt when the emergency stop is pressed
 
   Attempt attempt(const Candidate& candidate, std::int64_t individual);
-  /// One control period towards foot targets; returns the reading.
-  RobotReading tick(const Morphology& morphology, const std::array<Eigen::Vector3d, 4>& feet);
   std::optional<Attempt> checkProblems(const RobotReading& reading, std::int64_t individual);
+
+  // The protocol runner's hooks.
+  void enter(ProtocolStage stage, WalkDirection direction) override;
+  void beforePeriod() override { checkEmergencyStop(); }
+  std::array<LegAngles, 4> filter(const std::array<LegAngles, 4>& goals,
+                                  int unreachable) override;
+  void observe(const RobotReading& reading, const Morphology& commanded) override;
+  std::optional<std::string> fallSeen() override;
+  std::optional<std::string> problem(const RobotReading& reading) override;
+  void beforeFirstWalk() override;
+  std::optional<double> measuredDistanceM() override;
+
   void setStep(SupervisorStep step, const std::string& instruction);
   void cooldown(std::int64_t individual);
   void recover(const Attempt& problem, std::int64_t individual);
@@ -102,7 +114,9 @@ class Supervisor {
   std::function<void(const RobotReading&, const Morphology&)> observer_;
   CommandGate gate_;
   bool gate_started_{false};
-  std::array<LegAngles, 4> ik_angles_{};
+  ProtocolRunner runner_;
+  std::optional<Attempt> problem_;  ///< what the problem hook found
+  std::string while_;               ///< where in the protocol a fall happens ("while settling")
   SupervisorStep step_{SupervisorStep::kSetLegLengths};
   std::atomic<std::int64_t> current_individual_{0};
   std::string last_voltage_warning_;

@@ -11,7 +11,6 @@ SupervisorOptions SupervisedRobotBackend::optionsFor(const ExperimentConfig& con
   if (auto p = findProtocol(config.protocol))
     o.protocol = *p;
   o.voltage_v = config.voltage_v;
-  o.limits.fall_tilt_rad = o.protocol.fall_tilt_rad;
   return o;
 }
 

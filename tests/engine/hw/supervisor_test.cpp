@@ -1,7 +1,9 @@
-// A supervised evaluation of the simulated robot, operator scripted: the same bits through the
-// protocol runner as through the supervisor's own walk loop it replaced (digests taken from that
-// loop, commit b99c33b), for a scored walk there and back and for a fall (p2-extended at 10 V)
-// scored as fallen after one retry; and the events the supervisor records on the way.
+// A supervised evaluation of the simulated robot, operator scripted, through the protocol runner:
+// a scored walk there and back gives the same bits as the supervisor's own walk loop it replaced
+// (digest taken from that loop, commit b99c33b). A fall (p2-extended at 10 V, scored as fallen
+// after one retry) differs from that loop on purpose: the fall rule now reads every IMU sample of
+// a period, not only its last, so the first fall is seen one sample earlier (0.60 rad at 1.41 s
+// instead of 0.66), and its reason says when and where; the digest was retaken then.
 #include "engine/hw/supervisor.h"
 
 #include <gtest/gtest.h>
@@ -68,10 +70,11 @@ TEST(Supervisor, AFallIsRetriedThenScoredAsFallenWithTheSameBitsAsBefore) {
   const Supervised s = superviseInSimulation(test::preset("p2-extended"), "p3", 10.0);
   ASSERT_EQ(s.result.status, EvaluationStatus::kFell) << s.result.reason;
   EXPECT_DOUBLE_EQ(s.result.stability, -1.0);
-  EXPECT_NE(s.result.reason.find("tilted"), std::string::npos) << s.result.reason;
+  EXPECT_EQ(s.result.reason.rfind("tilted ", 0), 0U) << s.result.reason;
+  EXPECT_NE(s.result.reason.find(" s while settling"), std::string::npos) << s.result.reason;
   ASSERT_EQ(s.transcript.size(), 2U);
   EXPECT_EQ(s.transcript[0].rfind("after_fall: retry", 0), 0U) << s.transcript[0];
-  EXPECT_EQ(digest(s), 0xd91a294e7d147bb4ULL) << std::hex << digest(s);
+  EXPECT_EQ(digest(s), 0x2a9cd6beff1cea14ULL) << std::hex << digest(s);
 }
 
 }  // namespace
