@@ -18,6 +18,7 @@ target_sources(dyret_engine PRIVATE
   kinematics/gait_analysis.cpp
   kinematics/leg_kinematics.cpp
   kinematics/robot_ik.cpp
+  kinematics/robot_pose.cpp
   gait/complexity_map.cpp
   gait/foot_path.cpp
   gait/gait_fields.cpp

@@ -87,5 +87,3 @@ class SupervisorPanel : public QWidget {
 };
 
 }  // namespace dyret
-
-Q_DECLARE_METATYPE(dyret::SupervisedReading)

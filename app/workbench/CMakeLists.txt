@@ -20,7 +20,9 @@ add_library(dyret_workbench_app STATIC
   responsiveness_probe.cpp
   responsiveness_probe.h
   main_window.h
+  metatypes.cpp
   metatypes.h
+  run_file_summary.h
   simulation_worker.cpp
   simulation_worker.h
 )

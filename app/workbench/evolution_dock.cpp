@@ -30,8 +30,7 @@ EvolutionDock::EvolutionDock(QWidget* parent)
       plot_(new ParetoPlot(this)),
       worker_(new EvolutionWorker),
       reader_(new RunReader) {
-  qRegisterMetaType<PlotData>();
-  qRegisterMetaType<RunFileSummary>();
+  registerWorkbenchMetaTypes();
   auto* layout = new QVBoxLayout(this);
   auto* controls = new QHBoxLayout;
   start_->setToolTip(tr("A preset or a config file, with its common fields in a form"));

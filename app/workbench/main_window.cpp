@@ -56,7 +56,7 @@ constexpr int kLayoutVersion = 3;
 
 MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
     : QMainWindow(parent), summary_(new RobotSummaryWidget(this)) {
-  registerEngineMetaTypes();
+  registerWorkbenchMetaTypes();
   resize(1600, 1000);
   QMenu* file_menu = menuBar()->addMenu(tr("&File"));
   QAction* open_gait = file_menu->addAction(tr("&Open gait file..."));

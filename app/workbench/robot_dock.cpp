@@ -8,11 +8,14 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTimer>
 #include <QVBoxLayout>
 
+#include "app/workbench/metatypes.h"
 #include "app/workbench/new_run_dialog.h"
 #include "app/workbench/panel_operator.h"
 #include "app/workbench/robot_run_worker.h"
+#include "engine/hw/robot_pose_scene.h"
 #include "widgets/supervisor_panel.h"
 
 namespace dyret {
@@ -29,9 +32,9 @@ RobotDock::RobotDock(QWidget* parent)
       stop_(new QPushButton(tr("Stop after this evaluation"), this)),
       panel_(new SupervisorPanel(this)),
       operator_(new PanelOperator),
-      worker_(new RobotRunWorker(*operator_)) {
-  qRegisterMetaType<SupervisedReading>();
-  qRegisterMetaType<hw::HardwarePorts>();
+      worker_(new RobotRunWorker(*operator_)),
+      draw_timer_(new QTimer(this)) {
+  registerWorkbenchMetaTypes();
   servo_->setPlaceholderText("/dev/dyretDynamixel");
   board_->setPlaceholderText("/dev/dyretActuatorBoard");
   imu_->setPlaceholderText("/dev/dyretImu");
@@ -77,8 +80,10 @@ RobotDock::RobotDock(QWidget* parent)
     operator_->cancel();
     emit message(tr("EMERGENCY STOP: torque off"));
   });
-  connect(worker_, &RobotRunWorker::reading, panel_, &SupervisorPanel::showReading);
-  connect(worker_, &RobotRunWorker::scene, this, &RobotDock::robotScene);
+  // Ten a second is plenty for a person to read; the control loop never waits for a drawing.
+  draw_timer_->setInterval(100);
+  connect(draw_timer_, &QTimer::timeout, this, &RobotDock::showLatestReading);
+  draw_timer_->start();
   connect(worker_, &RobotRunWorker::stopped, this,
           [this](const QString& path, bool finished, const QString& why) {
             setRunning(false);
@@ -130,6 +135,21 @@ void RobotDock::setPorts(const hw::HardwarePorts& p, bool lockstep) {
   imu_->setText(QString::fromStdString(p.imu));
   pose_->setText(QString::fromStdString(p.pose));
   lockstep_->setChecked(lockstep);
+}
+
+void RobotDock::showLatestReading() {
+  const std::optional<RobotRunWorker::LatestReading> latest = worker_->takeLatestReading();
+  if (!latest) {
+    return;
+  }
+  panel_->showReading(latest->reading);
+  const RobotReading& r = latest->reading.reading;
+  LiveReadout readout;
+  readout.time_s = r.time_s;
+  readout.power_w = r.power_w;
+  readout.extensions = r.leg_length_mm;
+  readout.walking = latest->walking;
+  emit robotScene(hw::sceneOfReading(*latest->model, r), readout);
 }
 
 void RobotDock::setRunning(bool running) {

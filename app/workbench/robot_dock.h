@@ -4,11 +4,11 @@
 #include <QWidget>
 
 #include "engine/hw/hardware_robot.h"
-#include "engine/sim/scene_snapshot.h"
-#include "engine/eval/live_simulation.h"
+#include "app/workbench/metatypes.h"
 
 class QCheckBox;
 class QLineEdit;
+class QTimer;
 class QPushButton;
 
 namespace dyret {
@@ -47,6 +47,8 @@ class RobotDock : public QWidget {
 
  private:
   void setRunning(bool running);
+  /// Shows the newest reading in the panel and draws the measured robot (the draw timer).
+  void showLatestReading();
 
   QLineEdit* servo_;
   QLineEdit* board_;
@@ -60,6 +62,7 @@ class RobotDock : public QWidget {
   PanelOperator* operator_;
   RobotRunWorker* worker_;
   QThread thread_;
+  QTimer* draw_timer_;
   bool running_{false};
 };
 

@@ -3,7 +3,6 @@
 #include "app/workbench/panel_operator.h"
 #include "engine/core/error.h"
 #include "engine/robot_run/hardware_backend.h"
-#include "engine/hw/robot_pose_scene.h"
 #include "engine/io/experiment_config.h"
 
 namespace dyret {
@@ -61,6 +60,13 @@ void RobotRunWorker::addNote(const QString& text) {
   notes_.push_back(text.toStdString());
 }
 
+std::optional<RobotRunWorker::LatestReading> RobotRunWorker::takeLatestReading() {
+  std::lock_guard<std::mutex> lock(latest_mutex_);
+  std::optional<LatestReading> latest = std::move(latest_);
+  latest_.reset();
+  return latest;
+}
+
 void RobotRunWorker::run(const QString& run_path,
                          const std::function<std::unique_ptr<RunSession>()>& open) {
   operator_fall_ = false;
@@ -78,6 +84,8 @@ void RobotRunWorker::run(const QString& run_path,
     int done = int(session->run->toldEvaluations());
     const auto started = std::chrono::steady_clock::now();
     const int done_at_start = done;
+    const auto model = std::make_shared<const RobotModel>(*session->model);
+    // The control loop only leaves its newest reading here; the GUI draws it on its own timer.
     supervisor.setObserver([&](const RobotReading& r, const Morphology& commanded) {
       {
         std::lock_guard<std::mutex> lock(notes_mutex_);
@@ -86,21 +94,12 @@ void RobotRunWorker::run(const QString& run_path,
         }
         notes_.clear();
       }
-      // Ten a second is plenty for a person to read.
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_reading_ < std::chrono::milliseconds(100))
-        return;
-      last_reading_ = now;
       SupervisedReading s{r, commanded, done, total, population, 0.0};
-      const double elapsed = std::chrono::duration<double>(now - started).count();
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       s.seconds_per_evaluation = done > done_at_start ? elapsed / (done - done_at_start) : 0.0;
-      emit reading(s);
-      LiveReadout readout;
-      readout.time_s = r.time_s;
-      readout.power_w = r.power_w;
-      readout.extensions = r.leg_length_mm;
-      readout.walking = supervisor.step() == hw::SupervisorStep::kWalk;
-      emit scene(hw::sceneOfReading(*session->model, r), readout);
+      std::lock_guard<std::mutex> lock(latest_mutex_);
+      latest_ = LatestReading{std::move(s), supervisor.step() == hw::SupervisorStep::kWalk, model};
     });
     const RunEnding ending = runToTheEnd(
         *session, &stop_,

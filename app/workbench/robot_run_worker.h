@@ -6,14 +6,13 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "engine/robot_run/hardware_backend.h"
 #include "engine/hw/hardware_robot.h"
 #include "engine/eval/robot_backend.h"
 #include "engine/model/morphology.h"
-#include "engine/sim/scene_snapshot.h"
-#include "engine/eval/live_simulation.h"
 #include "engine/store/run_session.h"
 #include "widgets/supervisor_panel.h"
 
@@ -43,6 +42,15 @@ class RobotRunWorker : public QObject {
   /// An operator's note for the individual being evaluated (recorded on the run's thread).
   void addNote(const QString& text);
 
+  /// The newest reading since the last call, with the robot it was read from (any thread; the
+  /// GUI's timer takes it ten times a second and draws it).
+  struct LatestReading {
+    SupervisedReading reading;
+    bool walking{false};
+    std::shared_ptr<const RobotModel> model;
+  };
+  std::optional<LatestReading> takeLatestReading();
+
  public slots:
   /// Creates a run from a config text and evolves it on the robot at `ports`.
   void start(const QString& config_text, const QString& source, const QString& run_path,
@@ -51,9 +59,6 @@ class RobotRunWorker : public QObject {
   void resume(const QString& run_path, const dyret::hw::HardwarePorts& ports, bool lockstep);
 
  signals:
-  void reading(const dyret::SupervisedReading& reading);
-  /// The robot as its servo angles, leg lengths and IMU say it stands (for the 3D view).
-  void scene(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);
   void progress(int evaluations, int total);
   void stopped(const QString& run_path, bool finished, const QString& why);
   void failed(const QString& message);
@@ -69,9 +74,8 @@ class RobotRunWorker : public QObject {
   hw::SupervisedRobotBackend* backend_{nullptr};
   std::mutex notes_mutex_;
   std::vector<std::string> notes_;
-  std::chrono::steady_clock::time_point last_reading_{};
+  std::mutex latest_mutex_;
+  std::optional<LatestReading> latest_;
 };
 
 }  // namespace dyret
-
-Q_DECLARE_METATYPE(dyret::hw::HardwarePorts)

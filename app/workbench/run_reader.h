@@ -4,22 +4,9 @@
 #include <QString>
 #include <atomic>
 
-#include "widgets/plot_data.h"
+#include "app/workbench/metatypes.h"
 
 namespace dyret {
-
-/// What the evolution dock's status line says of a run file.
-struct RunFileSummary {
-  QString file_name;
-  qint64 evaluations{0};
-  int generations_done{0};
-  int generations_planned{0};
-  double final_hypervolume{0.0};
-  bool finished{false};
-  /// The process writing the run, when another one does ("pid 12 on lab-pc"); empty if none.
-  QString writer;
-  QString writer_detail;  ///< with when it started and its last heartbeat
-};
 
 /// Reads a run file (read-only, beside whoever writes it) and turns it into plot data on its own
 /// thread, so the UI thread never waits for SQLite or the report. One read at a time: a request
@@ -46,6 +33,3 @@ class RunReader : public QObject {
 };
 
 }  // namespace dyret
-
-Q_DECLARE_METATYPE(dyret::PlotData)
-Q_DECLARE_METATYPE(dyret::RunFileSummary)

@@ -2,14 +2,6 @@
 
 namespace dyret {
 
-void registerEngineMetaTypes() {
-  qRegisterMetaType<SceneSnapshot>();
-  qRegisterMetaType<LiveReadout>();
-  qRegisterMetaType<GaitParams>();
-  qRegisterMetaType<Morphology>();
-  qRegisterMetaType<Surface>();
-}
-
 SimulationWorker::SimulationWorker(const RobotModel& model, const Candidate& candidate)
     : model_(model), candidate_(candidate) {}
 

@@ -6,6 +6,8 @@
 #include <memory>
 
 #include "app/workbench/metatypes.h"
+#include "engine/eval/live_simulation.h"
+#include "engine/gait/candidate.h"
 #include "engine/model/robot_model.h"
 #include "engine/model/supply_voltage.h"
 

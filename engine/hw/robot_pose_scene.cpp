@@ -3,7 +3,8 @@
 #include <algorithm>
 
 #include "engine/core/error.h"
-#include "engine/sim/physics_world.h"
+#include "engine/kinematics/robot_pose.h"
+#include "engine/sim/physics_world.h"  // standingBaseHeightM (kinematics only)
 
 namespace dyret::hw {
 
@@ -28,10 +29,19 @@ SceneSnapshot sceneOfReading(const RobotModel& model, const RobotReading& readin
     base.translation().x() = reading.position_m->x();
     base.translation().y() = reading.position_m->y();
   }
-  SimConfig config;
-  config.extensions_as_joints = false;
-  const PhysicsWorld world(model, morphology, Surface{}, 1, config, base, reading.joint_angles);
-  return world.snapshot();
+  // Forward kinematics, not a physics world: this runs ten times a second while the robot walks.
+  const std::vector<Eigen::Isometry3d> poses =
+      linkPoses(model, morphology, reading.joint_angles, base);
+  SceneSnapshot scene;
+  scene.time_s = reading.time_s;
+  scene.base_pose = base;
+  for (std::size_t link = 0; link < model.links().size(); ++link) {
+    for (const Shape& shape : model.links()[link].visuals) {
+      scene.shapes.push_back(
+          SceneShape{shape.type, shape.size, poses[link] * shape.origin, shape.rgba, int(link)});
+    }
+  }
+  return scene;
 }
 
 }  // namespace dyret::hw

@@ -10,7 +10,8 @@ dyret_add_gtest(engine_model_tests SOURCES
 
 dyret_add_gtest(engine_kinematics_tests SOURCES
   kinematics/leg_kinematics_test.cpp
-  kinematics/gait_analysis_test.cpp)
+  kinematics/gait_analysis_test.cpp
+  kinematics/robot_pose_test.cpp)
 
 dyret_add_gtest(engine_gait_tests SOURCES
   gait/complexity_map_test.cpp

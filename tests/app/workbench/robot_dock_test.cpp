@@ -40,6 +40,7 @@ class RobotDockTest : public QObject {
     dock.show();
     dock.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&dock));  // the shortcuts are the window's
+    QSignalSpy scenes(&dock, &dyret::RobotDock::robotScene);
     dock.startRun(kTinyConfig, "tiny.yaml", dir + "/run.db");
     int readies = 0;
     QElapsedTimer clock;
@@ -68,6 +69,10 @@ class RobotDockTest : public QObject {
     QVERIFY2(!dock.running(), qPrintable(dock.panel()->stepText()));
     QVERIFY(readies >= 2);
     QVERIFY(dock.panel()->readingsShown() > 0);
+    // The draw timer drew the measured robot (forward kinematics, on the GUI thread).
+    QVERIFY(scenes.count() > 0);
+    const auto scene = scenes.last().at(0).value<dyret::SceneSnapshot>();
+    QVERIFY(scene.shapes.size() > 20);
     const auto store = dyret::RunStore::open((dir + "/run.db").toStdString(), dyret::RunAccess::kRead);
     int told = 0;
     for (const auto& e : store->evaluations())
