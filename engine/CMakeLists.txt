@@ -5,6 +5,7 @@ dyret_configure_target(dyret_engine)
 
 target_sources(dyret_engine PRIVATE
   core/build_info.cpp
+  core/event_kind.cpp
   core/format.cpp
   core/leg.cpp
   core/parallel_for.cpp

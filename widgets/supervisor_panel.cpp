@@ -121,13 +121,15 @@ SupervisorPanel::SupervisorPanel(QWidget* parent)
   layout->addLayout(readouts);
   layout->addStretch(1);
 
-  connect(ready_, &QPushButton::clicked, this, [this] { answer("ready"); });
-  connect(retry_, &QPushButton::clicked, this, [this] { answer("retry"); });
-  connect(fallen_, &QPushButton::clicked, this, [this] { answer("fallen"); });
-  connect(discard_, &QPushButton::clicked, this, [this] { answer("discard"); });
-  connect(resume_, &QPushButton::clicked, this, [this] { answer("resume"); });
+  using Answer = hw::OperatorAnswer;
+  connect(ready_, &QPushButton::clicked, this, [this] { answer({Answer::Kind::kReady}); });
+  connect(retry_, &QPushButton::clicked, this, [this] { answer({Answer::Kind::kRetry}); });
+  connect(fallen_, &QPushButton::clicked, this,
+          [this] { answer({Answer::Kind::kScoreAsFallen}); });
+  connect(discard_, &QPushButton::clicked, this, [this] { answer({Answer::Kind::kDiscard}); });
+  connect(resume_, &QPushButton::clicked, this, [this] { answer({Answer::Kind::kResume}); });
   connect(distance_ok_, &QPushButton::clicked, this,
-          [this] { answer(QString::number(distance_->value(), 'f', 3)); });
+          [this] { answer({Answer::Kind::kDistance, distance_->value()}); });
   connect(fell_, &QPushButton::clicked, this, &SupervisorPanel::fellPressed);
   const auto attach = [this] {
     if (!note_->text().trimmed().isEmpty() && running_) {
@@ -198,13 +200,13 @@ void SupervisorPanel::ask(int question, const QString& what) {
   updateButtons();
 }
 
-void SupervisorPanel::answer(const QString& text) {
+void SupervisorPanel::answer(const hw::OperatorAnswer& answer) {
   if (question_ == kNone)
     return;
   question_ = kNone;
   question_text_->clear();
   updateButtons();
-  emit answered(text);
+  emit answered(answer);
 }
 
 void SupervisorPanel::updateButtons() {

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "engine/eval/robot_backend.h"
+#include "engine/hw/operator.h"
 #include "engine/model/morphology.h"
 
 class QDoubleSpinBox;
@@ -51,15 +52,14 @@ class SupervisorPanel : public QWidget {
   QPushButton* noteButton() const { return note_ok_; }
 
  signals:
-  /// "ready", "retry", "fallen", "discard", "resume", or a distance in metres.
-  void answered(const QString& answer);
+  void answered(const dyret::hw::OperatorAnswer& answer);
   void fellPressed();
   void emergencyStopPressed();
   /// The operator's note for the evaluation in progress.
   void noteAdded(const QString& text);
 
  private:
-  void answer(const QString& text);
+  void answer(const hw::OperatorAnswer& answer);
   void updateButtons();
 
   QLabel* step_;

@@ -263,7 +263,7 @@ void registerRunCommands(CLI::App& app) {
     }
     const auto store = RunStore::open(n->run, RunAccess::kAnnotate);
     requireIndividual(*store, n->run, n->individual);
-    store->recordEvent("note", n->individual, n->text);
+    store->recordEvent(EventKind::kNote, n->individual, n->text);
   });
 
   // report

@@ -6,7 +6,7 @@ void PanelOperator::show(const std::string& step, const std::string& instruction
   emit stepChanged(QString::fromStdString(step), QString::fromStdString(instruction));
 }
 
-std::optional<QString> PanelOperator::ask(Question question, const std::string& what) {
+std::optional<hw::OperatorAnswer> PanelOperator::ask(Question question, const std::string& what) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (cancelled_) {
     return std::nullopt;
@@ -24,38 +24,40 @@ std::optional<QString> PanelOperator::ask(Question question, const std::string& 
   return answer_;
 }
 
+using Answer = hw::OperatorAnswer::Kind;
+
 bool PanelOperator::ready(const std::string& what) {
   const auto a = ask(Question::kReady, what);
-  return a && *a == "ready";
+  return a && a->kind == Answer::kReady;
 }
 
 hw::FallChoice PanelOperator::afterFall(const std::string& what, int falls) {
   const auto a = ask(Question::kFall, what + " (fall " + std::to_string(falls) + ")");
-  if (!a || *a == "discard")
-    return hw::FallChoice::kDiscard;
-  return *a == "fallen" ? hw::FallChoice::kScoreAsFallen : hw::FallChoice::kRetry;
+  if (a && a->kind == Answer::kRetry)
+    return hw::FallChoice::kRetry;
+  if (a && a->kind == Answer::kScoreAsFallen)
+    return hw::FallChoice::kScoreAsFallen;
+  return hw::FallChoice::kDiscard;
 }
 
 hw::ProblemChoice PanelOperator::afterProblem(const std::string& what) {
   const auto a = ask(Question::kProblem, what);
-  return a && *a == "resume" ? hw::ProblemChoice::kResume : hw::ProblemChoice::kStop;
+  return a && a->kind == Answer::kResume ? hw::ProblemChoice::kResume : hw::ProblemChoice::kStop;
 }
 
 std::optional<double> PanelOperator::measuredDistanceM(const std::string& what) {
   const auto a = ask(Question::kDistance, what);
-  bool ok = false;
-  const double d = a ? a->toDouble(&ok) : 0.0;
-  if (!ok || d < 0.0 || d >= 100.0)
+  if (!a || a->kind != Answer::kDistance || !(a->distance_m >= 0.0 && a->distance_m < 100.0))
     return std::nullopt;
-  return d;
+  return a->distance_m;
 }
 
-void PanelOperator::answer(const QString& text) {
+void PanelOperator::answer(const hw::OperatorAnswer& answer) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (pending_ == Question::kNone)
       return;
-    answer_ = text;
+    answer_ = answer;
   }
   answered_.notify_all();
 }

@@ -12,7 +12,7 @@ namespace dyret {
 
 /// The operator behind the supervisor panel. The supervisor's thread asks and waits; the GUI
 /// thread is told by a queued signal and answers with answer(). cancel() answers every question,
-/// now and later, with "stop" (the window closes, the run is stopped).
+/// now and later, with kStop (the window closes, the run is stopped).
 class PanelOperator : public QObject, public hw::Operator {
   Q_OBJECT
 
@@ -26,9 +26,8 @@ class PanelOperator : public QObject, public hw::Operator {
   hw::ProblemChoice afterProblem(const std::string& what) override;
   std::optional<double> measuredDistanceM(const std::string& what) override;
 
-  /// The GUI's answer to the pending question: "ready", "stop", "retry", "fallen", "discard",
-  /// "resume", or a distance in metres. Ignored when nothing is asked.
-  void answer(const QString& text);
+  /// The GUI's answer to the pending question; ignored when nothing is asked.
+  void answer(const hw::OperatorAnswer& answer);
   void cancel();
   void reset();
   Question pending() const;
@@ -40,12 +39,12 @@ class PanelOperator : public QObject, public hw::Operator {
 
  private:
   /// Asks and blocks until answered; nullopt when cancelled.
-  std::optional<QString> ask(Question question, const std::string& what);
+  std::optional<hw::OperatorAnswer> ask(Question question, const std::string& what);
 
   mutable std::mutex mutex_;
   std::condition_variable answered_;
   Question pending_{Question::kNone};
-  std::optional<QString> answer_;
+  std::optional<hw::OperatorAnswer> answer_;
   bool cancelled_{false};
 };
 

@@ -67,9 +67,11 @@ RobotDock::RobotDock(QWidget* parent)
 
   connect(operator_, &PanelOperator::stepChanged, panel_, &SupervisorPanel::setStep);
   connect(operator_, &PanelOperator::asked, panel_, &SupervisorPanel::ask);
-  connect(panel_, &SupervisorPanel::answered, this, [this](const QString& answer) {
-    if (answer == "retry" || answer == "fallen" || answer == "discard")
-      worker_->clearFall();
+  connect(panel_, &SupervisorPanel::answered, this, [this](const hw::OperatorAnswer& answer) {
+    using Kind = hw::OperatorAnswer::Kind;
+    if (answer.kind == Kind::kRetry || answer.kind == Kind::kScoreAsFallen ||
+        answer.kind == Kind::kDiscard)
+      worker_->clearFall();  // the fall has been answered
     operator_->answer(answer);
   });
   connect(panel_, &SupervisorPanel::fellPressed, this, [this] { worker_->signalFall(); });

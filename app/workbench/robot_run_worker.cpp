@@ -90,7 +90,7 @@ void RobotRunWorker::run(const QString& run_path,
       {
         std::lock_guard<std::mutex> lock(notes_mutex_);
         for (const std::string& note : notes_) {
-          store.recordEvent("note", supervisor.currentIndividual(), note);
+          store.recordEvent(EventKind::kNote, supervisor.currentIndividual(), note);
         }
         notes_.clear();
       }

@@ -22,6 +22,19 @@ std::string_view dispositionName(Disposition disposition) {
   return "told";
 }
 
+EventKind eventKindOf(Disposition disposition) {
+  switch (disposition) {
+    case Disposition::kRetry:
+      return EventKind::kRetry;
+    case Disposition::kScoredWorst:
+      return EventKind::kScoredWorst;
+    case Disposition::kDiscarded:
+    case Disposition::kTold:
+      break;
+  }
+  return EventKind::kDiscarded;
+}
+
 std::optional<Disposition> dispositionNamed(std::string_view name) {
   for (Disposition d : {Disposition::kTold, Disposition::kRetry, Disposition::kScoredWorst,
                         Disposition::kDiscarded}) {
@@ -137,7 +150,7 @@ Disposition EvolutionRun::dispose(const Individual& individual, const Evaluation
   FailurePolicy::Then then = config_.policy.then;
   if (then == FailurePolicy::Then::kStopAndAsk) {
     if (!question_) {
-      events.push_back({"no_operator", individual.id, "nobody to ask: scored as worst"});
+      events.push_back({EventKind::kNoOperator, individual.id, "nobody to ask: scored as worst"});
       return Disposition::kScoredWorst;
     }
     switch (question_(individual, outcome)) {
@@ -184,7 +197,7 @@ void EvolutionRun::handle(const EvaluationRequest& request, const EvaluationOutc
       break;
   }
   if (disposition != Disposition::kTold) {
-    events.push_back({std::string(dispositionName(disposition)), individual.id,
+    events.push_back({eventKindOf(disposition), individual.id,
                       std::string(statusName(outcome.status)) + ": " + outcome.reason});
   }
   std::optional<CompletedGeneration> completed;

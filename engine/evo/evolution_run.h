@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/event_kind.h"
 #include "engine/evo/evaluation_backend.h"
 #include "engine/evo/experiment.h"
 #include "engine/evo/nsga2.h"
@@ -19,6 +20,8 @@ enum class Disposition { kTold, kRetry, kScoredWorst, kDiscarded };
 std::string_view dispositionName(Disposition disposition);
 /// The disposition of a name dispositionName() gives; nullopt for any other text.
 std::optional<Disposition> dispositionNamed(std::string_view name);
+/// The event a disposition other than kTold records (kRetry, kScoredWorst, kDiscarded).
+EventKind eventKindOf(Disposition disposition);
 
 /// A generation that an evaluation completed: its survivors and the archive's hypervolume.
 struct CompletedGeneration {
@@ -29,7 +32,7 @@ struct CompletedGeneration {
 };
 
 struct RunEvent {
-  std::string kind;
+  EventKind kind{EventKind::kNote};
   std::int64_t individual_id{0};
   std::string message;
 };
@@ -53,7 +56,7 @@ class RunRecorder {
  public:
   virtual ~RunRecorder() = default;
   virtual void recordStep(const RunStep& step) = 0;
-  virtual void recordEvent(const std::string& kind, std::int64_t individual_id,
+  virtual void recordEvent(EventKind kind, std::int64_t individual_id,
                            const std::string& message) = 0;
 };
 

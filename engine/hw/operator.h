@@ -11,6 +11,13 @@ enum class FallChoice { kRetry, kScoreAsFallen, kDiscard };
 /// has fixed it and the attempt is made again, or the run stops here (resumable).
 enum class ProblemChoice { kResume, kStop };
 
+/// What a person answered to one of the supervisor's questions (a panel's buttons).
+struct OperatorAnswer {
+  enum class Kind { kReady, kStop, kRetry, kScoreAsFallen, kDiscard, kResume, kDistance };
+  Kind kind{Kind::kStop};
+  double distance_m{0.0};  ///< with kDistance: the distance measured (m)
+};
+
 /// The person watching the robot. The supervisor asks; a terminal, the GUI's supervisor panel or
 /// a script answers.
 class Operator {

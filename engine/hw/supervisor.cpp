@@ -68,7 +68,7 @@ Supervisor::Supervisor(RobotBackend& robot, const RobotModel& model, Operator& o
       gate_(model, options_.voltage_v, robot.controlPeriodS()),
       runner_(robot, model, options_.protocol, *this) {}
 
-void Supervisor::record(const std::string& kind, std::int64_t individual, const std::string& text) {
+void Supervisor::record(EventKind kind, std::int64_t individual, const std::string& text) {
   if (events_) {
     events_(kind, individual, text);
   }
@@ -98,7 +98,7 @@ std::optional<Supervisor::Attempt> Supervisor::checkProblems(const RobotReading&
                                                              std::int64_t individual) {
   if (auto warning = voltageWarning(reading, options_.limits)) {
     if (*warning != last_voltage_warning_) {
-      record("voltage_warning", individual, *warning);
+      record(EventKind::kVoltageWarning, individual, *warning);
       last_voltage_warning_ = *warning;
     }
   }
@@ -247,7 +247,7 @@ void Supervisor::cooldown(std::int64_t individual) {
       break;
     std::this_thread::sleep_for(std::chrono::duration<double>(options_.cooldown_poll_s));
   }
-  record("cooldown", individual,
+  record(EventKind::kCooldown, individual,
          "servos cooled to " + formatFixed(hottest, 0) + " C; torque on again");
 }
 
@@ -264,10 +264,10 @@ void Supervisor::recover(const Attempt& problem, std::int64_t individual) {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }
-    record("link_restored", individual, "every device answers again");
+    record(EventKind::kLinkRestored, individual, "every device answers again");
   } else if (problem.reason.find("hardware error") != std::string::npos) {
     robot_.rebootServos();
-    record("servos_rebooted", individual, "servos rebooted after: " + problem.reason);
+    record(EventKind::kServosRebooted, individual, "servos rebooted after: " + problem.reason);
   }
   gate_started_ = false;  // the joints may have moved while the run was paused
 }
@@ -285,10 +285,10 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
     for (int n = 1;; ++n) {
       if (attempts_made != nullptr)
         *attempts_made = n;
-      record("attempt", individual, "attempt " + std::to_string(n) + " started");
+      record(EventKind::kAttempt, individual, "attempt " + std::to_string(n) + " started");
       const Attempt a = attempt(candidate, individual);
       if (a.end == End::kScored) {
-        record("scored", individual,
+        record(EventKind::kScored, individual,
                "speed " + formatFixed(a.result.speed_m_per_min, 2) + " m/min, stability " +
                    formatFixed(a.result.stability, 3));
         return a.result;
@@ -297,14 +297,14 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
       unscored.ended_by = WalkEnd::kFall;
       unscored.stability = kFallenStability;
       if (n >= options_.max_attempts) {
-        record("discarded", individual, "gave up after " + std::to_string(n) + " attempts");
+        record(EventKind::kDiscarded, individual, "gave up after " + std::to_string(n) + " attempts");
         unscored.status = EvaluationStatus::kInvalid;
         unscored.reason = "no valid attempt in " + std::to_string(n) + " (last: " + a.reason + ")";
         return unscored;
       }
       switch (a.end) {
         case End::kFell: {
-          record("fall", individual, a.reason);
+          record(EventKind::kFall, individual, a.reason);
           if (options_.limp_after_fall)
             torqueOffQuietly();
           setStep(SupervisorStep::kPausedAfterFall,
@@ -313,29 +313,29 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
           const FallChoice choice = operator_.afterFall(a.reason, falls);
           checkEmergencyStop();
           if (choice == FallChoice::kScoreAsFallen) {
-            record("scored_fallen", individual, a.reason);
+            record(EventKind::kScoredFallen, individual, a.reason);
             unscored.status = EvaluationStatus::kFell;
             unscored.reason = a.reason;
             return unscored;
           }
           if (choice == FallChoice::kDiscard) {
-            record("discarded", individual, "the operator discarded the attempt: " + a.reason);
+            record(EventKind::kDiscarded, individual, "the operator discarded the attempt: " + a.reason);
             unscored.status = EvaluationStatus::kInvalid;
             unscored.reason = "discarded by the operator after: " + a.reason;
             return unscored;
           }
-          record("retry", individual, "the operator reset the robot after the fall");
+          record(EventKind::kRetry, individual, "the operator reset the robot after the fall");
           gate_started_ = false;
           break;
         }
         case End::kOverheated:
-          record("invalid", individual, "overheated: " + a.reason);
+          record(EventKind::kInvalid, individual, "overheated: " + a.reason);
           cooldown(individual);
-          record("retry", individual, "evaluated again after the cooldown");
+          record(EventKind::kRetry, individual, "evaluated again after the cooldown");
           break;
         case End::kProblem:
         case End::kUnscored: {
-          record("pause", individual, a.reason);
+          record(EventKind::kPause, individual, a.reason);
           torqueOffQuietly();
           setStep(SupervisorStep::kPausedAfterProblem, a.reason + ": fix it, then Resume");
           const ProblemChoice choice = operator_.afterProblem(a.reason);
@@ -344,7 +344,7 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
             throw SupervisorStopped("the operator stopped the run after: " + a.reason);
           }
           recover(a, individual);
-          record("retry", individual, "resumed after: " + a.reason);
+          record(EventKind::kRetry, individual, "resumed after: " + a.reason);
           break;
         }
         case End::kScored:
@@ -352,7 +352,7 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
       }
     }
   } catch (const Stop&) {
-    record("emergency_stop", individual,
+    record(EventKind::kEmergencyStop, individual,
            "torque off; the run stops (resume evaluates " + individualName(individual) + " again)");
     throw SupervisorStopped("emergency stop");
   }

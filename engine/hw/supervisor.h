@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/core/event_kind.h"
 #include "engine/eval/evaluation.h"
 #include "engine/eval/protocol.h"
 #include "engine/eval/protocol_runner.h"
@@ -40,7 +41,7 @@ struct SupervisorOptions {
 
 /// Where the supervisor's records go (the run store's events): kind, individual, message.
 using SupervisorEventSink =
-    std::function<void(const std::string& kind, std::int64_t individual, const std::string& text)>;
+    std::function<void(EventKind kind, std::int64_t individual, const std::string& text)>;
 
 /// The run stops here (operator's choice, emergency stop); the in-flight individual stays
 /// unevaluated, so resuming evaluates it again.
@@ -102,7 +103,7 @@ class Supervisor : private ProtocolHooks {
   void recover(const Attempt& problem, std::int64_t individual);
   void torqueOffQuietly();
   void checkEmergencyStop();
-  void record(const std::string& kind, std::int64_t individual, const std::string& text);
+  void record(EventKind kind, std::int64_t individual, const std::string& text);
 
   RobotBackend& robot_;
   const RobotModel& model_;

@@ -29,7 +29,7 @@ SupervisedRobotBackend::SupervisedRobotBackend(const ExperimentConfig& config,
     options.cooldown_poll_s = 0.0;
   supervisor_ = std::make_unique<Supervisor>(
       *robot_, model, *operator_, options,
-      [this](const std::string& kind, std::int64_t id, const std::string& text) {
+      [this](EventKind kind, std::int64_t id, const std::string& text) {
         if (sink_)
           sink_(kind, id, text);
       },
@@ -47,7 +47,7 @@ std::unique_ptr<SupervisedRobotBackend> SupervisedRobotBackend::connect(
 
 void SupervisedRobotBackend::attachToRun(RunStore& store,
                                          const std::vector<std::int64_t>& resumed_in_flight) {
-  sink_ = [&store](const std::string& kind, std::int64_t id, const std::string& text) {
+  sink_ = [&store](EventKind kind, std::int64_t id, const std::string& text) {
     store.recordEvent(kind, id, text);
   };
   recordInterruptedAttempts(store, resumed_in_flight, *operator_);

@@ -10,10 +10,11 @@ std::vector<std::int64_t> recordInterruptedAttempts(RunStore& store,
   // An attempt is open when it is the last thing recorded of its individual.
   std::map<std::int64_t, bool> open;
   for (const StoredEvent& e : store.events()) {
-    if (e.kind == "attempt") {
+    const std::optional<EventKind> kind = eventKindNamed(e.kind);
+    if (kind == EventKind::kAttempt) {
       open[e.individual_id] = true;
-    } else if (e.kind == "scored" || e.kind == "scored_fallen" || e.kind == "discarded" ||
-               e.kind == "interrupted") {
+    } else if (kind == EventKind::kScored || kind == EventKind::kScoredFallen ||
+               kind == EventKind::kDiscarded || kind == EventKind::kInterrupted) {
       open[e.individual_id] = false;
     }
   }
@@ -23,7 +24,7 @@ std::vector<std::int64_t> recordInterruptedAttempts(RunStore& store,
       const std::string text = "individual " + std::to_string(id) +
                                " was being evaluated when the run stopped; it is evaluated again "
                                "after the reset";
-      store.recordEvent("interrupted", id, text);
+      store.recordEvent(EventKind::kInterrupted, id, text);
       op.show("resume", text);
       interrupted.push_back(id);
     }

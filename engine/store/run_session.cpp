@@ -99,10 +99,10 @@ RunEnding runToTheEnd(RunSession& session, const std::atomic<bool>* stop,
     ending.why = stopped_by;
   }
   if (!ending.why.empty()) {
-    session.store->recordEvent("pause", 0, ending.why + "; resume to continue");
+    session.store->recordEvent(EventKind::kPause, 0, ending.why + "; resume to continue");
   } else {
     ending.finished = true;
-    session.store->recordEvent("finish", 0, "all generations evaluated");
+    session.store->recordEvent(EventKind::kFinish, 0, "all generations evaluated");
   }
   return ending;
 }
@@ -202,7 +202,7 @@ std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
       std::make_unique<EvolutionRun>(config, std::move(nsga), *session->backend, store,
                                      std::move(told), std::move(attempts));
   repairOlderRun(store, config, session->run->nsga(), stored, *session->run);
-  store.recordEvent("resume", 0,
+  store.recordEvent(EventKind::kResume, 0,
                     std::to_string(session->resumed_in_flight.size()) +
                         " individuals of generation " +
                         std::to_string(session->run->nsga().generation()) + " still to evaluate");

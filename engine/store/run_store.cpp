@@ -367,7 +367,7 @@ std::unique_ptr<RunStore> RunStore::create(const std::filesystem::path& path,
       }
       building->insertIndividuals(initial_state.pending);
       building->writeState(initial_state);
-      building->insertEvent("start", 0, "run created");
+      building->insertEvent(EventKind::kStart, 0, "run created");
       building->insertWriter();
       write.commit();
     }
@@ -543,7 +543,7 @@ void RunStore::becomeWriter(const WriterPolicy& policy) {
            "; one writer per run (it is taken over once that writer has gone)");
     }
     if (owner && owner->process != self_) {
-      insertEvent("takeover", 0, "took over from " + owner->describe());
+      insertEvent(EventKind::kTakeover, 0, "took over from " + owner->describe());
     }
     insertWriter();
     execute("INSERT OR REPLACE INTO manifest (key, value) VALUES ('schema_version', '" +
@@ -629,11 +629,11 @@ void RunStore::insertIndividuals(const std::vector<Individual>& individuals) {
   }
 }
 
-void RunStore::insertEvent(const std::string& kind, std::int64_t individual_id,
+void RunStore::insertEvent(EventKind kind, std::int64_t individual_id,
                            const std::string& message) {
   Statement(db_, path_, "INSERT INTO events (at, kind, individual_id, message) VALUES (?, ?, ?, ?)")
       .bind(1, nowUtc())
-      .bind(2, kind)
+      .bind(2, std::string(eventKindName(kind)))
       .bind(3, individual_id)
       .bind(4, message)
       .step();
@@ -715,11 +715,11 @@ void RunStore::repair(const std::vector<Individual>& individuals,
         .bind(4, idsToJson(generation->population))
         .step();
   }
-  insertEvent("repair", 0, message);
+  insertEvent(EventKind::kRepair, 0, message);
   write.commit();
 }
 
-void RunStore::recordEvent(const std::string& kind, std::int64_t individual_id,
+void RunStore::recordEvent(EventKind kind, std::int64_t individual_id,
                            const std::string& message) {
   Write write(*this, access_ != RunAccess::kAnnotate);
   insertEvent(kind, individual_id, message);

@@ -129,7 +129,7 @@ class RunStore : public RunRecorder {
 
   // RunRecorder
   void recordStep(const RunStep& step) override;
-  void recordEvent(const std::string& kind, std::int64_t individual_id,
+  void recordEvent(EventKind kind, std::int64_t individual_id,
                    const std::string& message) override;
 
   /// Writes what a kill between the transactions of an older version left out (individuals of
@@ -165,7 +165,7 @@ class RunStore : public RunRecorder {
   void checkSound() const;
   void writeState(const Nsga2State& state);
   void insertIndividuals(const std::vector<Individual>& individuals);
-  void insertEvent(const std::string& kind, std::int64_t individual_id,
+  void insertEvent(EventKind kind, std::int64_t individual_id,
                    const std::string& message);
   void insertWriter();
   void startHeartbeat(const WriterPolicy& policy);

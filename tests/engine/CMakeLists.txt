@@ -1,7 +1,8 @@
 dyret_add_gtest(engine_core_tests SOURCES
   core/format_test.cpp
   core/leg_test.cpp
-  core/angles_test.cpp)
+  core/angles_test.cpp
+  core/event_kind_test.cpp)
 
 dyret_add_gtest(engine_model_tests SOURCES
   model/urdf_loader_test.cpp

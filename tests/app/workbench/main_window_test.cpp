@@ -164,11 +164,11 @@ class MainWindowTest : public QObject {
         // Standing at the start line: the sliders show the legs' measured lengths.
         const double femur = window.morphologyPanel()->morphology().legs()[0].femur_mm;
         saw_lengths = saw_lengths || femur > 0.5;
-        dock->panelOperator()->answer("ready");
+        dock->panelOperator()->answer({dyret::hw::OperatorAnswer::Kind::kReady});
       } else if (q == dyret::PanelOperator::Question::kFall) {
-        dock->panelOperator()->answer("fallen");
+        dock->panelOperator()->answer({dyret::hw::OperatorAnswer::Kind::kScoreAsFallen});
       } else if (q == dyret::PanelOperator::Question::kProblem) {
-        dock->panelOperator()->answer("resume");
+        dock->panelOperator()->answer({dyret::hw::OperatorAnswer::Kind::kResume});
       }
       QTest::qWait(20);
     }

@@ -61,12 +61,12 @@ struct MemoryRecorder : RunRecorder {
       s.created.push_back(ind.id);
     }
     for (const RunEvent& e : step.events) {
-      s.events.push_back(e.kind);
+      s.events.push_back(std::string(eventKindName(e.kind)));
     }
     steps.push_back(s);
   }
-  void recordEvent(const std::string& kind, std::int64_t, const std::string&) override {
-    events.push_back(kind);
+  void recordEvent(EventKind kind, std::int64_t, const std::string&) override {
+    events.push_back(std::string(eventKindName(kind)));
   }
   std::vector<Step> steps;
   std::vector<std::string> events;

@@ -44,8 +44,8 @@ TEST(EmulatedRobot, ASupervisedEvaluationWalksScoresAndRepeatsExactly) {
   op.setEcho(false);
   std::vector<std::string> events;
   Supervisor supervisor(robot, model, op, fastOptions(),
-                        [&](const std::string& kind, std::int64_t, const std::string& text) {
-                          events.push_back(kind + ": " + text);
+                        [&](EventKind kind, std::int64_t, const std::string& text) {
+                          events.push_back(std::string(eventKindName(kind)) + ": " + text);
                         });
   const Candidate c = baseGait();
   const EvaluationResult a = supervisor.evaluate(c, 1);
@@ -91,7 +91,7 @@ EvaluationResult superviseOnce(const std::vector<EmulatorFault>& faults,
   op.setEcho(false);
   Supervisor supervisor(
       robot, model, op, fastOptions(),
-      [&](const std::string& kind, std::int64_t, const std::string&) { kinds.push_back(kind); });
+      [&](EventKind kind, std::int64_t, const std::string&) { kinds.emplace_back(eventKindName(kind)); });
   const EvaluationResult result = supervisor.evaluate(baseGait(), 1);
   if (stats)
     *stats = emulator.stopAndStats();
@@ -178,7 +178,7 @@ TEST(EmulatedRobot, TheEmergencyStopTurnsTorqueOffAndStopsTheRun) {
   std::vector<std::string> kinds;
   Supervisor supervisor(
       robot, model, op, fastOptions(),
-      [&](const std::string& kind, std::int64_t, const std::string&) { kinds.push_back(kind); },
+      [&](EventKind kind, std::int64_t, const std::string&) { kinds.emplace_back(eventKindName(kind)); },
       &estop);
   EXPECT_THROW(supervisor.evaluate(baseGait(), 1), SupervisorStopped);
   EXPECT_EQ(kinds.back(), "emergency_stop");

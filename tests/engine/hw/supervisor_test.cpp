@@ -34,8 +34,8 @@ Supervised superviseInSimulation(const Candidate& candidate, const char* protoco
   options.cooldown_poll_s = 0.0;
   Supervised out;
   Supervisor supervisor(robot, model, op, options,
-                        [&](const std::string& kind, std::int64_t, const std::string& text) {
-                          out.events.push_back(kind + ": " + text);
+                        [&](EventKind kind, std::int64_t, const std::string& text) {
+                          out.events.push_back(std::string(eventKindName(kind)) + ": " + text);
                         });
   out.result = supervisor.evaluate(candidate, 1);
   out.transcript = op.transcript();

@@ -314,17 +314,17 @@ TEST(RunStore, ReadersAndAnnotatorsDoNotWriteTheEvolution) {
   runUntil(dir / "r.db", kZdtConfig, 2);
   const auto reader = RunStore::open(dir / "r.db", RunAccess::kRead);
   try {
-    reader->recordEvent("note", 1, "x");
+    reader->recordEvent(EventKind::kNote, 1, "x");
     ADD_FAILURE() << "a reader wrote";
   } catch (const StoreError& e) {
     // SQLite's own words ("attempt to write a readonly database"), after the run file's name.
     EXPECT_EQ(std::string(e.what()).rfind((dir / "r.db").string() + ": ", 0), 0U) << e.what();
   }
   const auto annotator = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
-  EXPECT_NO_THROW(annotator->recordEvent("note", 1, "slipped"));
+  EXPECT_NO_THROW(annotator->recordEvent(EventKind::kNote, 1, "slipped"));
   // Opened for writing but not (yet) the writer: nothing of the evolution is written.
   const auto writer = RunStore::open(dir / "r.db", RunAccess::kWrite);
-  EXPECT_THROW(writer->recordEvent("pause", 0, "x"), StoreError);
+  EXPECT_THROW(writer->recordEvent(EventKind::kPause, 0, "x"), StoreError);
 }
 
 }  // namespace
