@@ -22,7 +22,6 @@ class RobotView : public QOpenGLWidget {
   explicit RobotView(QWidget* parent = nullptr);
 
   void setFollowRobot(bool follow) { follow_ = follow; }
-  bool followRobot() const { return follow_; }
   const OrbitCamera& camera() const { return camera_; }
   /// Frames drawn so far (for the responsiveness measurement).
   long framesDrawn() const { return frames_; }

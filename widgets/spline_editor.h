@@ -23,7 +23,6 @@ class SplineEditor : public QWidget {
   void setComplexity(double complexity);
   /// Control points to draw in red (indices as controlPoints()).
   void markProblemPoints(const std::vector<int>& points);
-  const std::vector<int>& problemPoints() const { return problems_; }
 
   /// The editable points in the gait frame (mm): high-level P0..P4; variable complexity: ground
   /// front, ground back, air 1, air 2, air 3.

@@ -229,7 +229,6 @@ void EvolutionDock::showLoaded(const QString& path, const PlotData& plot_data,
     status_->setText(text);
     status_->setToolTip(summary.writer_detail);
   }
-  ++refresh_count_;
   if (refresh_again_) {
     refresh_again_ = false;
     refresh();

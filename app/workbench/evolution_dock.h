@@ -46,7 +46,6 @@ class EvolutionDock : public QWidget {
   /// Asks the reader thread to re-read the run file; the plots update when it is read.
   void refresh();
   /// How many reads of the run file have reached the plots (tests wait on it).
-  int refreshCount() const { return refresh_count_; }
 
  signals:
   /// A clicked individual, decoded: load it into the editor and the 3D view.
@@ -73,7 +72,6 @@ class EvolutionDock : public QWidget {
   QThread reader_thread_;
   RunReader* reader_;
   bool refresh_again_{false};
-  int refresh_count_{0};
   qint64 shown_evaluations_{-1};
   int shown_generations_{-1};
   QString run_path_;

@@ -42,14 +42,12 @@ class MainWindow : public QMainWindow {
   RobotView* robotView() const { return view_; }
   GaitPanel* gaitPanel() const { return gait_panel_; }
   MorphologyPanel* morphologyPanel() const { return morphology_panel_; }
-  FeasibilityPanel* feasibilityPanel() const { return feasibility_; }
   SplineEditor* splineEditor() const { return spline_; }
   QUndoStack* undoStack() const { return undo_; }
   EvolutionDock* evolutionDock() const { return evolution_; }
   RobotDock* robotDock() const { return robot_supervisor_; }
   /// Shows a run file in the evolution dock (and keeps refreshing it).
   void openRun(const QString& path);
-  QAction* playAction() const { return play_; }
 
   /// Loads a gait file into the editor and the live simulation. @return false (and says why in
   /// the status bar) when the file is bad.

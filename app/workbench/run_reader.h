@@ -15,8 +15,6 @@ class RunReader : public QObject {
   Q_OBJECT
 
  public:
-  /// True while a read is queued or running (any thread).
-  bool busy() const { return busy_; }
   /// Queues a read of `path` unless one is in flight; returns whether it was queued.
   bool request(const QString& path);
 

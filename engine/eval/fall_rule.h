@@ -22,7 +22,6 @@ class FallRule {
  public:
   explicit FallRule(double tilt_limit_rad) : tilt_limit_rad_(tilt_limit_rad) {}
   std::optional<Fall> check(const TiltSample& sample) const;
-  double tiltLimitRad() const { return tilt_limit_rad_; }
 
  private:
   double tilt_limit_rad_;

@@ -76,8 +76,6 @@ class ProtocolRunner {
   /// The whole protocol, from the rest pose.
   ProtocolOutcome run(const Candidate& candidate);
 
-  const FallRule& fallRule() const { return fall_rule_; }
-
  private:
   struct Interruption {
     ProtocolOutcome::End end;

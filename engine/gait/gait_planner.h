@@ -37,7 +37,6 @@ class GaitPlanner {
   const GaitParams& gait() const { return gait_; }
   const Morphology& morphology() const { return morphology_; }
   const GroundHeightRule& groundRule() const { return ground_; }
-  const FootPath& footPath() const { return foot_path_; }
   WalkDirection direction() const { return direction_; }
   double frequencyHz() const { return dyret::frequencyHz(gait_); }
 

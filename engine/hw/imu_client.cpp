@@ -61,9 +61,7 @@ std::vector<ImuData> ImuClient::poll(int timeout_ms) {
       continue;
     }
     if (auto d = parseMtData2(m->data)) {
-      samples.push_back(*d);
-    } else {
-      ++malformed_;
+      samples.push_back(*d);  // a malformed MTData2 is skipped, as the robot's driver does
     }
   }
   return samples;

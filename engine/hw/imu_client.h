@@ -21,14 +21,12 @@ class ImuClient {
   /// Reads what has arrived; returns the MTData2 samples in it (oldest first).
   std::vector<xsens::ImuData> poll(int timeout_ms = 0);
   std::size_t checksumErrors() const { return parser_.checksumErrors(); }
-  std::size_t malformedSamples() const { return malformed_; }
 
  private:
   void request(std::uint8_t mid, const Bytes& data, std::uint8_t ack, int timeout_ms);
 
   ByteLink& link_;
   xsens::MessageParser parser_;
-  std::size_t malformed_{0};
 };
 
 }  // namespace dyret::hw

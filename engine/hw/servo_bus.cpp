@@ -54,7 +54,6 @@ std::vector<dxl::Packet> ServoBus::exchange(const Bytes& packet,
     if (replies.size() == ids.size()) {
       return replies;
     }
-    ++timeouts_;
     problem = "no reply from servo " + std::to_string(ids[replies.size()]) + " within " +
               std::to_string(options_.reply_timeout_ms) + " ms";
   }

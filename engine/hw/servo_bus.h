@@ -42,8 +42,6 @@ class ServoBus {
   std::array<std::uint8_t, kServos> readHardwareErrors();
   void reboot(std::uint8_t id);
 
-  std::size_t timeouts() const { return timeouts_; }
-  std::size_t corruptReplies() const { return parser_.crcErrors(); }
 
  private:
   /// Sends `packet` and collects status packets from `ids` in order, retrying the whole exchange.
@@ -53,7 +51,6 @@ class ServoBus {
   ByteLink& link_;
   Options options_;
   dxl::PacketParser parser_;
-  std::size_t timeouts_{0};
 };
 
 }  // namespace dyret::hw

@@ -36,7 +36,6 @@ class SimulatedRobot : public RobotBackend {
   /// A shove on the body (N, world) for the next periods; zero ends it.
   void push(const Eigen::Vector3d& force_n);
   const PhysicsWorld& world() const { return *world_; }
-  bool torqueOn() const { return torque_on_; }
 
  private:
   const RobotModel& model_;

@@ -82,7 +82,7 @@ TEST(GaitAnalysis, FieldsAtFaultAreFieldsOfTheGait) {
   broken.within_speed_cap = false;
   broken.within_servo_limits = false;
   broken.reachable = false;
-  for (const GaitParams gait : {GaitParams{HighLevelGait{}}, GaitParams{VariableComplexityGait{}}}) {
+  for (const GaitParams& gait : {GaitParams{HighLevelGait{}}, GaitParams{VariableComplexityGait{}}}) {
     const auto fields = fieldsAtFault(gait, broken);
     EXPECT_EQ(fields.size(), 3U);
     for (const std::string& name : fields) {
