@@ -7,6 +7,16 @@ SimulationWorker::SimulationWorker(const RobotModel& model, const Candidate& can
 
 SimulationWorker::~SimulationWorker() = default;
 
+template <typename Slot>
+void SimulationWorker::guard(Slot&& slot) {
+  // No exception may leave a slot (a bad morphology, a world that cannot be built): report it.
+  try {
+    slot();
+  } catch (const std::exception& e) {
+    emit failed(QString::fromStdString(e.what()));
+  }
+}
+
 void SimulationWorker::start() {
   // No exception may leave a slot: report it instead.
   try {
@@ -46,79 +56,99 @@ void SimulationWorker::publish() {
 }
 
 void SimulationWorker::setGait(const GaitParams& gait) {
-  if (simulation_) {
-    simulation_->setGait(gait);
-  }
+  guard([&] {
+    if (simulation_) {
+      simulation_->setGait(gait);
+    }
+  });
 }
 
 void SimulationWorker::setMorphology(const Morphology& morphology) {
-  if (simulation_) {
-    simulation_->setMorphology(morphology);
-  }
+  guard([&] {
+    if (simulation_) {
+      simulation_->setMorphology(morphology);
+    }
+  });
 }
 
 void SimulationWorker::setSurface(const Surface& surface) {
-  surface_ = surface;
-  if (simulation_) {
-    simulation_->setSurface(surface);
-    publish();
-  }
+  guard([&] {
+    surface_ = surface;
+    if (simulation_) {
+      simulation_->setSurface(surface);
+      publish();
+    }
+  });
 }
 
 void SimulationWorker::setVoltage(double voltage_v) {
-  voltage_v_ = voltage_v;
-  if (simulation_) {
-    simulation_->setVoltage(voltage_v);
-  }
+  guard([&] {
+    voltage_v_ = voltage_v;
+    if (simulation_) {
+      simulation_->setVoltage(voltage_v);
+    }
+  });
 }
 
 void SimulationWorker::setPaused(bool paused) {
-  if (simulation_) {
-    simulation_->setPaused(paused);
-    clock_.restart();
-  }
+  guard([&] {
+    if (simulation_) {
+      simulation_->setPaused(paused);
+      clock_.restart();
+    }
+  });
 }
 
 void SimulationWorker::setSpeedFactor(double factor) {
-  if (simulation_) {
-    simulation_->setSpeedFactor(factor);
-  }
+  guard([&] {
+    if (simulation_) {
+      simulation_->setSpeedFactor(factor);
+    }
+  });
 }
 
 void SimulationWorker::setWalking(bool walking) {
-  if (simulation_) {
-    simulation_->setWalking(walking);
-  }
+  guard([&] {
+    if (simulation_) {
+      simulation_->setWalking(walking);
+    }
+  });
 }
 
 void SimulationWorker::stepOnce() {
-  if (simulation_) {
-    simulation_->stepTick();
-    publish();
-  }
+  guard([&] {
+    if (simulation_) {
+      simulation_->stepTick();
+      publish();
+    }
+  });
 }
 
 void SimulationWorker::reset() {
-  if (simulation_) {
-    simulation_->reset();
-    publish();
-  }
+  guard([&] {
+    if (simulation_) {
+      simulation_->reset();
+      publish();
+    }
+  });
 }
 
 void SimulationWorker::load(const GaitParams& gait, const Morphology& morphology) {
-  candidate_.gait = gait;
-  candidate_.morphology = morphology;
-  if (!simulation_) {
-    return;
-  }
-  // A fresh robot with the new legs, at once (as an evaluation would have it).
-  const bool paused = simulation_->paused();
-  const double speed = simulation_->speedFactor();
-  simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_);
-  simulation_->setVoltage(voltage_v_);
-  simulation_->setPaused(paused);
-  simulation_->setSpeedFactor(speed);
-  publish();
+  guard([&] {
+    candidate_.gait = gait;
+    candidate_.morphology = morphology;
+    if (!simulation_) {
+      return;
+    }
+    // A fresh robot with the new legs, at once (as an evaluation would have it).
+    const bool paused = simulation_->paused();
+    const double speed = simulation_->speedFactor();
+    simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_);
+    simulation_->setVoltage(voltage_v_);
+    simulation_->setPaused(paused);
+    simulation_->setSpeedFactor(speed);
+    publish();
+  });
 }
 
 }  // namespace dyret

@@ -41,6 +41,8 @@ class SimulationWorker : public QObject {
   void failed(const QString& message);
 
  private:
+  template <typename Slot>
+  void guard(Slot&& slot);
   void tick();
   void publish();
 
