@@ -57,6 +57,7 @@ target_sources(dyret_engine PRIVATE
   evo/evaluation_order.cpp
   evo/evolution_run.cpp
   evo/experiment.cpp
+  evo/experiment_fields.cpp
   evo/nsga2.cpp
   evo/objectives_space.cpp
   evo/test_problems.cpp

@@ -15,13 +15,16 @@
 #include <QSpinBox>
 #include <QThread>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 #include "engine/core/error.h"
+#include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
 #include "engine/core/text_file.h"
+#include "engine/evo/experiment_fields.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/experiment_overrides.h"
-#include "engine/model/supply_voltage.h"
 #include "engine/sim/surface.h"
 
 namespace dyret {
@@ -30,13 +33,7 @@ NewRunDialog::NewRunDialog(const QString& runs_folder, QWidget* parent)
     : QDialog(parent),
       runs_folder_(runs_folder),
       base_(new QComboBox(this)),
-      population_(new QSpinBox(this)),
-      generations_(new QSpinBox(this)),
-      seed_(new QSpinBox(this)),
-      threads_(new QSpinBox(this)),
-      protocol_(new QComboBox(this)),
       surface_(new QComboBox(this)),
-      voltage_(new QDoubleSpinBox(this)),
       run_path_(new QLineEdit(this)),
       summary_(new QLabel(this)),
       error_(new QLabel(this)) {
@@ -54,21 +51,9 @@ NewRunDialog::NewRunDialog(const QString& runs_folder, QWidget* parent)
   base_row->addWidget(base_, 1);
   base_row->addWidget(browse_base);
 
-  population_->setRange(2, 10000);
-  generations_->setRange(1, 100000);
-  seed_->setRange(0, 2147483647);
-  threads_->setRange(1, std::max(1, QThread::idealThreadCount()));
-  threads_->setToolTip(tr("Results do not depend on the thread count"));
-  for (const char* name : {"p1", "p3", "p4", "final"}) {
-    protocol_->addItem(name);
-  }
   for (const Surface& s : surfacePresets()) {
     surface_->addItem(QString::fromStdString(s.name));
   }
-  voltage_->setRange(kMinSupplyV, kMaxSupplyV);
-  voltage_->setDecimals(1);
-  voltage_->setSingleStep(0.1);
-  voltage_->setSuffix(" V");
   auto* browse_run = new QPushButton(tr("Save as..."), this);
   auto* run_row = new QHBoxLayout;
   run_row->addWidget(run_path_, 1);
@@ -78,13 +63,15 @@ NewRunDialog::NewRunDialog(const QString& runs_folder, QWidget* parent)
 
   auto* form = new QFormLayout;
   form->addRow(tr("Based on"), base_row);
-  form->addRow(tr("Population"), population_);
-  form->addRow(tr("Generations"), generations_);
-  form->addRow(tr("Seed"), seed_);
-  form->addRow(tr("Threads"), threads_);
-  form->addRow(tr("Protocol"), protocol_);
-  form->addRow(tr("Surface"), surface_);
-  form->addRow(tr("Voltage"), voltage_);
+  // The common fields, as the experiment's field table describes them (name, range, unit).
+  for (const char* key : {"population", "generations", "seed", "threads", "protocol", "voltage"}) {
+    const ConfigField<ExperimentConfig>& field = *findField(experimentFields(), key);
+    editors_.push_back({&field, editorFor(field)});
+    form->addRow(QString::fromStdString(field.label), editors_.back().widget);
+    if (field.key == "protocol") {
+      form->addRow(tr("Surface"), surface_);  // a preset or a file: not a table field
+    }
+  }
   form->addRow(tr("Run file"), run_row);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   buttons->button(QDialogButtonBox::Ok)->setText(tr("Start"));
@@ -112,12 +99,84 @@ NewRunDialog::NewRunDialog(const QString& runs_folder, QWidget* parent)
       run_path_->setText(file);
     }
   });
-  connect(population_, qOverload<int>(&QSpinBox::valueChanged), this, &NewRunDialog::updateSummary);
-  connect(generations_, qOverload<int>(&QSpinBox::valueChanged), this,
+  connect(populationBox(), qOverload<int>(&QSpinBox::valueChanged), this,
+          &NewRunDialog::updateSummary);
+  connect(generationsBox(), qOverload<int>(&QSpinBox::valueChanged), this,
           &NewRunDialog::updateSummary);
   if (base_->count() > 0) {
     setBase(base_->itemData(0).toString());
   }
+}
+
+QWidget* NewRunDialog::editorFor(const ConfigField<ExperimentConfig>& field) {
+  using Kind = ConfigField<ExperimentConfig>::Kind;
+  switch (field.kind) {
+    case Kind::kInteger: {
+      auto* box = new QSpinBox(this);
+      const double most = field.key == "threads"
+                              ? std::min(field.max, double(std::max(1, QThread::idealThreadCount())))
+                              : field.max;
+      box->setRange(int(field.min), int(std::min(most, 2147483647.0)));
+      if (field.key == "threads") {
+        box->setToolTip(tr("Results do not depend on the thread count"));
+      }
+      return box;
+    }
+    case Kind::kNumber: {
+      auto* box = new QDoubleSpinBox(this);
+      box->setRange(field.min, field.max);
+      box->setDecimals(field.decimals);
+      box->setSingleStep(std::pow(10.0, -field.decimals));
+      if (!field.unit.empty()) {
+        box->setSuffix(QString::fromStdString(" " + field.unit));
+      }
+      return box;
+    }
+    case Kind::kChoice: {
+      auto* box = new QComboBox(this);
+      for (const std::string& c : field.choices) {
+        box->addItem(QString::fromStdString(c));
+      }
+      return box;
+    }
+    case Kind::kFlag:
+      break;
+  }
+  auto* box = new QComboBox(this);
+  box->addItems({"false", "true"});
+  return box;
+}
+
+QSpinBox* NewRunDialog::spinBox(const std::string& key) const {
+  for (const FieldEditor& e : editors_) {
+    if (e.field->key == key) {
+      return qobject_cast<QSpinBox*>(e.widget);
+    }
+  }
+  return nullptr;
+}
+
+void NewRunDialog::show(const FieldEditor& editor, const ExperimentConfig& config) {
+  const auto& field = *editor.field;
+  if (auto* spin = qobject_cast<QSpinBox*>(editor.widget)) {
+    const double value = field.key == "population" ? config.resolvedPopulation() : field.number(config);
+    spin->setValue(int(std::clamp(value, double(spin->minimum()), double(spin->maximum()))));
+  } else if (auto* number = qobject_cast<QDoubleSpinBox*>(editor.widget)) {
+    number->setValue(field.number(config));
+  } else if (auto* combo = qobject_cast<QComboBox*>(editor.widget)) {
+    combo->setCurrentText(QString::fromStdString(
+        field.choice ? field.choice(config) : (field.number(config) != 0.0 ? "true" : "false")));
+  }
+}
+
+std::string NewRunDialog::yamlValue(const FieldEditor& editor) const {
+  if (auto* spin = qobject_cast<QSpinBox*>(editor.widget)) {
+    return std::to_string(spin->value());
+  }
+  if (auto* number = qobject_cast<QDoubleSpinBox*>(editor.widget)) {
+    return formatFixed(number->value(), editor.field->decimals);
+  }
+  return qobject_cast<QComboBox*>(editor.widget)->currentText().toStdString();
 }
 
 QString NewRunDialog::configSource() const {
@@ -143,17 +202,14 @@ bool NewRunDialog::setBase(const QString& path) {
     base_path_ = path;
     base_text_ = QString::fromStdString(*text);
     base_population_ = c.resolvedPopulation();
-    population_->setValue(base_population_);
-    generations_->setValue(c.generations);
-    seed_->setValue(int(std::min<std::uint64_t>(c.seed, 2147483647)));
-    threads_->setValue(c.threads);
-    protocol_->setCurrentText(QString::fromStdString(c.protocol));
+    for (const FieldEditor& editor : editors_) {
+      show(editor, c);
+    }
     if (surface_->findText(QString::fromStdString(c.surface.name)) < 0) {
       surface_->addItem(QString::fromStdString(c.surface.name));
     }
     surface_->setCurrentText(QString::fromStdString(c.surface.name));
     base_surface_ = surface_->currentText();
-    voltage_->setValue(c.voltage_v);
     const int index = base_->findData(path);
     if (index < 0) {
       base_->addItem(QFileInfo(path).fileName(), path);
@@ -176,25 +232,26 @@ void NewRunDialog::suggestRunPath() {
 }
 
 void NewRunDialog::updateSummary() {
-  summary_->setText(tr("%1 evaluations").arg(qint64(population_->value()) * generations_->value()));
+  summary_->setText(
+      tr("%1 evaluations").arg(qint64(populationBox()->value()) * generationsBox()->value()));
 }
 
 void NewRunDialog::accept() {
   error_->clear();
   std::vector<ConfigOverride> changes{
-      {"generations", std::to_string(generations_->value())},
       {"evaluations", std::nullopt},  // generations decide the budget from here on
-      {"seed", std::to_string(seed_->value())},
-      {"threads", std::to_string(threads_->value())},
-      {"protocol", protocol_->currentText().toStdString()},
-      {"voltage", QString::number(voltage_->value(), 'f', 1).toStdString()},
   };
+  for (const FieldEditor& editor : editors_) {
+    if (editor.field->key != "population") {  // below: only when changed
+      changes.push_back({editor.field->key, yamlValue(editor)});
+    }
+  }
   // A surface may be a file in the base config; keep it unless another one was chosen.
   if (surface_->currentText() != base_surface_) {
     changes.push_back({"surface", surface_->currentText().toStdString()});
   }
-  if (population_->value() != base_population_) {
-    changes.push_back({"population", std::to_string(population_->value())});
+  if (populationBox()->value() != base_population_) {
+    changes.push_back({"population", std::to_string(populationBox()->value())});
     changes.push_back({"population_by_complexity", "false"});
   }
   try {

@@ -2,6 +2,11 @@
 
 #include <QDialog>
 #include <QString>
+#include <string>
+#include <vector>
+
+#include "engine/core/config_field.h"
+#include "engine/evo/experiment.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -30,13 +35,23 @@ class NewRunDialog : public QDialog {
   /// Chooses the base config (a preset's or any file's path) and fills the form from it.
   bool setBase(const QString& path);
   /// For tests and scripts: the form's fields.
-  QSpinBox* populationBox() const { return population_; }
-  QSpinBox* generationsBox() const { return generations_; }
-  QSpinBox* seedBox() const { return seed_; }
+  QSpinBox* populationBox() const { return spinBox("population"); }
+  QSpinBox* generationsBox() const { return spinBox("generations"); }
+  QSpinBox* seedBox() const { return spinBox("seed"); }
 
   void accept() override;
 
  private:
+  /// One editor per field the form shows, built from the experiment's field table.
+  struct FieldEditor {
+    const ConfigField<ExperimentConfig>* field;
+    QWidget* widget;
+  };
+  QWidget* editorFor(const ConfigField<ExperimentConfig>& field);
+  QSpinBox* spinBox(const std::string& key) const;
+  void show(const FieldEditor& editor, const ExperimentConfig& config);
+  /// The editor's value as a YAML scalar.
+  std::string yamlValue(const FieldEditor& editor) const;
   void updateSummary();
   void suggestRunPath();
 
@@ -44,13 +59,8 @@ class NewRunDialog : public QDialog {
   QString base_path_;
   QString base_text_;
   QComboBox* base_;
-  QSpinBox* population_;
-  QSpinBox* generations_;
-  QSpinBox* seed_;
-  QSpinBox* threads_;
-  QComboBox* protocol_;
+  std::vector<FieldEditor> editors_;
   QComboBox* surface_;
-  QDoubleSpinBox* voltage_;
   QLineEdit* run_path_;
   QLabel* summary_;
   QLabel* error_;

@@ -3,7 +3,9 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
+#include "engine/evo/experiment_fields.h"
 #include "engine/evo/test_problems.h"
+#include "engine/io/field_reader.h"
 #include "engine/io/strict_yaml.h"
 #include "engine/io/surface_file.h"
 #include "engine/model/supply_voltage.h"
@@ -36,92 +38,28 @@ int integerIn(MapReader& map, const std::string& key, int fallback, int min, int
   return static_cast<int>(value);
 }
 
-std::string choice(MapReader& map, const std::string& key, const std::string& fallback,
-                   const std::vector<std::string>& allowed) {
-  const std::string value = map.optionalString(key).value_or(fallback);
-  for (const auto& a : allowed) {
-    if (a == value) {
-      return value;
-    }
-  }
-  std::string list;
-  for (const auto& a : allowed) {
-    list += (list.empty() ? "" : ", ") + a;
-  }
-  map.fail(key, "'" + excerpt(value) + "' is not one of " + list);
-}
-
-bool flag(MapReader& map, const std::string& key, bool fallback) {
-  return map.optionalBool(key).value_or(fallback);
-}
-
-void readVariation(MapReader& map, VariationConfig& v, bool test_problem) {
-  map.allowOnly({"crossover", "crossover_probability", "sbx_eta", "mutation", "sigma",
-                 "sigma_decay", "sigma_min", "polynomial_eta", "mutation_probability"});
-  v.crossover = choice(map, "crossover", test_problem ? "sbx" : "none", {"none", "sbx"}) == "sbx"
-                    ? VariationConfig::Crossover::kSbx
-                    : VariationConfig::Crossover::kNone;
-  v.crossover_probability = numberIn(map, "crossover_probability", 0.9, 0.0, 1.0);
-  v.sbx_eta = numberIn(map, "sbx_eta", 15.0, 0.0, 1000.0);
-  v.mutation = choice(map, "mutation", test_problem ? "polynomial" : "gaussian",
-                      {"gaussian", "polynomial"}) == "gaussian"
-                   ? VariationConfig::Mutation::kGaussian
-                   : VariationConfig::Mutation::kPolynomial;
-  v.sigma = numberIn(map, "sigma", 1.0 / 6.0, 0.0, 1.0);
-  v.sigma_decay = numberIn(map, "sigma_decay", 0.0, 0.0, 1.0);
-  v.sigma_min = numberIn(map, "sigma_min", 0.05, 0.0, 1.0);
-  v.polynomial_eta = numberIn(map, "polynomial_eta", 20.0, 0.0, 1000.0);
-  v.mutation_probability = numberIn(map, "mutation_probability", -1.0, -1.0, 1.0);
-  map.finish();
-}
-
-void readPolicy(MapReader& map, FailurePolicy& policy) {
-  map.allowOnly({"retries", "then", "falls"});
-  policy.retries = integerIn(map, "retries", 1, 0, 100);
-  const std::string then = choice(map, "then", "worst", {"worst", "discard", "ask"});
-  policy.then = then == "worst"     ? FailurePolicy::Then::kScoreAsWorst
-                : then == "discard" ? FailurePolicy::Then::kDiscardAndRedraw
-                                    : FailurePolicy::Then::kStopAndAsk;
-  policy.falls_are_failures = choice(map, "falls", "score", {"score", "failure"}) == "failure";
-  map.finish();
-}
-
 }  // namespace
 
 ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source) {
   const YAML::Node document = io_detail::loadDocument(text, source);
   MapReader root(document, "", source);
-  root.allowOnly({"format",
-                  "problem",
-                  "genes",
-                  "controller",
-                  "complexity",
-                  "morphology_genes",
-                  "fixed_morphology",
-                  "ground_height_mm",
-                  "objectives",
-                  "protocol",
-                  "surface",
-                  "voltage",
-                  "population",
-                  "population_by_complexity",
-                  "generations",
-                  "evaluations",
-                  "seed",
-                  "threads",
-                  "variation",
-                  "policy",
-                  "reference",
-                  "order_by_morphology",
-                  "keep_samples"});
+  root.allowOnly(io_detail::fieldKeys(
+      experimentFields(), {"format", "fixed_morphology", "ground_height_mm", "objectives",
+                           "surface", "evaluations", "variation", "policy", "reference",
+                           "order_by_morphology"}));
   const std::string format = root.string("format");
   if (format != kExperimentFormatVersion) {
     root.fail("format", "unknown format version '" + excerpt(format) + "' (this program reads " +
                             kExperimentFormatVersion + ")");
   }
-  ExperimentConfig c;
-  c.problem = choice(root, "problem", "dyret", {"dyret", "zdt1", "zdt2", "zdt3", "dtlz2"});
-  c.genes = integerIn(root, "genes", 0, 0, 1000);
+  // The problem first: the defaults of the other fields depend on it.
+  ExperimentConfig problem;
+  io_detail::readField(root, experimentFields().front(), problem);
+  ExperimentConfig c = experimentDefaults(problem.isTestProblem());
+  c.problem = problem.problem;
+  for (std::size_t i = 1; i < experimentFields().size(); ++i) {
+    io_detail::readField(root, experimentFields()[i], c);
+  }
   if (c.isTestProblem() && c.genes != 0 && c.genes < (c.problem == "dtlz2" ? 3 : 2)) {
     root.fail("genes", "too few variables for " + c.problem);
   }
@@ -130,16 +68,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
                        "controller and morphology_genes)");
   }
 
-  // The robot's genome.
-  const std::string controller =
-      choice(root, "controller", "high_level", {"high_level", "variable_complexity"});
-  c.genome.controller = controller == "high_level" ? DyretGenome::Controller::kHighLevel
-                                                   : DyretGenome::Controller::kVariableComplexity;
-  c.genome.complexity = numberIn(root, "complexity", 0.5, 0.0, 1.0);
-  const std::string genes = choice(root, "morphology_genes", "all", {"all", "front_rear", "fixed"});
-  c.genome.morphology_genes = genes == "all"          ? DyretGenome::MorphologyGenes::kUniform
-                              : genes == "front_rear" ? DyretGenome::MorphologyGenes::kFrontRear
-                                                      : DyretGenome::MorphologyGenes::kNone;
+  // The robot's genome, beyond its scalar fields.
   if (const YAML::Node node = root.optional("fixed_morphology"); node.IsDefined()) {
     MapReader m(node, "fixed_morphology", source);
     m.allowOnly({"femur_extension_mm", "tibia_extension_mm"});
@@ -201,16 +130,11 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
     }
   }
 
-  c.protocol = choice(root, "protocol", "p3", {"p1", "p3", "p4", "final"});
   try {
     c.surface = resolveSurface(root.optionalString("surface").value_or("lab-carpet"), "surface");
   } catch (const ConfigError& e) {
     root.fail("surface", std::string(e.what()).substr(std::string("surface: ").size()));
   }
-  c.voltage_v = numberIn(root, "voltage", kNominalSupplyV, kMinSupplyV, kMaxSupplyV);
-  c.population = integerIn(root, "population", c.isTestProblem() ? 100 : 8, 2, 10000);
-  c.population_by_complexity = flag(root, "population_by_complexity", false);
-  c.generations = integerIn(root, "generations", 8, 1, 100000);
   if (root.has("evaluations") && root.has("generations")) {
     root.fail("evaluations", "give either generations or evaluations, not both");
   }
@@ -222,22 +146,17 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   } else {
     root.optional("evaluations");
   }
-  c.seed = static_cast<std::uint64_t>(integerIn(root, "seed", 1, 0, 2147483647));
-  c.threads = integerIn(root, "threads", 1, 1, 256);
-  {
-    const YAML::Node node = root.optional("variation");
-    if (node.IsDefined()) {
-      MapReader variation(node, "variation", source);
-      readVariation(variation, c.variation, c.isTestProblem());
-    } else {
-      YAML::Node empty(YAML::NodeType::Map);
-      MapReader variation(empty, "variation", source);
-      readVariation(variation, c.variation, c.isTestProblem());
-    }
+  if (const YAML::Node node = root.optional("variation"); node.IsDefined()) {
+    MapReader variation(node, "variation", source);
+    variation.allowOnly(io_detail::fieldKeys(variationFields()));
+    io_detail::readFields(variation, variationFields(), c.variation);
+    variation.finish();
   }
   if (const YAML::Node node = root.optional("policy"); node.IsDefined()) {
     MapReader policy(node, "policy", source);
-    readPolicy(policy, c.policy);
+    policy.allowOnly(io_detail::fieldKeys(policyFields()));
+    io_detail::readFields(policy, policyFields(), c.policy);
+    policy.finish();
   }
   if (const YAML::Node node = root.optional("reference"); node.IsDefined()) {
     c.reference = io_detail::readNumberList(node, "reference", source);
@@ -251,7 +170,6 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   } else {
     root.optional("order_by_morphology");
   }
-  c.keep_samples = flag(root, "keep_samples", false);
   root.finish();
   return c;
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
+#include "engine/evo/experiment_fields.h"
 
 namespace dyret {
 
@@ -35,19 +36,16 @@ Individual individualFrom(const Json& j) {
 }  // namespace
 
 std::string nsga2StateToJson(const Nsga2State& s) {
-  const VariationConfig& v = s.config.variation;
+  Json config = {{"population", s.config.population}};
+  for (const auto& field : variationFields()) {
+    if (field.choice) {
+      config[field.key] = field.choice(s.config.variation);
+    } else {
+      config[field.key] = field.number(s.config.variation);
+    }
+  }
   Json json;
-  json["config"] = {
-      {"population", s.config.population},
-      {"crossover", v.crossover == VariationConfig::Crossover::kSbx ? "sbx" : "none"},
-      {"crossover_probability", v.crossover_probability},
-      {"sbx_eta", v.sbx_eta},
-      {"mutation", v.mutation == VariationConfig::Mutation::kGaussian ? "gaussian" : "polynomial"},
-      {"sigma", v.sigma},
-      {"sigma_decay", v.sigma_decay},
-      {"sigma_min", v.sigma_min},
-      {"polynomial_eta", v.polynomial_eta},
-      {"mutation_probability", v.mutation_probability}};
+  json["config"] = config;
   json["gene_count"] = s.gene_count;
   Json objectives = Json::array();
   for (const auto& o : s.objectives) {
@@ -74,19 +72,18 @@ Nsga2State nsga2StateFromJson(const std::string& text) {
     Nsga2State s;
     const Json& c = json.at("config");
     s.config.population = c.at("population").get<int>();
-    VariationConfig& v = s.config.variation;
-    v.crossover = c.at("crossover").get<std::string>() == "sbx" ? VariationConfig::Crossover::kSbx
-                                                                : VariationConfig::Crossover::kNone;
-    v.crossover_probability = c.at("crossover_probability").get<double>();
-    v.sbx_eta = c.at("sbx_eta").get<double>();
-    v.mutation = c.at("mutation").get<std::string>() == "gaussian"
-                     ? VariationConfig::Mutation::kGaussian
-                     : VariationConfig::Mutation::kPolynomial;
-    v.sigma = c.at("sigma").get<double>();
-    v.sigma_decay = c.at("sigma_decay").get<double>();
-    v.sigma_min = c.at("sigma_min").get<double>();
-    v.polynomial_eta = c.at("polynomial_eta").get<double>();
-    v.mutation_probability = c.at("mutation_probability").get<double>();
+    for (const auto& field : variationFields()) {
+      if (field.choice) {
+        const std::string saved = c.at(field.key).get<std::string>();
+        if (!isChoice(field, saved)) {
+          throw StoreError("the saved algorithm state is damaged: config." + field.key + ": '" +
+                           saved.substr(0, 40) + "'");
+        }
+        field.setChoice(s.config.variation, saved);
+      } else {
+        field.setNumber(s.config.variation, c.at(field.key).get<double>());
+      }
+    }
     s.gene_count = json.at("gene_count").get<int>();
     for (const Json& o : json.at("objectives")) {
       s.objectives.push_back({o.at("name").get<std::string>(), o.at("maximise").get<bool>()});

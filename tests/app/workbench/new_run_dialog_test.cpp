@@ -3,12 +3,14 @@
 #include "app/workbench/new_run_dialog.h"
 
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
 #include <QtTest>
 
+#include "engine/evo/experiment_fields.h"
 #include "engine/io/experiment_config.h"
 
 class NewRunDialogTest : public QObject {
@@ -33,6 +35,23 @@ class NewRunDialogTest : public QObject {
     QCOMPARE(c.genome.controller, dyret::DyretGenome::Controller::kVariableComplexity);
     QVERIFY(form.runPath().startsWith(dir + "/p4-complexity-05-"));
     QVERIFY(QDir(dir).exists());
+  }
+
+  void theFieldsFollowTheExperimentsFieldTable() {
+    dyret::NewRunDialog form(QDir::tempPath() + "/dyret-test-new-run-table");
+    const auto& fields = dyret::experimentFields();
+    const auto* voltage = dyret::findField(fields, "voltage");
+    const auto boxes = form.findChildren<QDoubleSpinBox*>();
+    QCOMPARE(boxes.size(), 1);
+    QCOMPARE(boxes[0]->minimum(), voltage->min);
+    QCOMPARE(boxes[0]->maximum(), voltage->max);
+    QCOMPARE(boxes[0]->suffix(), QString(" V"));
+    QCOMPARE(double(form.generationsBox()->maximum()), dyret::findField(fields, "generations")->max);
+    QCOMPARE(double(form.populationBox()->minimum()), dyret::findField(fields, "population")->min);
+    // The labels are the table's.
+    QStringList labels;
+    for (const QLabel* label : form.findChildren<QLabel*>()) labels << label->text();
+    QVERIFY2(labels.contains("Voltage") && labels.contains("Seed"), qPrintable(labels.join("|")));
   }
 
   void anExistingRunFileIsNotOverwritten() {
