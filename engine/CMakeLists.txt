@@ -41,10 +41,12 @@ target_sources(dyret_engine PRIVATE
   sim/physics_world.cpp
   sim/sensor_suite.cpp
   sim/servo_model.cpp
+  sim/sim_fields.cpp
   eval/live_simulation.cpp
   sim/surface.cpp
   sim/terrain.cpp
   eval/batch_evaluator.cpp
+  eval/environment_fields.cpp
   eval/evaluation.cpp
   eval/fall_rule.cpp
   eval/objectives.cpp

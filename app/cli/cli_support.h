@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "engine/core/config_field.h"
+#include "engine/core/format.h"
 #include "engine/io/gait_file.h"
 #include "engine/model/morphology.h"
 #include "engine/store/run_store.h"
@@ -20,6 +22,18 @@ Eigen::Vector3d parseVector3(const std::string& text, const std::string& option_
 /// A finite number within [min, max]. @throws ConfigError naming the option.
 void checkRange(double value, double min, double max, const std::string& option_name,
                 const std::string& unit);
+
+/// The help of an option that sets a described field: "<label> (<unit>, <min>..<max>)".
+template <typename Config>
+std::string fieldHelp(const ConfigField<Config>& field) {
+  return field.label + " (" + (field.unit.empty() ? "" : field.unit + ", ") +
+         formatNumber(field.min) + ".." + formatNumber(field.max) + ")";
+}
+/// The value of an option that sets a described field, within its range.
+template <typename Config>
+void checkField(double value, const ConfigField<Config>& field, const std::string& option_name) {
+  checkRange(value, field.min, field.max, option_name, field.unit);
+}
 
 /// The bundled robot's morphology limits (50 / 95 mm).
 MorphologyLimits dyretLimits();

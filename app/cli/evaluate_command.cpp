@@ -5,6 +5,8 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "engine/sim/sim_fields.h"
+#include "engine/eval/environment_fields.h"
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
@@ -41,17 +43,17 @@ void registerEvaluateCommand(CLI::App& app) {
       ->check(nonEmpty());
   cmd->add_option("--surface", o->surface,
                   "lab-carpet, soft-carpet, concrete, ice, sand, gravel, or a surface file");
-  cmd->add_option("--voltage", o->voltage_v, "servo supply voltage (V, 10..16)");
+  cmd->add_option("--voltage", o->voltage_v, fieldHelp(environmentField("voltage_v")));
   cmd->add_option("--protocol", o->protocol, "p1, p3, p4 or final");
   cmd->add_option("--seed", o->seed, "sensor noise seed");
-  cmd->add_option("--terrain-seed", o->terrain_seed, "seed of the rough ground's bumps");
-  cmd->add_option("--time-step", o->time_step_s, "physics time step (s, 1e-4..0.01)");
+  cmd->add_option("--terrain-seed", o->terrain_seed, fieldHelp(environmentField("terrain_seed")));
+  cmd->add_option("--time-step", o->time_step_s, fieldHelp(*findField(simFields(), "time_step_s")));
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o] {
-    checkRange(o->voltage_v, kMinSupplyV, kMaxSupplyV, "--voltage", "V");
-    checkRange(o->time_step_s, 1e-4, 0.01, "--time-step", "s");
+    checkField(o->voltage_v, environmentField("voltage_v"), "--voltage");
+    checkField(o->time_step_s, *findField(simFields(), "time_step_s"), "--time-step");
     checkRange(double(o->seed), 0, 9007199254740992.0, "--seed", "");
-    checkRange(double(o->terrain_seed), 0, 9007199254740992.0, "--terrain-seed", "");
+    checkField(double(o->terrain_seed), environmentField("terrain_seed"), "--terrain-seed");
     const auto protocol = findProtocol(o->protocol);
     if (!protocol) {
       throw ConfigError("--protocol: '" + o->protocol + "' is not p1, p3, p4 or final");

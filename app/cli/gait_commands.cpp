@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "engine/eval/environment_fields.h"
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/gait/gait_fields.h"
@@ -124,11 +125,11 @@ void registerGaitCommands(CLI::App& app) {
   show->add_option("--morphology", show_options->morphology,
                    "override the file's: short, tall, F,T or F,T x 4 (FL, FR, BR, BL)")
       ->check(nonEmpty());
-  show->add_option("--voltage", show_options->voltage_v, "servo supply voltage (V, 10..16)");
+  show->add_option("--voltage", show_options->voltage_v, fieldHelp(environmentField("voltage_v")));
   show->add_option("--samples", show_options->samples, "samples per period (8..100000)");
   show->add_flag("--json", show_options->json, "print the analysis as JSON");
   show->callback([show_options] {
-    checkRange(show_options->voltage_v, kMinSupplyV, kMaxSupplyV, "--voltage", "V");
+    checkField(show_options->voltage_v, environmentField("voltage_v"), "--voltage");
     checkRange(show_options->samples, 8, 100000, "--samples", "");
     const GaitFile file = loadGaitFile(show_options->file, dyretLimits());
     const Morphology morphology = morphologyFor(file, show_options->morphology);

@@ -8,6 +8,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "engine/eval/environment_fields.h"
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
 #include "engine/hw/robot_emulator.h"
@@ -60,14 +61,14 @@ void registerRobotEmulatorCommand(CLI::App& app) {
   cmd->add_option("--urdf", o->urdf, "robot description (default: the bundled DyRET)");
   cmd->add_option("--surface", o->surface,
                   "lab-carpet, soft-carpet, concrete, ice, sand, gravel, or a surface file");
-  cmd->add_option("--voltage", o->voltage_v, "servo supply voltage (V, 10..16)");
+  cmd->add_option("--voltage", o->voltage_v, fieldHelp(environmentField("voltage_v")));
   cmd->add_option("--actuator-speed", o->actuator_speed,
                   "leg-length actuator speed (mm/s, 0.1..100; the robot's is about 1)");
   cmd->add_option("--pose-port", o->pose_port, "TCP port of the pose stream (0: any free one)");
   cmd->add_option("--report", o->report,
                   "keep a JSON file of the checked commands and fired faults up to date");
   cmd->callback([o] {
-    checkRange(o->voltage_v, kMinSupplyV, kMaxSupplyV, "--voltage", "V");
+    checkField(o->voltage_v, environmentField("voltage_v"), "--voltage");
     checkRange(o->actuator_speed, 0.1, 100.0, "--actuator-speed", "mm/s");
     checkRange(o->pose_port, 0, 65535, "--pose-port", "");
     hw::EmulatorOptions options;

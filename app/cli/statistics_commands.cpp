@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "engine/eval/environment_fields.h"
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
@@ -58,7 +59,7 @@ void registerStatisticsCommands(CLI::App& app) {
   reevaluate->add_option("run", o->run, "run file")->required();
   reevaluate->add_option("--individual", o->individual, "individual id")->required();
   reevaluate->add_option("--times", o->times, "how many evaluations (1..1000)");
-  reevaluate->add_option("--voltage", o->voltage_v, "servo supply voltage (V, 10..16)");
+  reevaluate->add_option("--voltage", o->voltage_v, fieldHelp(environmentField("voltage_v")));
   reevaluate->add_option("--surface", o->surface, "surface name or file")->check(nonEmpty());
   reevaluate->add_option("--protocol", o->protocol, "p1, p3, p4 or final")->check(nonEmpty());
   reevaluate->callback([o] {

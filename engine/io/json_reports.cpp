@@ -3,8 +3,19 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/angles.h"
+#include "engine/eval/environment_fields.h"
+#include "engine/io/field_json.h"
+#include "engine/sim/sim_fields.h"
 
 namespace dyret {
+
+std::string environmentJson(const EvaluationEnvironment& environment, const std::string& protocol) {
+  nlohmann::json json = io_detail::fieldsJson(environmentFields(), environment);
+  json["surface"] = environment.surface.name;
+  json["sim"] = io_detail::fieldsJson(simFields(), environment.sim);
+  json["protocol"] = protocol;
+  return json.dump();
+}
 
 namespace {
 

@@ -27,6 +27,9 @@ std::string gaitAnalysisJson(const GaitAnalysis& analysis);
 /// did not move or fell), "distance_m", "duration_s", "energy_j", "max_tilt_rad", "sim_steps",
 /// "wall_s", "reason", "walks": [...]}.
 std::string evaluationResultJson(const EvaluationResult& result);
+/// Where an evaluation walked, every described field of it (environmentFields(), simFields()
+/// under "sim"), with its surface's name and the protocol.
+std::string environmentJson(const EvaluationEnvironment& environment, const std::string& protocol);
 
 /// A run's report: {"run", "problem", "objectives", "reference", "finished", "generations":
 /// [{"index", "evaluations", "hypervolume", "population": [{"id", "objectives": {name: value}}]}],

@@ -1,12 +1,11 @@
 #include "engine/store/reevaluation.h"
 
-#include <nlohmann/json.hpp>
-
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
 #include "engine/core/text_file.h"
-#include "engine/model/supply_voltage.h"
+#include "engine/eval/environment_fields.h"
+#include "engine/io/json_reports.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_session.h"
 
@@ -37,9 +36,11 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
   Reevaluation result;
   result.environment.surface = request.surface.value_or(config.surface);
   result.environment.voltage_v = request.voltage_v.value_or(config.voltage_v);
-  if (!(result.environment.voltage_v >= kMinSupplyV && result.environment.voltage_v <= kMaxSupplyV)) {
-    throw ConfigError("--voltage: " + formatNumber(result.environment.voltage_v) +
-                      " is outside [10, 16] V");
+  const auto& voltage = environmentField("voltage_v");
+  if (!(result.environment.voltage_v >= voltage.min && result.environment.voltage_v <= voltage.max)) {
+    throw ConfigError("--voltage: " + formatNumber(result.environment.voltage_v) + " is outside [" +
+                      formatNumber(voltage.min) + ", " + formatNumber(voltage.max) + "] " +
+                      voltage.unit);
   }
   result.environment.terrain_seed = config.seed;
   result.protocol = request.protocol.empty() ? config.protocol : request.protocol;
@@ -50,16 +51,14 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
   result.objectives = config.resolvedObjectives();
   const RobotModel model = loadRobotModel(bundledRobotUrdf());
   const Candidate candidate = config.genome.decode(individual->genes);
-  const nlohmann::json environment = {{"surface", result.environment.surface.name},
-                                      {"voltage_v", result.environment.voltage_v},
-                                      {"protocol", result.protocol}};
+  const std::string environment = environmentJson(result.environment, result.protocol);
   for (int i = 0; i < request.times; ++i) {
     const EvaluationResult walked =
         evaluateInSimulation(model, candidate, *protocol, result.environment,
                              1000003ULL * (i + 1) + static_cast<std::uint64_t>(request.individual));
     EvaluationOutcome outcome = dyretOutcome(walked, config);
     outcome.wall_s = walked.wall_s;
-    store.recordReevaluation(request.individual, outcome, environment.dump(), "simulation");
+    store.recordReevaluation(request.individual, outcome, environment, "simulation");
     result.outcomes.push_back(std::move(outcome));
   }
   return result;

@@ -72,7 +72,8 @@ dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
   store/run_session_test.cpp
   store/run_store_test.cpp
   io/experiment_config_test.cpp
-  io/experiment_overrides_test.cpp)
+  io/experiment_overrides_test.cpp
+  io/json_reports_test.cpp)
 
 dyret_add_gtest(engine_hw_protocol_tests SOURCES
   hw/dynamixel_protocol_test.cpp

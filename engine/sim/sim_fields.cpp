@@ -1,0 +1,26 @@
+#include "engine/sim/sim_fields.h"
+
+namespace dyret {
+
+const ConfigFields<SimConfig>& simFields() {
+  using S = SimConfig;
+  static const ConfigFields<SimConfig> fields = {
+      numberField("time_step_s", "Physics time step", "s", 1e-4, 0.01, 5, &S::time_step_s),
+      integerField("solver_iterations", "Solver iterations", 1, 1000, &S::solver_iterations),
+      numberField("control_rate_hz", "Control rate", "Hz", 10.0, 1000.0, 1, &S::control_rate_hz),
+      numberField("servo_position_gain_per_s", "Servo position gain", "1/s", 0.0, 1000.0, 1,
+                  &S::servo_position_gain_per_s),
+      numberField("servo_stiffness_nm_per_rad", "Servo stiffness", "N m/rad", 0.0, 1000.0, 1,
+                  &S::servo_stiffness_nm_per_rad),
+      numberField("servo_holding_torque_nm", "Servo holding torque", "N m", 0.0, 10.0, 2,
+                  &S::servo_holding_torque_nm),
+      flagField("all_links_collide", "All links collide", &S::all_links_collide),
+      numberField("imu_rate_hz", "IMU rate", "Hz", 1.0, 1000.0, 1, &S::imu_rate_hz),
+      numberField("imu_noise_sigma", "IMU noise (sd)", "", 0.0, 1.0, 5, &S::imu_noise_sigma),
+      numberField("mocap_rate_hz", "Motion-capture rate", "Hz", 1.0, 1000.0, 1, &S::mocap_rate_hz),
+      numberField("mocap_noise_m", "Motion-capture noise (sd)", "m", 0.0, 0.1, 4, &S::mocap_noise_m),
+  };
+  return fields;
+}
+
+}  // namespace dyret
