@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "engine/eval/fall_rule.h"
 #include "engine/eval/objectives.h"
+#include "engine/eval/protocol.h"
 #include "engine/kinematics/robot_ik.h"
 #include "engine/sim/imu_model.h"
 
@@ -220,7 +222,10 @@ LiveReadout Simulation::readout() const {
   r.time_s = state.time_s;
   r.walking = walking_;
   r.tilt_rad = tiltOf(state.base_pose.linear());
-  r.fallen = r.tilt_rad > 0.6 || state.body_on_ground;
+  // The evaluations' fall rule, with the protocols' tilt limit.
+  r.fallen = FallRule(kFallTiltRad)
+                 .check({state.time_s, r.tilt_rad, state.body_on_ground})
+                 .has_value();
   r.power_w = sensors_->powerW();
   r.extensions = state.extensions;
   if (window_.size() >= 2) {

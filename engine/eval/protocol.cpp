@@ -4,10 +4,10 @@ namespace dyret {
 
 const std::vector<EvaluationProtocol>& protocolPresets() {
   static const std::vector<EvaluationProtocol> kPresets = {
-      {"p1", 1.0, 10.0, true, false, 0.5, 0.6},
-      {"p3", 1.5, 15.0, true, false, 0.5, 0.6},
-      {"p4", 1.0, 10.0, false, true, 0.5, 0.6},
-      {"final", 1.5, 15.0, false, false, 0.5, 0.6},
+      {"p1", 1.0, 10.0, true, false, 0.5, kFallTiltRad},
+      {"p3", 1.5, 15.0, true, false, 0.5, kFallTiltRad},
+      {"p4", 1.0, 10.0, false, true, 0.5, kFallTiltRad},
+      {"final", 1.5, 15.0, false, false, 0.5, kFallTiltRad},
   };
   return kPresets;
 }

@@ -8,6 +8,9 @@
 
 namespace dyret {
 
+/// The thesis' fall: the body tilting further than this from upright (rad).
+inline constexpr double kFallTiltRad = 0.6;
+
 /// How one candidate is walked and measured.
 struct EvaluationProtocol {
   std::string name{"p3"};
@@ -16,7 +19,7 @@ struct EvaluationProtocol {
   bool walk_back{true};           ///< then the same distance back in reverse; results are averaged
   bool forward_axis_only{false};  ///< speed from the forward displacement only (P4)
   double settle_s{0.5};           ///< standing still before moving to the start pose
-  double fall_tilt_rad{0.6};      ///< tilting further than this is a fall
+  double fall_tilt_rad{kFallTiltRad};  ///< tilting further than this is a fall
   bool operator==(const EvaluationProtocol&) const = default;
 };
 

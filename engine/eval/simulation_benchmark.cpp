@@ -45,7 +45,7 @@ SimulationBenchmark runSimulationBenchmark(
   const Candidate base_gait{HighLevelGait{}, Morphology{}, GroundHeightRule{}};
 
   // A 10 s walk: no settling, no walk back, no distance end.
-  EvaluationProtocol walk10{"walk-10s", 1000.0, 10.0, false, false, 0.0, 0.6};
+  EvaluationProtocol walk10{"walk-10s", 1000.0, 10.0, false, false, 0.0, kFallTiltRad};
   std::vector<double> rtf, steps_per_s;
   for (int r = 0; r < options.repeats; ++r) {
     const EvaluationResult result = evaluateInSimulation(model, base_gait, walk10, environment, 1);
@@ -98,7 +98,7 @@ SimulationBenchmark runSimulationBenchmark(
       std::to_string(bench.fidelity_stability_rel_err));
 
   // Memory: fresh worlds must not leak. Warm up, then compare the resident size.
-  const EvaluationProtocol short_walk{"short", 1000.0, 1.0, false, false, 0.0, 0.6};
+  const EvaluationProtocol short_walk{"short", 1000.0, 1.0, false, false, 0.0, kFallTiltRad};
   const int warm_up = std::max(5, options.memory_evaluations / 5);
   std::size_t after_warm_up = 0;
   for (int i = 0; i < options.memory_evaluations + warm_up; ++i) {
