@@ -6,9 +6,6 @@
 
 #include "engine/core/format.h"
 #include "engine/eval/objectives.h"
-#include "engine/gait/gait_planner.h"
-#include "engine/gait/start_pose_adjuster.h"
-#include "engine/kinematics/robot_ik.h"
 
 namespace dyret::hw {
 
