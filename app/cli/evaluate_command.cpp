@@ -31,6 +31,7 @@ void registerEvaluateCommand(CLI::App& app) {
     std::int64_t terrain_seed = 1;
     double time_step_s = SimConfig{}.time_step_s;
     bool json = false;
+    bool strict_reach = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -49,6 +50,9 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->add_option("--terrain-seed", o->terrain_seed, fieldHelp(environmentField("terrain_seed")));
   cmd->add_option("--time-step", o->time_step_s, fieldHelp(*findField(simFields(), "time_step_s")));
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--strict-reach", o->strict_reach,
+                "a gait with any foot target out of reach is invalid (default: as the robot, "
+                "such control periods are skipped and the walk goes on)");
   cmd->callback([o] {
     checkField(o->voltage_v, environmentField("voltage_v"), "--voltage");
     checkField(o->time_step_s, *findField(simFields(), "time_step_s"), "--time-step");
@@ -71,6 +75,7 @@ void registerEvaluateCommand(CLI::App& app) {
     environment.voltage_v = o->voltage_v;
     environment.terrain_seed = static_cast<std::uint64_t>(o->terrain_seed);
     environment.sim.time_step_s = o->time_step_s;
+    environment.strict_reachability = o->strict_reach;
     const EvaluationResult result = evaluateInSimulation(model, candidate, *protocol, environment,
                                                          static_cast<std::uint64_t>(o->seed));
     if (o->json) {
@@ -90,6 +95,10 @@ void registerEvaluateCommand(CLI::App& app) {
     std::printf("max tilt           %s rad\n", formatFixed(result.max_tilt_rad, 3).c_str());
     std::printf("simulated          %lld steps in %s s\n", static_cast<long long>(result.sim_steps),
                 formatFixed(result.wall_s, 3).c_str());
+    if (result.skipped_periods > 0) {
+      std::printf("skipped            %d control periods (a foot target out of reach)\n",
+                  result.skipped_periods);
+    }
   });
 }
 

@@ -13,6 +13,8 @@ const ConfigFields<EvaluationEnvironment>& environmentFields() {
       integerField("terrain_seed", "Seed of the rough ground's bumps", 0, 9007199254740992.0,
                    &E::terrain_seed),
       flagField("keep_samples", "Keep the raw sensor samples", &E::keep_samples),
+      flagField("strict_reachability", "Out-of-reach foot targets make the gait invalid",
+                &E::strict_reachability),
   };
   return fields;
 }

@@ -10,6 +10,7 @@
 #include "engine/eval/simulation_backend.h"
 #include "engine/gait/gait_planner.h"
 #include "engine/kinematics/gait_analysis.h"
+#include "engine/kinematics/leg_kinematics.h"
 #include "engine/kinematics/robot_ik.h"
 
 namespace dyret {
@@ -48,19 +49,34 @@ EvaluationResult evaluateInSimulation(const RobotModel& model, const Candidate& 
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
 
-  // A gait the legs cannot follow is not walked.
-  const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.ground);
-  const GaitAnalysis analysis =
-      analyzeGait(planner, legGeometries(model, candidate.morphology), environment.voltage_v, 200);
-  if (!analysis.reachable) {
+  const auto invalid = [&](const std::string& reason) {
     EvaluationResult result;
     result.status = EvaluationStatus::kInvalid;
-    const auto& u = *analysis.first_unreachable;
-    result.reason = "foot target out of reach: leg " + std::string(legCode(u.leg)) + " at phase " +
-                    formatFixed(u.gait_phase, 3);
+    result.reason = reason;
     result.stability = kFallenStability;
     result.wall_s = elapsed();
     return result;
+  };
+  // A robot that cannot stand in the gait's rest pose is not walked.
+  const auto rest = ProtocolRunner::restFeet(candidate);
+  for (Leg leg : kAllLegs) {
+    const LegGeometry geometry =
+        LegGeometry::fromModel(model.leg(leg).lengths, candidate.morphology.leg(leg));
+    if (!solveLegIk(leg, rest[std::size_t(legIndex(leg))], geometry, LegJointLimits{-10.0, 10.0})
+             .reachable()) {
+      return invalid("the rest pose is out of reach: leg " + std::string(legCode(leg)));
+    }
+  }
+  // The strict rule: a gait with any foot target out of reach is not walked at all.
+  if (environment.strict_reachability) {
+    const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.ground);
+    const GaitAnalysis analysis = analyzeGait(planner, legGeometries(model, candidate.morphology),
+                                              environment.voltage_v, 200);
+    if (!analysis.reachable) {
+      const auto& u = *analysis.first_unreachable;
+      return invalid("foot target out of reach: leg " + std::string(legCode(u.leg)) +
+                     " at phase " + formatFixed(u.gait_phase, 3));
+    }
   }
 
   const FallRule fall_rule(protocol.fall_tilt_rad);

@@ -30,6 +30,10 @@ struct EvaluationEnvironment {
   SimConfig sim;
   /// Keep the raw sensor samples of the walks in the result (run stores can save them).
   bool keep_samples{false};
+  /// A gait with a foot target out of reach anywhere is invalid and not walked (the project's
+  /// old rule). Off: as the robot's controller, a control period whose pose is out of reach is
+  /// skipped (the servos keep their goals) and the walk goes on; skips are counted.
+  bool strict_reachability{false};
 };
 
 /// One raw sensor sample of a walk (IMU at 100 Hz with the motion-capture position).
@@ -73,6 +77,9 @@ struct EvaluationResult {
   double energy_j{0.0};
   double max_tilt_rad{0.0};
   std::int64_t sim_steps{0};
+  /// Control periods whose pose was not sent: a foot target out of reach (the robot's
+  /// controller skips such a period and walks on).
+  int skipped_periods{0};
   double wall_s{0.0};
   std::vector<WalkMeasurement> walks;
   std::vector<SensorSample> samples;  ///< only with EvaluationEnvironment::keep_samples

@@ -64,7 +64,13 @@ std::array<Eigen::Vector3d, 4> ProtocolRunner::restFeet(const Candidate& candida
 RobotReading ProtocolRunner::period(const Morphology& morphology,
                                     const std::array<Eigen::Vector3d, 4>& feet) {
   hooks_.beforePeriod();
-  const int unreachable = solveRobotIk(model_, morphology, feet, ik_angles_);
+  std::array<LegAngles, 4> solved = ik_angles_;
+  const int unreachable = solveRobotIk(model_, morphology, feet, solved);
+  if (unreachable == 0) {
+    ik_angles_ = solved;
+  } else {
+    ++skipped_periods_;  // the whole pose stays: no leg moves on a skipped period
+  }
   robot_.commandJoints(hooks_.filter(ik_angles_, unreachable));
   RobotReading reading = robot_.read();
   if (reading.energy_meter_j) {
@@ -186,6 +192,7 @@ WalkMeasurement ProtocolRunner::walk(const Candidate& candidate, const GaitPlann
 
 ProtocolOutcome ProtocolRunner::run(const Candidate& candidate) {
   samples_.clear();
+  skipped_periods_ = 0;
   feet_ = restFeet(candidate);
   ProtocolOutcome outcome;
   EvaluationResult& result = outcome.result;
@@ -223,6 +230,7 @@ ProtocolOutcome ProtocolRunner::run(const Candidate& candidate) {
   }
   result.samples = std::move(samples_);
   samples_.clear();
+  result.skipped_periods = skipped_periods_;
 
   if (stop && (stop->end == ProtocolOutcome::End::kProblem ||
                stop->end == ProtocolOutcome::End::kUnmeasured)) {
@@ -237,6 +245,7 @@ ProtocolOutcome ProtocolRunner::run(const Candidate& candidate) {
     result.reason = stop->reason;
     result.ended_by = WalkEnd::kFall;
     result.stability = kFallenStability;
+    result.skipped_periods = skipped_periods_;
     return outcome;
   }
   if (stop) {

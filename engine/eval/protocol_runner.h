@@ -71,7 +71,8 @@ class ProtocolRunner {
   void setJointAngles(const std::array<LegAngles, 4>& angles) { ik_angles_ = angles; }
   /// The candidate's rest pose (foot targets).
   static std::array<Eigen::Vector3d, 4> restFeet(const Candidate& candidate);
-  /// One control period towards foot targets; returns what the robot read.
+  /// One control period towards foot targets; returns what the robot read. A period with a
+  /// foot target out of reach sends the last pose again (counted), as the robot's controller.
   RobotReading period(const Morphology& morphology, const std::array<Eigen::Vector3d, 4>& feet);
   /// The whole protocol, from the rest pose.
   ProtocolOutcome run(const Candidate& candidate);
@@ -95,6 +96,7 @@ class ProtocolRunner {
   FallRule fall_rule_;
   std::array<Eigen::Vector3d, 4> feet_{};
   std::array<LegAngles, 4> ik_angles_{};
+  int skipped_periods_{0};
   std::optional<double> last_energy_meter_j_;
   bool walking_{false};
   double walk_max_tilt_{0.0};

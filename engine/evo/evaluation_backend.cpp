@@ -42,6 +42,9 @@ EvaluationOutcome dyretOutcome(const EvaluationResult& result, const ExperimentC
   if (result.cost_of_transport) {
     outcome.measurements["cost_of_transport"] = *result.cost_of_transport;
   }
+  if (result.skipped_periods > 0) {
+    outcome.measurements["skipped_periods"] = result.skipped_periods;
+  }
   return outcome;
 }
 
@@ -96,10 +99,7 @@ class SimulationBackend : public EvaluationBackend {
       throw ConfigError("protocol: unknown protocol '" + config.protocol + "'");
     }
     protocol_ = *protocol;
-    environment_.surface = config.surface;
-    environment_.voltage_v = config.voltage_v;
-    environment_.terrain_seed = config.seed;
-    environment_.keep_samples = config.keep_samples;
+    environment_ = environmentOf(config);
   }
   std::string name() const override { return "simulation"; }
   void evaluate(const std::vector<EvaluationRequest>& requests,

@@ -4,6 +4,16 @@
 
 namespace dyret {
 
+EvaluationEnvironment environmentOf(const ExperimentConfig& config) {
+  EvaluationEnvironment environment;
+  environment.surface = config.surface;
+  environment.voltage_v = config.voltage_v;
+  environment.terrain_seed = config.seed;
+  environment.keep_samples = config.keep_samples;
+  environment.strict_reachability = config.strict_reachability;
+  return environment;
+}
+
 std::optional<ObjectiveSpec> dyretObjective(const std::string& name) {
   if (name == "speed")
     return ObjectiveSpec{"speed", true};

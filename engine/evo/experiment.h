@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/eval/evaluation.h"
 #include "engine/eval/protocol.h"
 #include "engine/evo/dyret_genome.h"
 #include "engine/evo/nsga2.h"
@@ -41,6 +42,7 @@ struct ExperimentConfig {
   std::vector<double> reference;  ///< hypervolume reference (objective units); empty: default
   std::optional<bool> order_by_morphology;  ///< empty: when the backend says reconfiguring is slow
   bool keep_samples{false};
+  bool strict_reachability{false};  ///< see EvaluationEnvironment::strict_reachability
   bool operator==(const ExperimentConfig&) const = default;
 
   bool isTestProblem() const { return problem != "dyret"; }
@@ -53,6 +55,10 @@ struct ExperimentConfig {
   /// Objective values given to a failure scored as worst (the reference point).
   std::vector<double> worstObjectives() const { return resolvedReference(); }
 };
+
+/// Where the experiment's evaluations walk: its surface, voltage, terrain seed (the run's seed),
+/// samples kept or not, the reachability rule.
+EvaluationEnvironment environmentOf(const ExperimentConfig& config);
 
 /// Names of the DyRET objectives: "speed" (m/min, max), "stability" (max),
 /// "cost_of_transport" (min).

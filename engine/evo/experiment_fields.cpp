@@ -65,6 +65,8 @@ const ConfigFields<ExperimentConfig>& experimentFields() {
       integerField("seed", "Seed", 0, 2147483647, &Experiment::seed),
       integerField("threads", "Threads", 1, 256, &Experiment::threads),
       flagField("keep_samples", "Keep raw samples", &Experiment::keep_samples),
+      flagField("strict_reachability", "Out-of-reach foot targets make the gait invalid",
+                &Experiment::strict_reachability),
   };
   return fields;
 }

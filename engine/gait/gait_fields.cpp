@@ -19,18 +19,20 @@ const std::vector<GaitField> kHighLevelFields = {
     {"wag_amplitude_y_mm", -1, "Wag amplitude y", "mm", 0.0, 100.0},
 };
 
+// The air points' heights are bounded for a file's sake only (400 mm): whether the legs reach
+// them decides, not a cap (the P6 terrain gaits put air points at 133 mm).
 const std::vector<GaitField> kVariableComplexityFields = {
     {"ground_front_y_mm", -1, "Ground front y", "mm", -150.0, 150.0},
     {"ground_back_y_mm", -1, "Ground back y", "mm", -150.0, 150.0},
     {"air1_mm", 0, "Air point 1 x", "mm", -25.0, 25.0},
     {"air1_mm", 1, "Air point 1 y", "mm", -150.0, 150.0},
-    {"air1_mm", 2, "Air point 1 z", "mm", 0.0, 120.0},
+    {"air1_mm", 2, "Air point 1 z", "mm", 0.0, 400.0},
     {"air2_mm", 0, "Air point 2 x", "mm", -25.0, 25.0},
     {"air2_mm", 1, "Air point 2 y", "mm", -150.0, 150.0},
-    {"air2_mm", 2, "Air point 2 z", "mm", 0.0, 120.0},
+    {"air2_mm", 2, "Air point 2 z", "mm", 0.0, 400.0},
     {"air3_mm", 0, "Air point 3 x", "mm", -25.0, 25.0},
     {"air3_mm", 1, "Air point 3 y", "mm", -150.0, 150.0},
-    {"air3_mm", 2, "Air point 3 z", "mm", 0.0, 120.0},
+    {"air3_mm", 2, "Air point 3 z", "mm", 0.0, 400.0},
     {"lift_duration", -1, "Lift duration", "", 0.05, 0.20},
     {"frequency_hz", -1, "Frequency", "Hz", 0.05, 1.5},
     {"wag_phase", -1, "Wag phase", "periods", -kHalfPi, kHalfPi},

@@ -34,6 +34,8 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
                       std::to_string(request.individual));
   }
   Reevaluation result;
+  result.environment = environmentOf(config);
+  result.environment.keep_samples = false;  // a re-evaluation keeps only its figures
   result.environment.surface = request.surface.value_or(config.surface);
   result.environment.voltage_v = request.voltage_v.value_or(config.voltage_v);
   const auto& voltage = environmentField("voltage_v");
@@ -42,7 +44,6 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
                       formatNumber(voltage.min) + ", " + formatNumber(voltage.max) + "] " +
                       voltage.unit);
   }
-  result.environment.terrain_seed = config.seed;
   result.protocol = request.protocol.empty() ? config.protocol : request.protocol;
   const auto protocol = findProtocol(result.protocol);
   if (!protocol) {

@@ -70,13 +70,38 @@ TEST(Evaluation, AGaitThatCannotBeFollowedFallsOrIsInvalidNeverNaN) {
   EXPECT_DOUBLE_EQ(r.stability, -1.0);
   EXPECT_DOUBLE_EQ(r.speed_m_per_min, 0.0);
 
-  // A ground below the legs' reach is invalid before anything is simulated.
+  // A rest pose below the legs' reach is invalid before anything is simulated.
   const EvaluationResult deep = evaluateInSimulation(
       dyretModel(), Candidate{HighLevelGait{}, Morphology{}, GroundHeightRule::fixed(-700)},
       *findProtocol("p3"), labCarpet(), 1);
   EXPECT_EQ(deep.status, EvaluationStatus::kInvalid);
   EXPECT_NE(deep.reason.find("out of reach"), std::string::npos) << deep.reason;
   EXPECT_EQ(deep.sim_steps, 0);
+}
+
+// As the robot's controller: a control period whose pose is out of reach is skipped (the servos
+// keep their goals) and the walk goes on; the strict rule refuses the gait before walking it.
+TEST(Evaluation, OutOfReachPeriodsAreSkippedAndCountedOrTheStrictRuleRefusesTheGait) {
+  Candidate c = preset("p2-base");
+  std::get<HighLevelGait>(c.gait).step_length_mm = 300;
+  c.ground = GroundHeightRule::fixed(-470);  // the stance ends reach past the legs
+  const EvaluationResult walked =
+      evaluateInSimulation(dyretModel(), c, *findProtocol("final"), labCarpet(), 1);
+  EXPECT_EQ(walked.status, EvaluationStatus::kOk) << walked.reason;
+  EXPECT_GT(walked.skipped_periods, 0);
+  EXPECT_GT(walked.speed_m_per_min, 1.0);
+  EvaluationEnvironment strict = labCarpet();
+  strict.strict_reachability = true;
+  const EvaluationResult refused =
+      evaluateInSimulation(dyretModel(), c, *findProtocol("final"), strict, 1);
+  EXPECT_EQ(refused.status, EvaluationStatus::kInvalid);
+  EXPECT_NE(refused.reason.find("out of reach"), std::string::npos) << refused.reason;
+  EXPECT_EQ(refused.sim_steps, 0);
+  // A reachable gait skips nothing.
+  EXPECT_EQ(evaluateInSimulation(dyretModel(), preset("p2-base"), *findProtocol("final"),
+                                 labCarpet(), 1)
+                .skipped_periods,
+            0);
 }
 
 TEST(Evaluation, NoiseSeedChangesStabilityButNotTheTrajectory) {
