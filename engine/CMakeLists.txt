@@ -54,6 +54,7 @@ target_sources(dyret_engine PRIVATE
   eval/protocol_runner.cpp
   eval/simulation_backend.cpp
   eval/simulation_benchmark.cpp
+  eval/step_convergence.cpp
   evo/dyret_genome.cpp
   evo/evaluation_backend.cpp
   evo/evaluation_order.cpp

@@ -9,6 +9,8 @@
 #include "engine/core/resource_paths.h"
 #include "engine/eval/evaluation.h"
 #include "engine/eval/simulation_benchmark.h"
+#include "engine/eval/step_convergence.h"
+#include "engine/io/gait_file.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/json_reports.h"
 #include "engine/model/urdf_loader.h"
@@ -17,6 +19,7 @@
 #include <unistd.h>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 namespace dyret::cli {
@@ -45,12 +48,52 @@ double engineOverheadSPerEvaluation() {
   return seconds / (64.0 * 32.0);
 }
 
+/// The P2 cells: the base gait on short and tall legs, the extended gait on tall legs, at the
+/// paper's two voltages.
+std::vector<ConvergenceCell> p2Cells() {
+  const MorphologyLimits limits = dyretLimits();
+  std::vector<ConvergenceCell> cells;
+  for (double voltage : {15.0, 10.0}) {
+    for (const auto& [name, file] : {std::pair{"short, base", "p2-base"},
+                                    std::pair{"tall, base", "p2-base-tall"},
+                                    std::pair{"tall, extended", "p2-extended"}}) {
+      const GaitFile gait = loadGaitFile(resourceDir() / "gaits" / (std::string(file) + ".yaml"),
+                                         limits);
+      cells.push_back({name, Candidate{gait.gait, gait.morphology, gait.groundRule()}, voltage});
+    }
+  }
+  return cells;
+}
+
+nlohmann::ordered_json convergenceJson(const StepConvergence& c) {
+  nlohmann::ordered_json json;
+  json["step_s"] = c.step_s;
+  json["fine_step_s"] = c.fine_step_s;
+  json["seeds"] = c.seeds;
+  json["worst_speed_rel_err"] = c.worst_speed_rel_err;
+  json["cells"] = nlohmann::ordered_json::array();
+  for (const ConvergenceRow& r : c.rows) {
+    json["cells"].push_back({{"cell", r.name},
+                             {"voltage_v", r.voltage_v},
+                             {"speed_m_per_min", r.speed_m_per_min},
+                             {"fine_speed_m_per_min", r.fine_speed_m_per_min},
+                             {"speed_rel_err", r.speed_rel_err},
+                             {"stability", r.stability},
+                             {"fine_stability", r.fine_stability},
+                             {"stability_rel_err", r.stability_rel_err},
+                             {"falls", r.falls},
+                             {"fine_falls", r.fine_falls}});
+  }
+  return json;
+}
+
 }  // namespace
 
 void registerBenchCommand(CLI::App& app) {
   struct Options {
     bool json = false;
     SimulationBenchmarkOptions bench;
+    int convergence_seeds = 3;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -64,13 +107,23 @@ void registerBenchCommand(CLI::App& app) {
                   "evaluations per thread-scaling batch (2..200)");
   cmd->add_option("--memory-evaluations", o->bench.memory_evaluations,
                   "evaluations of the memory run (10..100000)");
+  cmd->add_option("--convergence-seeds", o->convergence_seeds,
+                  "noise seeds per cell of the time-step convergence table (0..20; 0: skip it)");
   cmd->callback([o] {
     checkRange(o->bench.repeats, 1, 100, "--repeats", "");
+    checkRange(o->convergence_seeds, 0, 20, "--convergence-seeds", "");
     checkRange(o->bench.batch_evaluations, 2, 200, "--batch", "");
     checkRange(o->bench.memory_evaluations, 10, 100000, "--memory-evaluations", "");
     const RobotModel model = loadRobotModel(bundledRobotUrdf());
     const SimulationBenchmark b = runSimulationBenchmark(
         model, o->bench, [](const std::string& line) { std::cerr << "bench: " << line << "\n"; });
+    std::optional<StepConvergence> convergence;
+    if (o->convergence_seeds > 0) {
+      // The P2 protocol (1.5 m there and back) at the default step and a 4x finer one.
+      convergence = measureStepConvergence(
+          model, p2Cells(), *findProtocol("p3"), EvaluationEnvironment{}, o->convergence_seeds, 4,
+          2, [](const std::string& line) { std::cerr << "bench: convergence: " << line << "\n"; });
+    }
     const double overhead_s = engineOverheadSPerEvaluation();
     // Against one simulated P3 evaluation (1.5 m there and back) of the base gait, timed here.
     const EvaluationResult p3 =
@@ -82,6 +135,9 @@ void registerBenchCommand(CLI::App& app) {
       auto json = nlohmann::ordered_json::parse(simulationBenchmarkJson(b));
       json["engine_overhead_s_per_evaluation"] = overhead_s;
       json["engine_overhead_rel"] = overhead_rel;
+      if (convergence) {
+        json["convergence"] = convergenceJson(*convergence);
+      }
       std::cout << json.dump(2) << "\n";
       return;
     }
@@ -112,6 +168,21 @@ void registerBenchCommand(CLI::App& app) {
         "evolution engine          %s ms per evaluation (selection, variation, store): %s %% of a "
         "P3 evaluation (target < 1 %%)\n",
         formatFixed(1000 * overhead_s, 3).c_str(), formatFixed(100 * overhead_rel, 3).c_str());
+    if (convergence) {
+      std::printf("\ntime-step convergence (p3, %s s against %s s, %d noise seeds; target <= 5 %%)\n",
+                  formatNumber(convergence->step_s).c_str(),
+                  formatNumber(convergence->fine_step_s).c_str(), convergence->seeds);
+      std::printf("  %-16s %6s %12s %12s %8s %7s\n", "cell", "volts", "speed m/min", "finer",
+                  "error", "falls");
+      for (const ConvergenceRow& r : convergence->rows) {
+        std::printf("  %-16s %6s %12s %12s %7s%% %3d/%-3d\n", r.name.c_str(),
+                    formatFixed(r.voltage_v, 1).c_str(), formatFixed(r.speed_m_per_min, 3).c_str(),
+                    formatFixed(r.fine_speed_m_per_min, 3).c_str(),
+                    formatFixed(100 * r.speed_rel_err, 1).c_str(), r.falls, r.fine_falls);
+      }
+      std::printf("  worst cell: %s %% (target <= 5 %%)\n",
+                  formatFixed(100 * convergence->worst_speed_rel_err, 1).c_str());
+    }
   });
 }
 

@@ -44,6 +44,7 @@ dyret_add_gtest(engine_eval_tests SOURCES
   eval/live_simulation_test.cpp
   eval/objectives_test.cpp
   eval/protocol_runner_test.cpp
+  eval/step_convergence_test.cpp
   eval/protocol_test.cpp)
 
 dyret_add_gtest(engine_eval_memory_tests LABELS slow SOURCES

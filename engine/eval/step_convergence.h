@@ -1,0 +1,53 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/eval/evaluation.h"
+#include "engine/eval/protocol.h"
+#include "engine/gait/candidate.h"
+#include "engine/model/robot_model.h"
+
+namespace dyret {
+
+/// One cell of the convergence table: a gait on a morphology at a supply voltage.
+struct ConvergenceCell {
+  std::string name;  ///< "short, base"
+  Candidate candidate;
+  double voltage_v{kNominalSupplyV};
+};
+
+/// A cell walked at the default physics step and at a finer one, over several noise seeds.
+struct ConvergenceRow {
+  std::string name;
+  double voltage_v{0.0};
+  double speed_m_per_min{0.0};       ///< mean over the seeds, default step
+  double fine_speed_m_per_min{0.0};  ///< mean over the seeds, finer step
+  double stability{0.0};
+  double fine_stability{0.0};
+  int falls{0};  ///< seeds that fell, default step
+  int fine_falls{0};
+  double speed_rel_err{0.0};  ///< |default - fine| / max(|default|, |fine|) of the mean speeds
+  double stability_rel_err{0.0};
+};
+
+struct StepConvergence {
+  double step_s{0.0};
+  double fine_step_s{0.0};
+  int seeds{0};
+  std::vector<ConvergenceRow> rows;
+  double worst_speed_rel_err{0.0};  ///< over the rows
+};
+
+/// Measures how far each cell's result at `environment`'s physics step is from the result at a
+/// step `fine_factor` times finer (speed and stability means over `seeds` noise seeds, falls
+/// counted). The evaluations of a cell run on `threads` threads; the figures do not depend on it.
+StepConvergence measureStepConvergence(const RobotModel& model,
+                                       const std::vector<ConvergenceCell>& cells,
+                                       const EvaluationProtocol& protocol,
+                                       const EvaluationEnvironment& environment, int seeds,
+                                       int fine_factor, int threads,
+                                       const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace dyret
