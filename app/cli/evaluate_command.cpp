@@ -32,6 +32,7 @@ void registerEvaluateCommand(CLI::App& app) {
     double time_step_s = SimConfig{}.time_step_s;
     bool json = false;
     bool strict_reach = false;
+    bool deterministic = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -50,6 +51,9 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->add_option("--terrain-seed", o->terrain_seed, fieldHelp(environmentField("terrain_seed")));
   cmd->add_option("--time-step", o->time_step_s, fieldHelp(*findField(simFields(), "time_step_s")));
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--deterministic", o->deterministic,
+                "no evaluation noise (friction, start pose, servo position; the IMU's noise "
+                "stays): the walk depends on the gait alone");
   cmd->add_flag("--strict-reach", o->strict_reach,
                 "a gait with any foot target out of reach is invalid (default: as the robot, "
                 "such control periods are skipped and the walk goes on)");
@@ -76,6 +80,7 @@ void registerEvaluateCommand(CLI::App& app) {
     environment.terrain_seed = static_cast<std::uint64_t>(o->terrain_seed);
     environment.sim.time_step_s = o->time_step_s;
     environment.strict_reachability = o->strict_reach;
+    environment.noise.enabled = !o->deterministic;
     const EvaluationResult result = evaluateInSimulation(model, candidate, *protocol, environment,
                                                          static_cast<std::uint64_t>(o->seed));
     if (o->json) {

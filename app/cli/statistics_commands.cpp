@@ -50,6 +50,7 @@ void registerStatisticsCommands(CLI::App& app) {
     double voltage_v = 0;
     std::string surface;
     std::string protocol;
+    bool deterministic = false;
   };
   auto o = std::make_shared<ReevaluateOptions>();
   CLI::App* reevaluate = app.add_subcommand(
@@ -62,12 +63,16 @@ void registerStatisticsCommands(CLI::App& app) {
   reevaluate->add_option("--voltage", o->voltage_v, fieldHelp(environmentField("voltage_v")));
   reevaluate->add_option("--surface", o->surface, "surface name or file")->check(nonEmpty());
   reevaluate->add_option("--protocol", o->protocol, "p1, p3, p4 or final")->check(nonEmpty());
+  reevaluate->add_flag("--deterministic", o->deterministic,
+                       "no evaluation noise (friction, start pose, servo position): every walk "
+                       "alike");
   reevaluate->callback([o] {
     checkRange(o->times, 1, 1000, "--times", "");
     const auto store = RunStore::open(o->run, RunAccess::kAnnotate);
     ReevaluationRequest request;
     request.individual = o->individual;
     request.times = o->times;
+    request.deterministic = o->deterministic;
     if (!o->surface.empty()) {
       request.surface = resolveSurface(o->surface);
     }

@@ -22,6 +22,19 @@ namespace dyret {
 class PhysicsWorld;
 class SensorSuite;
 
+/// What differs between two walks of the same gait on the robot, drawn per evaluation from its
+/// noise seed (its own stream: the IMU's noise is separate). Off by default in the library;
+/// evolution, re-evaluation and `evaluate` turn it on unless asked to be deterministic.
+struct EvaluationNoise {
+  bool enabled{false};
+  double friction_rel_sd{0.05};       ///< the surface's friction times (1 + sd N(0, 1))
+  double stiffness_rel_sd{0.10};      ///< the contact stiffness likewise (carpet is not uniform)
+  double start_yaw_sd_rad{0.02};      ///< the heading the operator sets the robot down with
+  double start_position_sd_m{0.005};  ///< and its place on the start line
+  double servo_position_sd_rad{0.002};  ///< on every joint goal, each control period
+  bool operator==(const EvaluationNoise&) const = default;
+};
+
 /// Where it is evaluated.
 struct EvaluationEnvironment {
   Surface surface;
@@ -34,6 +47,7 @@ struct EvaluationEnvironment {
   /// old rule). Off: as the robot's controller, a control period whose pose is out of reach is
   /// skipped (the servos keep their goals) and the walk goes on; skips are counted.
   bool strict_reachability{false};
+  EvaluationNoise noise;
 };
 
 /// One raw sensor sample of a walk (IMU at 100 Hz with the motion-capture position).

@@ -15,6 +15,10 @@ SimConfig withVoltage(SimConfig config, double voltage_v) {
   return config;
 }
 
+double normal(std::mt19937_64& rng) {
+  return std::normal_distribution<double>(0.0, 1.0)(rng);
+}
+
 }  // namespace
 
 SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& candidate,
@@ -24,13 +28,27 @@ SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& c
     : config_(withVoltage(environment.sim, environment.voltage_v)),
       fall_rule_(fall_rule),
       observer_(observer),
-      sensors_(config_, noise_seed) {
+      sensors_(config_, noise_seed),
+      noise_(environment.noise),
+      noise_rng_(noise_seed ^ 0xd1b54a32d192ed03ULL) {
   solveRobotIk(model, candidate.morphology, ProtocolRunner::restFeet(candidate), start_angles_);
   // Standing on the ground, clear of the roughest bumps.
   const double clearance = 0.002 + 3.0 * environment.surface.roughness_rms_m;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = standingBaseHeightM(model, candidate.morphology, start_angles_, clearance);
-  world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, environment.surface,
+  Surface surface = environment.surface;
+  if (noise_.enabled) {
+    // The draws come in a fixed order, so a seed gives the same walk at any thread count.
+    surface.friction *= std::max(0.1, 1.0 + noise_.friction_rel_sd * normal(noise_rng_));
+    surface.contact_stiffness_n_per_m *=
+        std::max(0.1, 1.0 + noise_.stiffness_rel_sd * normal(noise_rng_));
+    base.linear() =
+        Eigen::AngleAxisd(noise_.start_yaw_sd_rad * normal(noise_rng_), Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    base.translation().x() = noise_.start_position_sd_m * normal(noise_rng_);
+    base.translation().y() = noise_.start_position_sd_m * normal(noise_rng_);
+  }
+  world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, surface,
                                           environment.terrain_seed, config_, base, start_angles_);
   steps_per_period_ = std::max(
       1, static_cast<int>(std::lround(1.0 / (config_.control_rate_hz * config_.time_step_s))));
@@ -48,7 +66,17 @@ void SimulationBackend::setTorque(bool on) {
 }
 
 void SimulationBackend::commandJoints(const std::array<LegAngles, 4>& goals) {
-  world_->setJointTargets(goals);
+  if (noise_.enabled && noise_.servo_position_sd_rad > 0.0) {
+    std::array<LegAngles, 4> noisy = goals;
+    for (LegAngles& a : noisy) {
+      a.coxa_rad += noise_.servo_position_sd_rad * normal(noise_rng_);
+      a.femur_rad += noise_.servo_position_sd_rad * normal(noise_rng_);
+      a.tibia_rad += noise_.servo_position_sd_rad * normal(noise_rng_);
+    }
+    world_->setJointTargets(noisy);
+  } else {
+    world_->setJointTargets(goals);
+  }
   for (int s = 0; s < steps_per_period_ && !fallen_; ++s) {
     world_->step();
     ++steps_;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <random>
 
 #include "engine/eval/evaluation.h"
 #include "engine/eval/fall_rule.h"
@@ -49,6 +50,8 @@ class SimulationBackend : public RobotBackend {
   std::unique_ptr<PhysicsWorld> world_;
   std::array<LegAngles, 4> start_angles_{};
   std::vector<TiltSample> tilt_;
+  EvaluationNoise noise_;
+  std::mt19937_64 noise_rng_;  ///< the evaluation noise's own stream
   int steps_per_period_{1};
   std::int64_t steps_{0};
   bool fallen_{false};

@@ -11,6 +11,7 @@ EvaluationEnvironment environmentOf(const ExperimentConfig& config) {
   environment.terrain_seed = config.seed;
   environment.keep_samples = config.keep_samples;
   environment.strict_reachability = config.strict_reachability;
+  environment.noise.enabled = !config.deterministic;
   return environment;
 }
 

@@ -43,6 +43,7 @@ struct ExperimentConfig {
   std::optional<bool> order_by_morphology;  ///< empty: when the backend says reconfiguring is slow
   bool keep_samples{false};
   bool strict_reachability{false};  ///< see EvaluationEnvironment::strict_reachability
+  bool deterministic{false};        ///< no evaluation noise (EvaluationNoise): every walk alike
   bool operator==(const ExperimentConfig&) const = default;
 
   bool isTestProblem() const { return problem != "dyret"; }

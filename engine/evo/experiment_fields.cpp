@@ -67,6 +67,7 @@ const ConfigFields<ExperimentConfig>& experimentFields() {
       flagField("keep_samples", "Keep raw samples", &Experiment::keep_samples),
       flagField("strict_reachability", "Out-of-reach foot targets make the gait invalid",
                 &Experiment::strict_reachability),
+      flagField("deterministic", "No evaluation noise", &Experiment::deterministic),
   };
   return fields;
 }

@@ -36,6 +36,9 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
   Reevaluation result;
   result.environment = environmentOf(config);
   result.environment.keep_samples = false;  // a re-evaluation keeps only its figures
+  if (request.deterministic) {
+    result.environment.noise.enabled = false;
+  }
   result.environment.surface = request.surface.value_or(config.surface);
   result.environment.voltage_v = request.voltage_v.value_or(config.voltage_v);
   const auto& voltage = environmentField("voltage_v");

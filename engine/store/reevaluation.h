@@ -19,6 +19,7 @@ struct ReevaluationRequest {
   std::optional<Surface> surface;    ///< the run's when empty
   std::optional<double> voltage_v;   ///< the run's when empty
   std::string protocol;              ///< the run's when empty
+  bool deterministic{false};         ///< no evaluation noise (the run's own setting otherwise)
 };
 
 struct Reevaluation {

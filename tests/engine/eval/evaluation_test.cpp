@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
+#include "engine/eval/batch_evaluator.h"
 #include "engine/io/gait_file.h"
 #include "engine/model/urdf_loader.h"
 #include "tests/support/evaluation_fixtures.h"
@@ -116,6 +118,35 @@ TEST(Evaluation, NoiseSeedChangesStabilityButNotTheTrajectory) {
   EXPECT_EQ(a.distance_m, other.distance_m);
   EXPECT_EQ(a.energy_j, other.energy_j);
   EXPECT_NE(a.stability, other.stability);
+}
+
+// The evaluation noise (friction, contact, start pose, servo position) spreads repeated walks of
+// one gait as the robot's spread, from the noise seed alone: the same seed gives the same bits on
+// any thread, and it is off unless asked for.
+TEST(Evaluation, EvaluationNoiseSpreadsTheWalksBySeedAndRepeatsExactly) {
+  const Candidate c = preset("p2-base");
+  const auto protocol = *findProtocol("final");
+  EvaluationEnvironment noisy = labCarpet();
+  noisy.noise.enabled = true;
+  std::vector<BatchItem> batch;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    batch.push_back({c, seed});
+  }
+  const auto one = evaluateBatch(dyretModel(), batch, protocol, noisy, 1);
+  const auto two = evaluateBatch(dyretModel(), batch, protocol, noisy, 2);
+  std::set<double> speeds;
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    EXPECT_EQ(one[i].speed_m_per_min, two[i].speed_m_per_min);
+    EXPECT_EQ(one[i].distance_m, two[i].distance_m);
+    EXPECT_EQ(one[i].status, EvaluationStatus::kOk) << one[i].reason;
+    speeds.insert(one[i].distance_m);
+  }
+  EXPECT_EQ(speeds.size(), batch.size());  // every seed walks its own walk
+  const double spread = *speeds.rbegin() - *speeds.begin();
+  EXPECT_GT(spread, 0.005);
+  EXPECT_LT(spread, 0.3);  // a spread, not another gait
+  // Off by default: the library's evaluation depends on the gait alone.
+  EXPECT_FALSE(labCarpet().noise.enabled);
 }
 
 TEST(Evaluation, SurfacesAndVoltageChangeTheOutcome) {
