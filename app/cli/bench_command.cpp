@@ -120,8 +120,10 @@ void registerBenchCommand(CLI::App& app) {
     std::optional<StepConvergence> convergence;
     if (o->convergence_seeds > 0) {
       // The P2 protocol (1.5 m there and back) at the default step and a 4x finer one.
+      EvaluationEnvironment noisy;
+      noisy.noise.enabled = true;  // the seeds spread the walks as the robot's
       convergence = measureStepConvergence(
-          model, p2Cells(), *findProtocol("p3"), EvaluationEnvironment{}, o->convergence_seeds, 4,
+          model, p2Cells(), *findProtocol("p3"), noisy, o->convergence_seeds, 4,
           2, [](const std::string& line) { std::cerr << "bench: convergence: " << line << "\n"; });
     }
     const double overhead_s = engineOverheadSPerEvaluation();
@@ -169,7 +171,8 @@ void registerBenchCommand(CLI::App& app) {
         "P3 evaluation (target < 1 %%)\n",
         formatFixed(1000 * overhead_s, 3).c_str(), formatFixed(100 * overhead_rel, 3).c_str());
     if (convergence) {
-      std::printf("\ntime-step convergence (p3, %s s against %s s, %d noise seeds; target <= 5 %%)\n",
+      std::printf(
+          "\ntime-step convergence (p3, %s s against %s s, mean of %d noise seeds; target <= 5 %%)\n",
                   formatNumber(convergence->step_s).c_str(),
                   formatNumber(convergence->fine_step_s).c_str(), convergence->seeds);
       std::printf("  %-16s %6s %12s %12s %8s %7s\n", "cell", "volts", "speed m/min", "finer",
