@@ -13,6 +13,7 @@
 #include "engine/io/gait_file.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/json_reports.h"
+#include "engine/io/morphology_option.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_session.h"
 
@@ -52,15 +53,18 @@ double engineOverheadSPerEvaluation() {
 /// paper's two voltages.
 std::vector<ConvergenceCell> p2Cells() {
   const MorphologyLimits limits = dyretLimits();
+  const Morphology tall = parseMorphologyOption("tall", limits);  // 80 % of both ranges
+  const auto gait = [&](const char* name) {
+    return loadGaitFile(resourceDir() / "gaits" / (std::string(name) + ".yaml"), limits);
+  };
+  const GaitFile base = gait("p2-base");
+  const GaitFile extended = gait("p2-extended");
   std::vector<ConvergenceCell> cells;
   for (double voltage : {15.0, 10.0}) {
-    for (const auto& [name, file] : {std::pair{"short, base", "p2-base"},
-                                    std::pair{"tall, base", "p2-base-tall"},
-                                    std::pair{"tall, extended", "p2-extended"}}) {
-      const GaitFile gait = loadGaitFile(resourceDir() / "gaits" / (std::string(file) + ".yaml"),
-                                         limits);
-      cells.push_back({name, Candidate{gait.gait, gait.morphology, gait.groundRule()}, voltage});
-    }
+    cells.push_back({"short, base", Candidate{base.gait, Morphology{}, base.groundRule()}, voltage});
+    cells.push_back({"tall, base", Candidate{base.gait, tall, base.groundRule()}, voltage});
+    cells.push_back(
+        {"tall, extended", Candidate{extended.gait, tall, extended.groundRule()}, voltage});
   }
   return cells;
 }

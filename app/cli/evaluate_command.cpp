@@ -44,7 +44,8 @@ void registerEvaluateCommand(CLI::App& app) {
                   "override the file's: short, tall, F,T or F,T x 4")
       ->check(nonEmpty());
   cmd->add_option("--surface", o->surface,
-                  "lab-carpet, soft-carpet, concrete, ice, sand, gravel, or a surface file");
+                  "lab-carpet, soft-carpet, concrete, ice, sand, gravel, garage-concrete, "
+                  "winter-footpath, or a surface file");
   cmd->add_option("--voltage", o->voltage_v, fieldHelp(environmentField("voltage_v")));
   cmd->add_option("--protocol", o->protocol, "p1, p3, p4 or final");
   cmd->add_option("--seed", o->seed, "sensor noise seed");

@@ -11,6 +11,10 @@ const std::vector<Surface>& surfacePresets() {
       {"ice", 0.1, 1.0e6, 5.0e3, 0.05, 0.0, 0.1},
       {"sand", 0.6, 5.0e3, 2.0e3, 0.0, 0.006, 0.2},
       {"gravel", 0.7, 3.0e4, 1.5e3, 0.0, 0.012, 0.06},
+      // The P2 field cells (first guesses, to be calibrated): smooth garage concrete, much less
+      // grip than the lab carpet; a winter footpath of compacted snow, ice and gravel.
+      {"garage-concrete", 0.45, 1.0e6, 5.0e3, 0.05, 0.0005, 0.05},
+      {"winter-footpath", 0.3, 5.0e4, 2.0e3, 0.0, 0.01, 0.08},
   };
   return kPresets;
 }

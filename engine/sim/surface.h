@@ -19,7 +19,8 @@ struct Surface {
   bool operator==(const Surface&) const = default;
 };
 
-/// The built-in surfaces: lab-carpet, soft-carpet, concrete, ice, sand, gravel.
+/// The built-in surfaces: lab-carpet, soft-carpet, concrete, ice, sand, gravel, garage-concrete,
+/// winter-footpath.
 const std::vector<Surface>& surfacePresets();
 std::optional<Surface> findSurfacePreset(const std::string& name);
 
