@@ -102,6 +102,31 @@ ConfigField<Config> choiceField(std::string key, std::string label, Value Config
   return f;
 }
 
+/// A field of a part of a config (`Outer::*part`), seen from the whole config.
+template <typename Outer, typename Inner>
+ConfigField<Outer> nestedField(const ConfigField<Inner>& inner, Inner Outer::*part) {
+  ConfigField<Outer> f;
+  f.key = inner.key;
+  f.label = inner.label;
+  f.unit = inner.unit;
+  f.kind = static_cast<typename ConfigField<Outer>::Kind>(inner.kind);
+  f.min = inner.min;
+  f.max = inner.max;
+  f.decimals = inner.decimals;
+  f.choices = inner.choices;
+  if (inner.number) {
+    f.number = [get = inner.number, part](const Outer& c) { return get(c.*part); };
+    f.setNumber = [set = inner.setNumber, part](Outer& c, double v) { set(c.*part, v); };
+  }
+  if (inner.choice) {
+    f.choice = [get = inner.choice, part](const Outer& c) { return get(c.*part); };
+    f.setChoice = [set = inner.setChoice, part](Outer& c, const std::string& v) {
+      set(c.*part, v);
+    };
+  }
+  return f;
+}
+
 /// The field with this key; nullptr when there is none.
 template <typename Config>
 const ConfigField<Config>* findField(const ConfigFields<Config>& fields, std::string_view key) {

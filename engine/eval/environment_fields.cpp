@@ -6,37 +6,19 @@ namespace dyret {
 
 namespace {
 
-/// A number of the evaluation noise, seen from the environment; the noise's on/off is the flag
-/// "noise".
-ConfigField<EvaluationEnvironment> noiseField(std::string key, std::string label, double min,
-                                              double max, double EvaluationNoise::*member) {
-  ConfigField<EvaluationEnvironment> f;
-  f.key = std::move(key);
-  f.label = std::move(label);
-  f.kind = ConfigField<EvaluationEnvironment>::Kind::kNumber;
-  f.min = min;
-  f.max = max;
-  f.decimals = 4;
-  f.number = [member](const EvaluationEnvironment& e) { return e.noise.*member; };
-  f.setNumber = [member](EvaluationEnvironment& e, double v) { e.noise.*member = v; };
-  return f;
-}
+using E = EvaluationEnvironment;
+using Noise = EvaluationNoise;
 
-ConfigField<EvaluationEnvironment> noiseOnField() {
-  ConfigField<EvaluationEnvironment> f;
-  f.key = "noise";
-  f.label = "Evaluation noise";
-  f.kind = ConfigField<EvaluationEnvironment>::Kind::kFlag;
-  f.max = 1.0;
-  f.number = [](const EvaluationEnvironment& e) { return e.noise.enabled ? 1.0 : 0.0; };
-  f.setNumber = [](EvaluationEnvironment& e, double v) { e.noise.enabled = v != 0.0; };
-  return f;
+/// A number of the evaluation noise, seen from the environment.
+ConfigField<E> noiseField(std::string key, std::string label, double min, double max,
+                          double Noise::*member) {
+  return nestedField(numberField(std::move(key), std::move(label), "", min, max, 4, member),
+                     &E::noise);
 }
 
 }  // namespace
 
 const ConfigFields<EvaluationEnvironment>& environmentFields() {
-  using E = EvaluationEnvironment;
   static const ConfigFields<EvaluationEnvironment> fields = {
       numberField("voltage_v", "Servo supply voltage", "V", kMinSupplyV, kMaxSupplyV, 1,
                   &E::voltage_v),
@@ -46,17 +28,17 @@ const ConfigFields<EvaluationEnvironment>& environmentFields() {
       flagField("keep_samples", "Keep the raw sensor samples", &E::keep_samples),
       flagField("strict_reachability", "Out-of-reach foot targets make the gait invalid",
                 &E::strict_reachability),
-      noiseOnField(),
+      nestedField(flagField("noise", "Evaluation noise", &Noise::enabled), &E::noise),
       noiseField("noise_friction_rel_sd", "Friction spread (relative sd)", 0.0, 0.5,
-                 &EvaluationNoise::friction_rel_sd),
+                 &Noise::friction_rel_sd),
       noiseField("noise_stiffness_rel_sd", "Contact stiffness spread (relative sd)", 0.0, 0.5,
-                 &EvaluationNoise::stiffness_rel_sd),
+                 &Noise::stiffness_rel_sd),
       noiseField("noise_start_yaw_sd_rad", "Start heading error (sd)", 0.0, 0.5,
-                 &EvaluationNoise::start_yaw_sd_rad),
+                 &Noise::start_yaw_sd_rad),
       noiseField("noise_start_position_sd_m", "Start position error (sd)", 0.0, 0.1,
-                 &EvaluationNoise::start_position_sd_m),
+                 &Noise::start_position_sd_m),
       noiseField("noise_servo_position_sd_rad", "Servo position noise (sd)", 0.0, 0.1,
-                 &EvaluationNoise::servo_position_sd_rad),
+                 &Noise::servo_position_sd_rad),
   };
   return fields;
 }

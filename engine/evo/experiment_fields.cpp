@@ -12,24 +12,7 @@ using Variation = VariationConfig;
 /// A field of the experiment's genome, seen from the experiment.
 template <typename Field>
 ConfigField<Experiment> ofGenome(const Field& inner) {
-  ConfigField<Experiment> f;
-  f.key = inner.key;
-  f.label = inner.label;
-  f.unit = inner.unit;
-  f.kind = static_cast<typename ConfigField<Experiment>::Kind>(inner.kind);
-  f.min = inner.min;
-  f.max = inner.max;
-  f.decimals = inner.decimals;
-  f.choices = inner.choices;
-  if (inner.number) {
-    f.number = [get = inner.number](const Experiment& c) { return get(c.genome); };
-    f.setNumber = [set = inner.setNumber](Experiment& c, double v) { set(c.genome, v); };
-  }
-  if (inner.choice) {
-    f.choice = [get = inner.choice](const Experiment& c) { return get(c.genome); };
-    f.setChoice = [set = inner.setChoice](Experiment& c, const std::string& v) { set(c.genome, v); };
-  }
-  return f;
+  return nestedField(inner, &Experiment::genome);
 }
 
 std::vector<std::pair<std::string, std::string>> words(std::initializer_list<const char*> list) {
