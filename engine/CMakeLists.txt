@@ -33,7 +33,9 @@ target_sources(dyret_engine PRIVATE
   io/dyret_ros_format.cpp
   io/gait_file.cpp
   io/json_reports.cpp
+  io/gait_robot.cpp
   io/morphology_option.cpp
+  io/robot_revision_file.cpp
   io/strict_yaml.cpp
   io/surface_file.cpp
   io/svg_plot.cpp
@@ -52,6 +54,7 @@ target_sources(dyret_engine PRIVATE
   eval/objectives.cpp
   eval/protocol.cpp
   eval/protocol_runner.cpp
+  eval/robot_revision.cpp
   eval/simulation_backend.cpp
   eval/simulation_benchmark.cpp
   eval/step_convergence.cpp

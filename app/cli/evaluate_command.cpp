@@ -14,6 +14,7 @@
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
 #include "engine/io/morphology_option.h"
+#include "engine/io/gait_robot.h"
 #include "engine/io/surface_file.h"
 #include "engine/model/supply_voltage.h"
 #include "engine/model/urdf_loader.h"
@@ -23,6 +24,7 @@ namespace dyret::cli {
 void registerEvaluateCommand(CLI::App& app) {
   struct Options {
     std::string file;
+    std::string robot;
     std::string morphology;
     std::string surface = "lab-carpet";
     double voltage_v = kNominalSupplyV;
@@ -40,6 +42,10 @@ void registerEvaluateCommand(CLI::App& app) {
       "One simulated evaluation of a gait file: walk it by the protocol, print speed, "
       "stability, cost of transport and how the walk ended");
   cmd->add_option("file", o->file, "gait file")->required();
+  cmd->add_option("--robot", o->robot,
+                  "robot revision: dyret-2018, dyret-2019 or a revision file (default: the gait "
+                  "file's robot, else dyret-2019)")
+      ->check(nonEmpty());
   cmd->add_option("--morphology", o->morphology,
                   "override the file's: short, tall, F,T or F,T x 4")
       ->check(nonEmpty());
@@ -68,14 +74,16 @@ void registerEvaluateCommand(CLI::App& app) {
       throw ConfigError("--protocol: '" + o->protocol + "' is not p1, p3, p4 or final");
     }
     const Surface surface = resolveSurface(o->surface);
-    const RobotModel model = loadRobotModel(bundledRobotUrdf());
-    const MorphologyLimits limits = MorphologyLimits::fromModel(model);
-    const GaitFile file = loadGaitFile(o->file, limits);
-    Candidate candidate{
+    const GaitFile file = loadGaitFile(o->file);
+    const RobotRevision robot = robotForGait(file, o->file, o->robot);
+    const RobotModel model = loadRobotModel(robot.urdfPath());
+    const Candidate candidate = robot.candidate(
         file.gait,
-        o->morphology.empty() ? file.morphology : parseMorphologyOption(o->morphology, limits),
-        file.groundRule()};
+        o->morphology.empty() ? gaitMorphologyOn(robot, file, o->file)
+                              : parseMorphologyOption(o->morphology, robot.limits),
+        file.ground_height);
     EvaluationEnvironment environment;
+    robot.applyTo(environment.sim);
     environment.surface = surface;
     environment.voltage_v = o->voltage_v;
     environment.terrain_seed = static_cast<std::uint64_t>(o->terrain_seed);
@@ -88,6 +96,7 @@ void registerEvaluateCommand(CLI::App& app) {
       std::cout << evaluationResultJson(result) << "\n";
       return;
     }
+    std::printf("robot              %s\n", robot.name.c_str());
     std::printf("status             %s%s%s\n", std::string(statusName(result.status)).c_str(),
                 result.reason.empty() ? "" : ": ", result.reason.c_str());
     std::printf("ended by           %s\n", std::string(walkEndName(result.ended_by)).c_str());

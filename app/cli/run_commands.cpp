@@ -317,7 +317,8 @@ void registerRunCommands(CLI::App& app) {
     }
     const auto individual = requireIndividual(*store, x->run, x->individual);
     const Candidate candidate = config.genome.decode(individual.genes);
-    GaitFile file{candidate.gait, candidate.morphology, candidate.ground, Provenance{}};
+    GaitFile file{config.robot.name, candidate.gait, candidate.morphology, candidate.ground,
+                  Provenance{}};
     if (candidate.ground == GroundHeightRule{}) {
       file.ground_height.reset();
     }

@@ -69,7 +69,7 @@ EvaluationResult evaluateInSimulation(const RobotModel& model, const Candidate& 
   }
   // The strict rule: a gait with any foot target out of reach is not walked at all.
   if (environment.strict_reachability) {
-    const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.ground);
+    const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.rules());
     const GaitAnalysis analysis = analyzeGait(planner, legGeometries(model, candidate.morphology),
                                               environment.voltage_v, 200);
     if (!analysis.reachable) {

@@ -71,7 +71,7 @@ void Simulation::build(const Eigen::Isometry3d* keep_pose) {
 
 void Simulation::updatePlanner() {
   // The ground height follows the measured leg lengths, as on the robot.
-  planner_ = std::make_unique<GaitPlanner>(candidate_.gait, measured_, candidate_.ground);
+  planner_ = std::make_unique<GaitPlanner>(candidate_.gait, measured_, candidate_.rules());
 }
 
 void Simulation::setGait(const GaitParams& gait) {

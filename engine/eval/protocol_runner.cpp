@@ -53,7 +53,7 @@ ProtocolRunner::ProtocolRunner(RobotBackend& robot, const RobotModel& model,
       fall_rule_(protocol.fall_tilt_rad) {}
 
 std::array<Eigen::Vector3d, 4> ProtocolRunner::restFeet(const Candidate& candidate) {
-  const GaitPlanner rest(candidate.gait, candidate.morphology, candidate.ground);
+  const GaitPlanner rest(candidate.gait, candidate.morphology, candidate.rules());
   std::array<Eigen::Vector3d, 4> feet;
   for (Leg leg : kAllLegs) {
     feet[legIndex(leg)] = rest.restTarget(leg);
@@ -211,7 +211,7 @@ ProtocolOutcome ProtocolRunner::run(const Candidate& candidate) {
     if (stop) {
       break;
     }
-    const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.ground, direction);
+    const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.rules(), direction);
     hooks_.enter(ProtocolStage::kStartPose, direction);
     StartPoseAdjuster adjuster(feet_, planner.footTargets(0.0));
     std::array<Eigen::Vector3d, 4> targets;

@@ -52,6 +52,7 @@ Candidate DyretGenome::decode(const std::vector<double>& raw) const {
                  [](double v) { return std::clamp(v, 0.0, 1.0); });
   Candidate candidate;
   candidate.ground = ground;
+  candidate.rear_leg_offset_mm = rear_leg_offset_mm;
   double femur_max = kHighLevelFemurMaxMm;
   if (controller == Controller::kHighLevel) {
     HighLevelGait gait;
@@ -86,17 +87,18 @@ Candidate DyretGenome::decode(const std::vector<double>& raw) const {
     femur_max = kVariableComplexityFemurMaxMm;
   }
   const int m = gaitGeneCount();
-  const MorphologyLimits limits;
+  femur_max = std::min(femur_max, limits.femur.max_mm);
+  const double tibia_max = std::min(kTibiaMaxMm, limits.tibia.max_mm);
   switch (morphology_genes) {
     case MorphologyGenes::kNone:
       candidate.morphology = fixed_morphology;
       break;
     case MorphologyGenes::kUniform:
-      candidate.morphology = Morphology::uniform(femur_max * g[m], kTibiaMaxMm * g[m + 1], limits);
+      candidate.morphology = Morphology::uniform(femur_max * g[m], tibia_max * g[m + 1], limits);
       break;
     case MorphologyGenes::kFrontRear: {
-      const LegExtension front{femur_max * g[m], kTibiaMaxMm * g[m + 1]};
-      const LegExtension rear{femur_max * g[m + 2], kTibiaMaxMm * g[m + 3]};
+      const LegExtension front{femur_max * g[m], tibia_max * g[m + 1]};
+      const LegExtension rear{femur_max * g[m + 2], tibia_max * g[m + 3]};
       candidate.morphology = Morphology::perLeg({front, front, rear, rear}, limits);
       break;
     }

@@ -24,6 +24,10 @@ struct DyretGenome {
   MorphologyGenes morphology_genes{MorphologyGenes::kUniform};
   Morphology fixed_morphology;  ///< used when there are no morphology genes
   GroundHeightRule ground;
+  double rear_leg_offset_mm{0.0};  ///< the robot revision's (ControllerRules)
+  /// The robot revision's leg-length ranges: a morphology gene spans the controller's range
+  /// (femur 0-25 or 0-50 mm, tibia 0-95 mm) cut to these.
+  MorphologyLimits limits;
   bool operator==(const DyretGenome&) const = default;
 
   int geneCount() const;

@@ -12,6 +12,7 @@ EvaluationEnvironment environmentOf(const ExperimentConfig& config) {
   environment.keep_samples = config.keep_samples;
   environment.strict_reachability = config.strict_reachability;
   environment.noise.enabled = !config.deterministic;
+  config.robot.applyTo(environment.sim);
   return environment;
 }
 

@@ -7,6 +7,7 @@
 
 #include "engine/eval/evaluation.h"
 #include "engine/eval/protocol.h"
+#include "engine/eval/robot_revision.h"
 #include "engine/evo/dyret_genome.h"
 #include "engine/evo/nsga2.h"
 #include "engine/model/supply_voltage.h"
@@ -27,6 +28,9 @@ struct FailurePolicy {
 struct ExperimentConfig {
   std::string problem{"dyret"};  ///< dyret, zdt1, zdt2, zdt3, dtlz2
   int genes{0};                  ///< variables of a test problem (0: its usual number)
+  /// The robot it evolves on (a config names a revision; the reader sets the genome's controller
+  /// rules and ranges from it).
+  RobotRevision robot;
   DyretGenome genome;
   std::vector<ObjectiveSpec> objectives;  ///< empty: the problem's defaults
   std::string protocol{"p3"};
@@ -58,7 +62,7 @@ struct ExperimentConfig {
 };
 
 /// Where the experiment's evaluations walk: its surface, voltage, terrain seed (the run's seed),
-/// samples kept or not, the reachability rule.
+/// samples kept or not, the reachability rule, the robot revision's servos and control rate.
 EvaluationEnvironment environmentOf(const ExperimentConfig& config);
 
 /// Names of the DyRET objectives: "speed" (m/min, max), "stability" (max),

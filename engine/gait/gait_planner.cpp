@@ -7,15 +7,15 @@
 namespace dyret {
 
 GaitPlanner::GaitPlanner(const GaitParams& gait, const Morphology& morphology,
-                         const GroundHeightRule& ground, WalkDirection direction)
+                         const ControllerRules& rules, WalkDirection direction)
     : gait_(gait),
       morphology_(morphology),
-      ground_(ground),
+      rules_(rules),
       direction_(direction),
       foot_path_(makeFootPath(gait)),
       wag_(wagParams(gait)) {
   for (Leg leg : kAllLegs) {
-    ground_height_mm_[legIndex(leg)] = ground_.heightMm(morphology_.leg(leg));
+    ground_height_mm_[legIndex(leg)] = rules_.ground.heightMm(morphology_.leg(leg));
   }
 }
 
@@ -31,10 +31,15 @@ Eigen::Vector3d GaitPlanner::footTarget(Leg leg, double gait_phase) const {
   const bool reverse = direction_ == WalkDirection::kReverse;
   Eigen::Vector3d p = foot_path_.atLegPhase(legPhase(leg, gait_phase));
 
-  // In the robot controller's order: spread, ground height and clamp, reverse, mirror, wag.
+  // In the robot controller's order: spread, ground height and clamp, rear-leg offset, reverse,
+  // mirror, wag.
   p.x() -= kFootSpreadMm;
   const double ground = ground_height_mm_[legIndex(leg)];
   p.z() = std::max(p.z() + ground, ground);
+  // The trailing pair: the back legs walking forward, the front legs walking back.
+  if (isFrontLeg(leg) == reverse) {
+    p.y() += rules_.rear_leg_offset_mm;
+  }
   if (reverse) {
     p.y() = -p.y();
   }

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "engine/core/leg.h"
+#include "engine/gait/controller_rules.h"
 #include "engine/gait/foot_path.h"
 #include "engine/gait/gait_params.h"
 #include "engine/gait/ground_height.h"
@@ -15,13 +16,13 @@ namespace dyret {
 /// Sideways offset of every foot from the coxa axis (mm), outwards.
 inline constexpr double kFootSpreadMm = 80.0;
 
-/// Turns a gait, a morphology and a ground rule into the four foot targets (leg frames, mm) at
-/// any gait phase: spline position, spread, ground height and clamp, reverse, right-leg
-/// mirroring, wag. The gait does not adapt to the morphology: only the ground height follows it.
+/// Turns a gait, a morphology and the controller's rules into the four foot targets (leg frames,
+/// mm) at any gait phase: spline position, spread, ground height and clamp, rear-leg offset,
+/// reverse, right-leg mirroring, wag. The gait does not adapt to the morphology: only the ground height follows it.
 class GaitPlanner {
  public:
   GaitPlanner(const GaitParams& gait, const Morphology& morphology,
-              const GroundHeightRule& ground = {},
+              const ControllerRules& rules = {},
               WalkDirection direction = WalkDirection::kForward);
 
   /// Foot target of one leg at gait phase t (periods since the start; any real number).
@@ -36,14 +37,15 @@ class GaitPlanner {
 
   const GaitParams& gait() const { return gait_; }
   const Morphology& morphology() const { return morphology_; }
-  const GroundHeightRule& groundRule() const { return ground_; }
+  const GroundHeightRule& groundRule() const { return rules_.ground; }
+  const ControllerRules& rules() const { return rules_; }
   WalkDirection direction() const { return direction_; }
   double frequencyHz() const { return dyret::frequencyHz(gait_); }
 
  private:
   GaitParams gait_;
   Morphology morphology_;
-  GroundHeightRule ground_;
+  ControllerRules rules_;
   WalkDirection direction_;
   FootPath foot_path_;
   WagParams wag_;

@@ -6,6 +6,7 @@
 #include "engine/evo/experiment_fields.h"
 #include "engine/evo/test_problems.h"
 #include "engine/io/field_reader.h"
+#include "engine/io/robot_revision_file.h"
 #include "engine/io/strict_yaml.h"
 #include "engine/io/surface_file.h"
 #include "engine/model/supply_voltage.h"
@@ -40,11 +41,12 @@ int integerIn(MapReader& map, const std::string& key, int fallback, int min, int
 
 }  // namespace
 
-ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source) {
+ExperimentConfig parseExperimentConfig(const std::string& text, const std::string& source,
+                                       const std::optional<RobotRevision>& unnamed_robot) {
   const YAML::Node document = io_detail::loadDocument(text, source);
   MapReader root(document, "", source);
   root.allowOnly(io_detail::fieldKeys(
-      experimentFields(), {"format", "fixed_morphology", "ground_height_mm", "objectives",
+      experimentFields(), {"format", "robot", "fixed_morphology", "ground_height_mm", "objectives",
                            "surface", "evaluations", "variation", "policy", "reference",
                            "order_by_morphology"}));
   const std::string format = root.string("format");
@@ -68,20 +70,38 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
                        "controller and morphology_genes)");
   }
 
+  // The robot revision: its controller rules and ranges go into the genome.
+  if (const auto robot = root.optionalString("robot")) {
+    try {
+      c.robot = resolveRobotRevision(*robot, "robot");
+    } catch (const ConfigError& error) {
+      root.fail("robot", error.what());
+    }
+  } else {
+    c.robot = unnamed_robot ? *unnamed_robot : resolveRobotRevision(kDefaultRobotRevision);
+  }
+  c.genome.ground = c.robot.rules.ground;
+  c.genome.rear_leg_offset_mm = c.robot.rules.rear_leg_offset_mm;
+  c.genome.limits = c.robot.limits;
+
   // The robot's genome, beyond its scalar fields.
   if (const YAML::Node node = root.optional("fixed_morphology"); node.IsDefined()) {
     MapReader m(node, "fixed_morphology", source);
     m.allowOnly({"femur_extension_mm", "tibia_extension_mm"});
-    const double femur = numberIn(m, "femur_extension_mm", 0.0, 0.0, 50.0);
-    const double tibia = numberIn(m, "tibia_extension_mm", 0.0, 0.0, 95.0);
+    const ExtensionRange& f = c.robot.limits.femur;
+    const ExtensionRange& t = c.robot.limits.tibia;
+    const double femur = numberIn(m, "femur_extension_mm", f.min_mm, f.min_mm, f.max_mm);
+    const double tibia = numberIn(m, "tibia_extension_mm", t.min_mm, t.min_mm, t.max_mm);
     m.finish();
-    c.genome.fixed_morphology = Morphology::uniform(femur, tibia, MorphologyLimits{});
+    c.genome.fixed_morphology = Morphology::uniform(femur, tibia, c.robot.limits);
   }
   if (const YAML::Node node = root.optional("ground_height_mm"); node.IsDefined()) {
     const std::string rule = io_detail::readString(node, "ground_height_mm", source);
     if (rule == "dyret2019") {
       c.genome.ground = GroundHeightRule::dyret2019();
-    } else if (rule != "thesis") {
+    } else if (rule == "thesis") {
+      c.genome.ground = GroundHeightRule::thesis();
+    } else {
       root.fail("ground_height_mm", "expected thesis or dyret2019");
     }
   }

@@ -175,7 +175,8 @@ Provenance readProvenance(MapReader& map) {
 GaitFile readNativeGaitFile(const YAML::Node& document, const std::string& source,
                             const MorphologyLimits& limits) {
   MapReader root(document, "", source);
-  root.allowOnly({"format", "controller", "gait", "morphology", "ground_height_mm", "provenance"});
+  root.allowOnly(
+      {"format", "robot", "controller", "gait", "morphology", "ground_height_mm", "provenance"});
   const std::string format = root.string("format");
   if (format != kGaitFormatVersion) {
     root.fail("format", "unknown format version '" + excerpt(format) + "' (this program reads " +
@@ -187,6 +188,10 @@ GaitFile readNativeGaitFile(const YAML::Node& document, const std::string& sourc
                                 "' (expected high_level or variable_complexity)");
   }
   GaitFile file;
+  file.robot = root.optionalString("robot");
+  if (file.robot && (file.robot->empty() || file.robot->size() > 64)) {
+    root.fail("robot", "expected the name of a robot revision (dyret-2018, dyret-2019)");
+  }
   {
     MapReader gait(root.require("gait"), "gait", source);
     file.gait = readGait(gait, controller);
@@ -226,6 +231,9 @@ std::string formatYaml(const GaitFile& file) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kGaitFormatVersion;
+  if (file.robot) {
+    out << YAML::Key << "robot" << YAML::Value << YAML::DoubleQuoted << *file.robot;
+  }
   out << YAML::Key << "controller" << YAML::Value << std::string(controllerName(file.gait));
   out << YAML::Key << "gait" << YAML::Value << YAML::BeginMap;
   const auto& fields = gaitFields(file.gait);
@@ -311,6 +319,9 @@ nlohmann::ordered_json perLegJson(const Morphology& m, double LegExtension::*mem
 std::string formatJson(const GaitFile& file) {
   nlohmann::ordered_json json;
   json["format"] = kGaitFormatVersion;
+  if (file.robot) {
+    json["robot"] = *file.robot;
+  }
   json["controller"] = std::string(controllerName(file.gait));
   nlohmann::ordered_json gait = nlohmann::ordered_json::object();
   const auto& fields = gaitFields(file.gait);

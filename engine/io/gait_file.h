@@ -25,6 +25,8 @@ struct Provenance {
 
 /// The content of a gait parameter file: phenotype values in real units, not genes.
 struct GaitFile {
+  /// The robot revision the gait was made for (a name such as dyret-2018); nullopt: not said.
+  std::optional<std::string> robot;
   GaitParams gait{HighLevelGait{}};
   Morphology morphology;
   /// nullopt: the default rule (-430 - 0.8 (femur + tibia) mm).

@@ -19,6 +19,7 @@ struct LegExtension {
 struct MorphologyLimits {
   ExtensionRange femur{0.0, 50.0};
   ExtensionRange tibia{0.0, 95.0};
+  bool operator==(const MorphologyLimits&) const = default;
 
   /// The limits of a model: the narrowest range over its four legs.
   static MorphologyLimits fromModel(const RobotModel& model);

@@ -63,6 +63,7 @@ struct LegLengths {
 struct ExtensionRange {
   double min_mm{0.0};
   double max_mm{0.0};
+  bool operator==(const ExtensionRange&) const = default;
 };
 
 /// Where one leg's joints are in the model (indices into RobotModel::joints()).

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <string_view>
 
 namespace dyret {
@@ -30,14 +31,32 @@ struct ServoSpec {
   }
 };
 
-/// Hip (coxa) servo: MX-64AT (thesis, P3 table).
+/// MX-64AT (thesis, P3 table): every joint of dyret-2018, the coxa of dyret-2019.
 inline constexpr ServoSpec kMx64at{"MX-64AT", 6.0, 7.3, 63.0, 78.0, 4.1, 5.2};
-/// Femur and tibia servo: MX-106 (datasheet values as given in the thesis brief).
+/// MX-106 (datasheet values as given in the thesis brief): femur and tibia of dyret-2019.
 inline constexpr ServoSpec kMx106{"MX-106", 8.4, 10.0, 45.0, 55.0, 5.2, 6.3};
 
-/// Index 0 coxa, 1 femur, 2 tibia.
+/// The servos a robot revision names, by name ("MX-64AT", "MX-64" is the same motor on the 2.0
+/// firmware, "MX-106"); nullptr for any other name.
+constexpr const ServoSpec* findServoSpec(std::string_view name) {
+  if (name == "MX-64AT" || name == "MX-64") {
+    return &kMx64at;
+  }
+  if (name == "MX-106") {
+    return &kMx106;
+  }
+  return nullptr;
+}
+
+/// The servo of each joint of a leg: coxa, femur, tibia.
+using LegServos = std::array<const ServoSpec*, 3>;
+
+/// The servos of dyret-2019, the robot the hardware path drives and the library's default.
+inline constexpr LegServos kDyret2019Servos{&kMx64at, &kMx106, &kMx106};
+
+/// Index 0 coxa, 1 femur, 2 tibia, on dyret-2019.
 constexpr const ServoSpec& servoForJoint(int joint_in_leg) {
-  return joint_in_leg == 0 ? kMx64at : kMx106;
+  return *kDyret2019Servos[static_cast<unsigned>(joint_in_leg)];
 }
 
 /// The guideline hand-designed gaits kept to: servo speed under 25 rpm.

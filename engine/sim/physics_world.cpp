@@ -175,8 +175,7 @@ struct PhysicsWorld::Impl {
   std::array<std::array<double, 3>, 4> targets{};
   std::array<std::array<double, 2>, 4> extension_goal_m{};
   std::array<std::array<double, 2>, 4> extension_setpoint_m{};
-  std::array<ServoModel, 3> servos{ServoModel(kMx64at, kNominalSupplyV), ServoModel(kMx106, kNominalSupplyV),
-                                   ServoModel(kMx106, kNominalSupplyV)};
+  std::array<ServoModel, 3> servos{servoModels(kDyret2019Servos, kNominalSupplyV)};
   bool torque_enabled{true};
   Eigen::Vector3d base_push_n{Eigen::Vector3d::Zero()};  ///< external force on the body (world)
   bool stepped{false};
@@ -415,8 +414,7 @@ void PhysicsWorld::setExtensionTargets(const Morphology& morphology) {
 
 void PhysicsWorld::setVoltage(double voltage_v) {
   impl_->config.voltage_v = voltage_v;
-  impl_->servos = {ServoModel(kMx64at, voltage_v), ServoModel(kMx106, voltage_v),
-                   ServoModel(kMx106, voltage_v)};
+  impl_->servos = servoModels(impl_->config.servos, voltage_v);
 }
 
 void PhysicsWorld::setTorqueEnabled(bool enabled) {

@@ -4,8 +4,7 @@ namespace dyret {
 
 SensorSuite::SensorSuite(const SimConfig& config, std::uint64_t noise_seed)
     : config_(config),
-      servos_{ServoModel(kMx64at, config.voltage_v), ServoModel(kMx106, config.voltage_v),
-              ServoModel(kMx106, config.voltage_v)},
+      servos_{servoModels(config.servos, config.voltage_v)},
       imu_(config.imu_noise_sigma, noise_seed),
       mocap_rng_(noise_seed ^ 0x9e3779b97f4a7c15ULL) {
   for (auto& leg : temperatures_c_) {
@@ -15,8 +14,7 @@ SensorSuite::SensorSuite(const SimConfig& config, std::uint64_t noise_seed)
 
 void SensorSuite::setVoltage(double voltage_v) {
   config_.voltage_v = voltage_v;
-  servos_ = {ServoModel(kMx64at, voltage_v), ServoModel(kMx106, voltage_v),
-             ServoModel(kMx106, voltage_v)};
+  servos_ = servoModels(config_.servos, voltage_v);
 }
 
 void SensorSuite::clearRecording() {

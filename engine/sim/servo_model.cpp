@@ -26,6 +26,11 @@ double ServoModel::currentA(double torque_nm) const {
   return std::abs(torque_nm) / torque_constant_nm_per_a_ + kIdleCurrentA;
 }
 
+std::array<ServoModel, 3> servoModels(const LegServos& servos, double voltage_v) {
+  return {ServoModel(*servos[0], voltage_v), ServoModel(*servos[1], voltage_v),
+          ServoModel(*servos[2], voltage_v)};
+}
+
 void ServoThermalModel::advance(double current_a, double winding_resistance_ohm, double dt_s) {
   const double heating_w = current_a * current_a * winding_resistance_ohm;
   const double cooling_w = (temperature_c_ - ambient_c_) / kThermalResistanceKPerW;

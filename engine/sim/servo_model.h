@@ -4,6 +4,8 @@
 // Depends on core/, model/, kinematics/, gait/ and Eigen.
 #pragma once
 
+#include <array>
+
 #include "engine/model/servo_spec.h"
 
 namespace dyret {
@@ -36,6 +38,9 @@ class ServoModel {
   double no_load_rad_per_s_;
   double torque_constant_nm_per_a_;
 };
+
+/// The models of a leg's three servos (coxa, femur, tibia) at a voltage.
+std::array<ServoModel, 3> servoModels(const LegServos& servos, double voltage_v);
 
 /// Winding temperature from copper losses, first order: C dT/dt = I^2 R - (T - T_ambient) / R_th.
 /// The constants are rough estimates for an MX-106-sized servo, not datasheet values.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "engine/model/servo_spec.h"
 #include "engine/model/supply_voltage.h"
 
 namespace dyret {
@@ -23,6 +24,8 @@ struct SimConfig {
   double servo_holding_torque_nm{0.2};
   /// Servo supply voltage (V), 10-16.
   double voltage_v{kNominalSupplyV};
+  /// The servo of each joint of a leg (coxa, femur, tibia): the robot revision's.
+  LegServos servos{kDyret2019Servos};
   /// Which links collide with the ground: the feet and the body plate only (fast), or all.
   bool all_links_collide{false};
   /// Leg extensions as prismatic joints that move at the model's velocity limit (live

@@ -53,7 +53,7 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
     throw ConfigError("--protocol: '" + excerpt(result.protocol) + "' is not p1, p3, p4 or final");
   }
   result.objectives = config.resolvedObjectives();
-  const RobotModel model = loadRobotModel(bundledRobotUrdf());
+  const RobotModel model = loadRobotModel(config.robot.urdfPath());
   const Candidate candidate = config.genome.decode(individual->genes);
   const std::string environment = environmentJson(result.environment, result.protocol);
   for (int i = 0; i < request.times; ++i) {

@@ -1,5 +1,7 @@
 #include "engine/store/run_session.h"
 
+#include "engine/io/robot_revision_file.h"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -7,6 +9,7 @@
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
 #include "engine/io/experiment_config.h"
+#include "engine/io/robot_revision_file.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_checks.h"
 #include "engine/store/run_json.h"
@@ -31,7 +34,7 @@ std::unique_ptr<RobotModel> modelFor(const ExperimentConfig& config) {
   if (config.isTestProblem()) {
     return nullptr;
   }
-  return std::make_unique<RobotModel>(loadRobotModel(bundledRobotUrdf()));
+  return std::make_unique<RobotModel>(loadRobotModel(config.robot.urdfPath()));
 }
 
 /// A kill between the separate transactions of an older version could leave out the
@@ -109,8 +112,14 @@ RunEnding runToTheEnd(RunSession& session, const std::atomic<bool>* stop,
 
 ExperimentConfig runConfig(const RunStore& store) {
   auto manifest = store.manifest();
+  // The robot a config without a `robot:` key ran on: the one the manifest names; a run made
+  // before robot revisions ran on the built-in robot and goes on with it.
+  const auto recorded = manifest.find("robot");
+  const bool built_in = recorded == manifest.end() || recorded->second == RobotRevision{}.name;
+  const RobotRevision unnamed =
+      built_in ? RobotRevision{} : resolveRobotRevision(recorded->second, "manifest robot");
   ExperimentConfig config =
-      parseExperimentConfig(manifest["config"], store.path().string() + " (config)");
+      parseExperimentConfig(manifest["config"], store.path().string() + " (config)", unnamed);
   const auto number = [&](const char* key, std::uint64_t most) {
     const std::string& text = manifest[key];
     if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos ||
@@ -141,6 +150,7 @@ std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
       {"git_commit", DYRET_GIT_COMMIT},
       {"backend", session->backend->name()},
       {"problem", config.problem},
+      {"robot", config.robot.name},
       {"libraries", DYRET_LIBRARY_VERSIONS},
       {"worst_objectives", numbersToJson(config.worstObjectives())}};
   Nsga2Config nsga_config{config.resolvedPopulation(), config.variation};

@@ -1,5 +1,6 @@
 # Thesis P1: multi-objective speed and stability, 32 x 8, fixed short legs.
 format: dyret-experiment/1
+robot: dyret-2018
 problem: dyret
 controller: high_level
 morphology_genes: fixed

@@ -2,6 +2,7 @@
 # tibia 0-95 mm) at 12 V: 8 x 8, speed and stability, sigma 1/6 decaying 0.05 per generation to
 # 0.05, 1.5 m there and back.
 format: dyret-experiment/1
+robot: dyret-2018
 problem: dyret
 controller: high_level
 morphology_genes: all

@@ -1,6 +1,7 @@
 # Thesis P4: the variable-complexity controller at complexity 0 in simulation, population by
 # the complexity rule (8 at 0 ... 64 at 1), 8192 evaluations, 1 m forward (forward axis only).
 format: dyret-experiment/1
+robot: dyret-2019
 problem: dyret
 controller: variable_complexity
 complexity: 0

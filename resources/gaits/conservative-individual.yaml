@@ -3,6 +3,7 @@
 # scaling 1.0. Values outside the evolution windows (0.2 Hz, 100 mm air height, 75 mm wag) are
 # hand-designed; the robot's 2019 ground-height rule applies.
 format: dyret-gait/1
+robot: dyret-2019
 controller: variable_complexity
 gait:
   ground_front_y_mm: 50

@@ -1,6 +1,7 @@
 # The hand-designed "extended gait" of paper P2 (high-level controller): longer and faster steps,
 # 215 mm x 0.35 Hz = 4.52 m/min theoretical speed. Short morphology.
 format: dyret-gait/1
+robot: dyret-2018
 controller: high_level
 gait: {step_length_mm: 215, step_height_mm: 75, step_smoothing_mm: 50, frequency_hz: 0.35,
        lift_duration: 0.2, wag_phase: 0.0, wag_amplitude_x_mm: 15, wag_amplitude_y_mm: 10}

@@ -2,6 +2,7 @@
 # centre of its complexity window. Frequency has no centre in the complexity map; this preset
 # takes the lowest of its range, 0.25 Hz.
 format: dyret-gait/1
+robot: dyret-2019
 controller: variable_complexity
 gait:
   ground_front_y_mm: 50

@@ -29,7 +29,8 @@ dyret_add_gtest(engine_io_tests SOURCES
   io/gait_file_test.cpp
   io/gait_file_errors_test.cpp
   io/gait_file_fuzz_test.cpp
-  io/morphology_option_test.cpp)
+  io/morphology_option_test.cpp
+  io/robot_revision_file_test.cpp)
 
 dyret_add_gtest(engine_sim_tests SOURCES
   sim/imu_model_test.cpp

@@ -47,10 +47,18 @@ EvaluationEnvironment gravelWithSamples() {
   return e;
 }
 
+/// The base gait on the built-in robot's tall legs (40 / 76 mm), as the digest was taken (the
+/// preset is now dyret-2018's tall, 20 / 76 mm).
+Candidate baseOnBuiltInTallLegs() {
+  Candidate c = preset("p2-base");
+  c.morphology = Morphology::uniform(40.0, 76.0, MorphologyLimits{});
+  return c;
+}
+
 TEST(ProtocolRunner, SimulatedEvaluationsGiveTheSameBitsAsBefore) {
   const std::vector<GoldenCase> cases = {
       {"p2-base p3", preset("p2-base"), "p3", labCarpet(), 1, 0xadcd930da14dcd39ULL},
-      {"p2-base-tall p4", preset("p2-base-tall"), "p4", labCarpet(), 3, 0x084f6287dbfb7ee2ULL},
+      {"p2-base-tall p4", baseOnBuiltInTallLegs(), "p4", labCarpet(), 3, 0x084f6287dbfb7ee2ULL},
       {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0x2a9b49723a0a7f4bULL},
       {"falling p3", fallingGait(), "p3", labCarpet(), 1, 0x153b604ded2a8c3dULL},
       {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5, 0x9dd1f2d8772569a7ULL},

@@ -8,6 +8,7 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/io/experiment_config.h"
+#include "engine/io/robot_revision_file.h"
 #include "engine/store/run_json.h"
 
 namespace dyret {
@@ -69,13 +70,23 @@ TEST(ExperimentFields, EveryFieldIsReadFromItsKeyAndRefusedOutsideItsRange) {
              [](const ExperimentConfig& c) -> const FailurePolicy& { return c.policy; });
 }
 
+/// The table's defaults on the robot a config names by default (not a table field: a revision
+/// file sets the robot and the genome's controller rules and ranges).
+ExperimentConfig onDefaultRobot(ExperimentConfig c) {
+  c.robot = resolveRobotRevision(kDefaultRobotRevision);
+  c.genome.ground = c.robot.rules.ground;
+  c.genome.rear_leg_offset_mm = c.robot.rules.rear_leg_offset_mm;
+  c.genome.limits = c.robot.limits;
+  return c;
+}
+
 TEST(ExperimentFields, TheDefaultsAreTheTablesStartingValues) {
   const ExperimentConfig robot =
       parseExperimentConfig("format: " + std::string(kExperimentFormatVersion) + "\n", "t");
-  EXPECT_EQ(robot, experimentDefaults(false));
+  EXPECT_EQ(robot, onDefaultRobot(experimentDefaults(false)));
   const ExperimentConfig zdt = parseExperimentConfig(
       "format: " + std::string(kExperimentFormatVersion) + "\nproblem: zdt1\n", "t");
-  ExperimentConfig expected = experimentDefaults(true);
+  ExperimentConfig expected = onDefaultRobot(experimentDefaults(true));
   expected.problem = "zdt1";
   EXPECT_EQ(zdt, expected);
   EXPECT_EQ(zdt.population, 100);

@@ -100,5 +100,27 @@ TEST(GaitPlanner, RestTargetsStandUnderTheHips) {
   EXPECT_EQ(planner.restTarget(Leg::kBackRight), Eigen::Vector3d(80, 0, -485));
 }
 
+TEST(GaitPlanner, TheRearLegOffsetMovesTheTrailingPairBeforeAReverseWalkMirrorsIt) {
+  // The robot's controller until 2019-09 (BSplineGait::getPosition): y += rearLegOffset on legs
+  // 2 and 3 walking forward, on legs 0 and 1 in reverse, then y = -y in reverse.
+  const ControllerRules rules(GroundHeightRule::thesis(), -30.0);
+  for (WalkDirection direction : {WalkDirection::kForward, WalkDirection::kReverse}) {
+    const GaitPlanner plain(HighLevelGait{}, Morphology{}, GroundHeightRule::thesis(), direction);
+    const GaitPlanner offset(HighLevelGait{}, Morphology{}, rules, direction);
+    const bool reverse = direction == WalkDirection::kReverse;
+    for (double phase : {0.0, 0.3, 0.85}) {
+      for (Leg leg : kAllLegs) {
+        const Eigen::Vector3d a = plain.footTarget(leg, phase);
+        const Eigen::Vector3d b = offset.footTarget(leg, phase);
+        const bool trailing = reverse ? isFrontLeg(leg) : !isFrontLeg(leg);
+        const double expected_dy = trailing ? (reverse ? 30.0 : -30.0) : 0.0;
+        EXPECT_NEAR(b.y() - a.y(), expected_dy, 1e-12) << legCode(leg) << " " << phase;
+        EXPECT_EQ(b.x(), a.x());
+        EXPECT_EQ(b.z(), a.z());
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dyret

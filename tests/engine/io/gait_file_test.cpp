@@ -74,8 +74,9 @@ TEST(GaitFile, PresetsRoundTripThroughEveryFormat) {
     for (GaitFormat format : {GaitFormat::kYaml, GaitFormat::kJson}) {
       EXPECT_EQ(parseGaitFile(formatGaitFile(file, format), name), file) << name;
     }
-    // The robot's configuration carries neither the ground rule nor the provenance.
+    // The robot's configuration carries neither the robot, the ground rule nor the provenance.
     const GaitFile ros = parseGaitFile(formatGaitFile(file, GaitFormat::kDyretRos), name);
+    file.robot.reset();
     file.ground_height.reset();
     file.provenance.reset();
     EXPECT_EQ(ros, file) << name;

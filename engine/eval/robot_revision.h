@@ -1,0 +1,44 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "engine/gait/candidate.h"
+#include "engine/gait/controller_rules.h"
+#include "engine/model/morphology.h"
+#include "engine/model/servo_spec.h"
+#include "engine/sim/sim_config.h"
+
+namespace dyret {
+
+/// One build of the robot as an experiment used it: its URDF, the servo of each joint, the
+/// leg-length ranges, the controller's rules. Read from a revision file (io/robot_revision_file);
+/// the default-constructed value is the library's built-in robot (the bundled URDF, dyret-2019's
+/// servos and ranges, the thesis' ground rule, no rear-leg offset), which is no real revision:
+/// commands always name one.
+struct RobotRevision {
+  std::string name{"built-in"};
+  std::filesystem::path urdf;  ///< empty: the bundled URDF
+  LegServos servos{kDyret2019Servos};
+  MorphologyLimits limits;   ///< the leg extensions this build allows (within the URDF's)
+  double tall_fraction{0.8};  ///< "tall": this fraction of both ranges (the thesis' 80 %)
+  ControllerRules rules;
+  double control_rate_hz{50.0};  ///< how often the controller sends a pose
+  bool operator==(const RobotRevision&) const = default;
+
+  /// The URDF to load: `urdf`, or the bundled one.
+  std::filesystem::path urdfPath() const;
+  /// The shortest and the "tall" body of this build.
+  Morphology tallMorphology() const { return Morphology::fractionOfRange(tall_fraction, limits); }
+  /// A gait on a body walked by this build's controller; `ground` replaces the revision's ground
+  /// rule where a gait file names its own.
+  Candidate candidate(const GaitParams& gait, const Morphology& morphology,
+                      const std::optional<GroundHeightRule>& ground = std::nullopt) const;
+  /// The simulation of this build: its servos and its controller's rate.
+  void applyTo(SimConfig& sim) const {
+    sim.servos = servos;
+    sim.control_rate_hz = control_rate_hz;
+  }
+};
+
+}  // namespace dyret

@@ -1,0 +1,12 @@
+# DyRET from September 2019: the robot of papers P4-P6 and the one the hardware path drives.
+format: dyret-robot/1
+name: dyret-2019
+description: "MX-64 at the coxa, MX-106 at femur and tibia; femur 0-50 mm, tibia 0-95 mm of
+  extension; the controller from 2019-09-09 (no rear-leg offset, ground -487.5 - (femur +
+  tibia) mm)"
+urdf: dyret/dyret.urdf
+servos: {coxa: MX-64, femur: MX-106, tibia: MX-106}
+femur_extension_mm: [0, 50]
+tibia_extension_mm: [0, 95]
+tall_fraction: 0.8
+controller: {ground_height_mm: dyret2019, rear_leg_offset_mm: 0, control_rate_hz: 50}

@@ -1,0 +1,109 @@
+#include "engine/io/robot_revision_file.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/core/error.h"
+#include "engine/core/resource_paths.h"
+
+namespace dyret {
+namespace {
+
+TEST(RobotRevisionFile, TheBundledRevisionsAreTheRobotsOfTheThesis) {
+  const RobotRevision r2018 = resolveRobotRevision("dyret-2018");
+  EXPECT_EQ(r2018.name, "dyret-2018");
+  for (const ServoSpec* servo : r2018.servos) {
+    EXPECT_EQ(servo->name, "MX-64AT");
+  }
+  EXPECT_EQ(r2018.limits.femur, (ExtensionRange{0, 25}));
+  EXPECT_EQ(r2018.limits.tibia, (ExtensionRange{0, 95}));
+  EXPECT_EQ(r2018.rules.ground, GroundHeightRule::thesis());
+  EXPECT_EQ(r2018.rules.rear_leg_offset_mm, -30.0);
+  EXPECT_EQ(r2018.control_rate_hz, 30.0);
+  EXPECT_EQ(r2018.tallMorphology().leg(Leg::kBackLeft), (LegExtension{20.0, 76.0}));
+
+  const RobotRevision r2019 = resolveRobotRevision("dyret-2019");
+  EXPECT_EQ(r2019.servos[0]->name, "MX-64AT");  // the MX-64 is the same motor
+  EXPECT_EQ(r2019.servos[1]->name, "MX-106");
+  EXPECT_EQ(r2019.servos[2]->name, "MX-106");
+  EXPECT_EQ(r2019.limits.femur, (ExtensionRange{0, 50}));
+  EXPECT_EQ(r2019.rules.ground, GroundHeightRule::dyret2019());
+  EXPECT_EQ(r2019.rules.rear_leg_offset_mm, 0.0);
+  EXPECT_EQ(r2019.control_rate_hz, 50.0);
+  EXPECT_EQ(r2019.urdfPath(), r2018.urdfPath());
+}
+
+TEST(RobotRevisionFile, ARevisionSetsTheSimulationsServosAndRate) {
+  SimConfig sim;
+  resolveRobotRevision("dyret-2018").applyTo(sim);
+  EXPECT_EQ(sim.servos[1], &kMx64at);
+  EXPECT_EQ(sim.control_rate_hz, 30.0);
+  const Candidate c = resolveRobotRevision("dyret-2018").candidate(HighLevelGait{}, Morphology{});
+  EXPECT_EQ(c.rear_leg_offset_mm, -30.0);
+  EXPECT_EQ(c.ground, GroundHeightRule::thesis());
+  // A gait file's own ground rule wins.
+  const Candidate own = resolveRobotRevision("dyret-2018")
+                            .candidate(HighLevelGait{}, Morphology{}, GroundHeightRule::fixed(-450));
+  EXPECT_EQ(own.ground, GroundHeightRule::fixed(-450));
+}
+
+std::string revisionText(const std::string& replace, const std::string& with) {
+  std::string text =
+      "format: dyret-robot/1\n"
+      "name: test\n"
+      "urdf: dyret/dyret.urdf\n"
+      "servos: {coxa: MX-64AT, femur: MX-106, tibia: MX-106}\n"
+      "femur_extension_mm: [0, 25]\n"
+      "tibia_extension_mm: [0, 95]\n"
+      "controller: {ground_height_mm: thesis, rear_leg_offset_mm: -30, control_rate_hz: 30}\n";
+  if (!replace.empty()) {
+    const auto at = text.find(replace);
+    EXPECT_NE(at, std::string::npos) << replace;
+    text.replace(at, replace.size(), with);
+  }
+  return text;
+}
+
+TEST(RobotRevisionFile, BadFilesAreRefusedNamingTheLineAndField) {
+  const std::filesystem::path robots = resourceDir() / "robots";
+  EXPECT_NO_THROW(parseRobotRevision(revisionText("", ""), "r.yaml", robots));
+  struct Case {
+    std::string replace, with, message;
+  };
+  const std::vector<Case> cases = {
+      {"dyret-robot/1", "dyret-robot/9", "r.yaml:1: format: unknown format version"},
+      {"femur: MX-106", "femur: MX-28", "r.yaml:4: servos.femur: 'MX-28' is not a servo"},
+      {"[0, 25]", "[0, 60]", "r.yaml:5: femur_extension_mm: [0, 60] mm is outside the URDF's [0, 50]"},
+      {"[0, 95]", "[10, 5]", "r.yaml:6: tibia_extension_mm: [10, 5] is not a range"},
+      {"[0, 95]", "7", "r.yaml:6: tibia_extension_mm: expected [min, max]"},
+      {"ground_height_mm: thesis", "ground_height_mm: flat", "controller.ground_height_mm: expected thesis or dyret2019"},
+      {"rear_leg_offset_mm: -30", "rear_leg_offset_mm: -300", "controller.rear_leg_offset_mm: -300 is outside"},
+      {"control_rate_hz: 30", "control_rate_hz: 0", "controller.control_rate_hz: 0 is outside"},
+      {"urdf: dyret/dyret.urdf", "urdf: nowhere.urdf", "r.yaml:3: urdf:"},
+      {"name: test\n", "name: test\ncolour: red\n", "colour"},
+      {"servos: {coxa: MX-64AT, ", "servos: {", "r.yaml:4: servos.coxa: missing"},
+  };
+  for (const Case& c : cases) {
+    try {
+      parseRobotRevision(revisionText(c.replace, c.with), "r.yaml", robots);
+      ADD_FAILURE() << "accepted: " << c.with;
+    } catch (const ConfigError& error) {
+      EXPECT_NE(std::string(error.what()).find(c.message), std::string::npos)
+          << error.what() << "\n  expected: " << c.message;
+    }
+  }
+}
+
+TEST(RobotRevisionFile, AnUnknownNameSaysWhatIsKnown) {
+  try {
+    resolveRobotRevision("dyret-2017");
+    ADD_FAILURE();
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("--robot: 'dyret-2017' is neither a robot revision "
+                                             "(dyret-2018, dyret-2019) nor a revision file"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace dyret
