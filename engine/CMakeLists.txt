@@ -34,6 +34,7 @@ target_sources(dyret_engine PRIVATE
   io/gait_file.cpp
   io/json_reports.cpp
   io/gait_robot.cpp
+  io/measurements_file.cpp
   io/morphology_option.cpp
   io/robot_revision_file.cpp
   io/strict_yaml.cpp
@@ -51,6 +52,7 @@ target_sources(dyret_engine PRIVATE
   eval/environment_fields.cpp
   eval/evaluation.cpp
   eval/fall_rule.cpp
+  eval/fidelity.cpp
   eval/objectives.cpp
   eval/protocol.cpp
   eval/protocol_runner.cpp

@@ -5,6 +5,7 @@ add_executable(dyret-cli
   ik_command.cpp
   model_command.cpp
   evaluate_command.cpp
+  fidelity_command.cpp
   bench_command.cpp
   hardware_options.cpp
   robot_emulator_command.cpp

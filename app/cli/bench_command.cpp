@@ -14,6 +14,7 @@
 #include "engine/io/experiment_config.h"
 #include "engine/io/json_reports.h"
 #include "engine/io/morphology_option.h"
+#include "engine/io/robot_revision_file.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_session.h"
 
@@ -49,22 +50,22 @@ double engineOverheadSPerEvaluation() {
   return seconds / (64.0 * 32.0);
 }
 
-/// The P2 cells: the base gait on short and tall legs, the extended gait on tall legs, at the
-/// paper's two voltages.
-std::vector<ConvergenceCell> p2Cells() {
-  const MorphologyLimits limits = dyretLimits();
-  const Morphology tall = parseMorphologyOption("tall", limits);  // 80 % of both ranges
+/// The P2 cells on the robot of P2 (dyret-2018): the base gait on short and tall legs, the
+/// extended gait on tall legs, at the paper's two voltages.
+std::vector<ConvergenceCell> p2Cells(const RobotRevision& robot) {
+  const Morphology tall = robot.tallMorphology();  // 80 % of both ranges
   const auto gait = [&](const char* name) {
-    return loadGaitFile(resourceDir() / "gaits" / (std::string(name) + ".yaml"), limits);
+    return loadGaitFile(resourceDir() / "gaits" / (std::string(name) + ".yaml"), robot.limits);
   };
   const GaitFile base = gait("p2-base");
   const GaitFile extended = gait("p2-extended");
   std::vector<ConvergenceCell> cells;
   for (double voltage : {15.0, 10.0}) {
-    cells.push_back({"short, base", Candidate{base.gait, Morphology{}, base.groundRule()}, voltage});
-    cells.push_back({"tall, base", Candidate{base.gait, tall, base.groundRule()}, voltage});
-    cells.push_back(
-        {"tall, extended", Candidate{extended.gait, tall, extended.groundRule()}, voltage});
+    cells.push_back({"short, base", robot.candidate(base.gait, Morphology{}, base.ground_height),
+                     voltage});
+    cells.push_back({"tall, base", robot.candidate(base.gait, tall, base.ground_height), voltage});
+    cells.push_back({"tall, extended", robot.candidate(extended.gait, tall, extended.ground_height),
+                     voltage});
   }
   return cells;
 }
@@ -124,10 +125,12 @@ void registerBenchCommand(CLI::App& app) {
     std::optional<StepConvergence> convergence;
     if (o->convergence_seeds > 0) {
       // The P2 protocol (1.5 m there and back) at the default step and a 4x finer one.
+      const RobotRevision p2_robot = resolveRobotRevision("dyret-2018");
       EvaluationEnvironment noisy;
       noisy.noise.enabled = true;  // the seeds spread the walks as the robot's
+      p2_robot.applyTo(noisy.sim);
       convergence = measureStepConvergence(
-          model, p2Cells(), *findProtocol("p3"), noisy, o->convergence_seeds, 4,
+          model, p2Cells(p2_robot), *findProtocol("p3"), noisy, o->convergence_seeds, 4,
           2, [](const std::string& line) { std::cerr << "bench: convergence: " << line << "\n"; });
     }
     const double overhead_s = engineOverheadSPerEvaluation();

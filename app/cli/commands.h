@@ -20,6 +20,7 @@ void registerIkCommand(CLI::App& app);
 void registerGaitCommands(CLI::App& app);
 void registerEvaluateCommand(CLI::App& app);
 void registerBenchCommand(CLI::App& app);
+void registerFidelityCommand(CLI::App& app);
 void registerRunCommands(CLI::App& app);
 void registerStatisticsCommands(CLI::App& app);
 void registerRobotEmulatorCommand(CLI::App& app);

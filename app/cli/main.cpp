@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   dyret::cli::registerGaitCommands(app);
   dyret::cli::registerEvaluateCommand(app);
   dyret::cli::registerBenchCommand(app);
+  dyret::cli::registerFidelityCommand(app);
   dyret::cli::registerRunCommands(app);
   dyret::cli::registerStatisticsCommands(app);
   dyret::cli::registerRobotEmulatorCommand(app);

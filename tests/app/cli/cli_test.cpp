@@ -200,6 +200,11 @@ TEST(CliEvaluate, PrintsTheJsonKeys) {
 TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
   const auto dir = test::scratchDir("cli-surface");
   std::ofstream(dir / "bad.yaml") << "format: dyret-surface/1\nname: x\nfriction: 9\n";
+  // A 2019 gait on 40 mm femurs: too long for dyret-2018's 0-25 mm.
+  std::string long_femurs = slurp(preset("p2-base"));
+  long_femurs.replace(long_femurs.find("robot: dyret-2018"), 17, "robot: dyret-2019");
+  long_femurs.replace(long_femurs.find("femur_extension_mm: 0"), 21, "femur_extension_mm: 40");
+  std::ofstream(dir / "long-femurs.yaml") << long_femurs;
   const struct {
     std::string args;
     const char* reason;
@@ -212,13 +217,34 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
       {"evaluate " + preset("p2-base") + " --morphology 99,0", "--morphology"},
       {"evaluate " + preset("p2-base") + " --seed -1", "--seed"},
       {"evaluate /nonexistent.yaml", "no such file"},
+      {"evaluate " + preset("p2-base") + " --robot dyret-2017", "--robot: 'dyret-2017'"},
+      {"evaluate " + preset("p2-base") + " --robot dyret-2018 --morphology 40,0",
+       "--morphology"},
+      {"evaluate " + (dir / "long-femurs.yaml").string() + " --robot dyret-2018",
+       "long-femurs.yaml: morphology: femur extension of leg FL is 40 mm, outside [0, 25] mm "
+       "(robot dyret-2018)"},
       {"bench --repeats 0", "--repeats"},
+      {"fidelity /nonexistent.yaml", "no such file"},
+      {"fidelity " + (dir / "bad.yaml").string(), "bad.yaml:2: name: unknown key"},
+      {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() + " --seeds 1",
+       "--seeds"},
   };
   for (const auto& c : cases) {
     const CliRun run = cli(c.args);
     EXPECT_EQ(run.exit_code, 2) << c.args << ": " << run.err;
     EXPECT_NE(run.err.find(c.reason), std::string::npos) << c.args << ": " << run.err;
   }
+}
+
+TEST(CliEvaluate, TheGaitFilesRobotIsWalkedUnlessTold) {
+  const CliRun own = cli("evaluate " + preset("p2-base") + " --deterministic");
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  EXPECT_NE(own.out.find("robot              dyret-2018"), std::string::npos) << own.out;
+  const CliRun told = cli("evaluate " + preset("p2-base") + " --deterministic --robot dyret-2019");
+  ASSERT_EQ(told.exit_code, 0) << told.err;
+  EXPECT_NE(told.out.find("robot              dyret-2019"), std::string::npos) << told.out;
+  // Different servos, rules and rate: a different walk.
+  EXPECT_NE(own.out.substr(own.out.find("speed")), told.out.substr(told.out.find("speed")));
 }
 
 TEST(CliBench, ReportsEveryFigure) {

@@ -1,0 +1,72 @@
+#include "engine/eval/fidelity.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/evaluation_fixtures.h"
+
+namespace dyret {
+namespace {
+
+/// Two cells of one condition: the base and the extended gait on short legs, the extended
+/// measured faster (as on the robot).
+MeasuredWalks twoCells() {
+  MeasuredWalks walks;
+  walks.robot = RobotRevision{};
+  walks.protocol = "p4";
+  MeasuredCell base;
+  base.condition = "carpet";
+  base.label = "base";
+  base.candidate = test::preset("p2-base");
+  base.surface = test::labCarpet().surface;
+  base.voltage_v = 15.0;
+  base.n = 10;
+  base.mean_m_per_min = 3.0;
+  base.min_m_per_min = 2.9;
+  base.max_m_per_min = 3.1;
+  MeasuredCell extended = base;
+  extended.label = "extended";
+  extended.candidate = test::preset("p2-extended");
+  extended.mean_m_per_min = 5.0;
+  extended.min_m_per_min = 4.8;
+  extended.max_m_per_min = 5.2;
+  walks.cells = {base, extended};
+  return walks;
+}
+
+TEST(Fidelity, ComparesEachCellAndEachPairsOrder) {
+  EvaluationEnvironment noisy;
+  noisy.noise.enabled = true;
+  const FidelityReport r = measureFidelity(test::dyretModel(), twoCells(), noisy, 3, 2);
+  ASSERT_EQ(r.cells.size(), 2U);
+  for (const CellFidelity& c : r.cells) {
+    ASSERT_EQ(c.speeds.size(), 3U);
+    EXPECT_LT(c.min, c.max) << c.label << ": the noise seeds spread the walks";
+    EXPECT_DOUBLE_EQ(c.rel_err, (c.mean - c.measured_mean) / c.measured_mean);
+    EXPECT_DOUBLE_EQ(c.spread_ratio, (c.max - c.min) / (c.measured_max - c.measured_min));
+  }
+  ASSERT_EQ(r.pairs.size(), 1U);
+  const PairFidelity& p = r.pairs[0];
+  EXPECT_EQ(p.faster, "extended");
+  EXPECT_EQ(p.slower, "base");
+  EXPECT_FALSE(p.measured_ranges_overlap);
+  EXPECT_EQ(p.simulated_same_order, r.cells[1].mean > r.cells[0].mean);
+  // Three against three, all apart: the smallest two-sided exact p is 0.1 (one pair: no Holm).
+  EXPECT_NEAR(p.p_value, 0.1, 1e-12);
+  EXPECT_EQ(p.p_holm, p.p_value);
+  EXPECT_FALSE(p.significant);
+  EXPECT_EQ(r.worst_abs_rel_err,
+            std::max(std::abs(r.cells[0].rel_err), std::abs(r.cells[1].rel_err)));
+}
+
+TEST(Fidelity, TheFiguresDoNotDependOnTheThreads) {
+  EvaluationEnvironment noisy;
+  noisy.noise.enabled = true;
+  MeasuredWalks walks = twoCells();
+  walks.cells.resize(1);
+  const FidelityReport one = measureFidelity(test::dyretModel(), walks, noisy, 2, 1);
+  const FidelityReport two = measureFidelity(test::dyretModel(), walks, noisy, 2, 2);
+  EXPECT_EQ(one.cells[0].speeds, two.cells[0].speeds);
+}
+
+}  // namespace
+}  // namespace dyret
