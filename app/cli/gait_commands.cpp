@@ -13,6 +13,7 @@
 #include "engine/gait/gait_planner.h"
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
+#include "engine/io/gait_robot.h"
 #include "engine/io/morphology_option.h"
 #include "engine/kinematics/gait_analysis.h"
 #include "engine/model/supply_voltage.h"
@@ -21,14 +22,20 @@ namespace dyret::cli {
 
 namespace {
 
-Morphology morphologyFor(const GaitFile& file, const std::string& option) {
-  return option.empty() ? file.morphology
-                        : parseMorphologyOption(option, dyretLimits(), "--morphology");
+Morphology morphologyFor(const GaitFile& file, const std::string& file_name,
+                         const RobotRevision& robot, const std::string& option) {
+  return option.empty() ? gaitMorphologyOn(robot, file, file_name)
+                        : parseMorphologyOption(option, robot.limits, "--morphology");
 }
 
-void printGait(const GaitFile& file, const Morphology& morphology, const GaitAnalysis& analysis,
-               const std::string& source) {
+constexpr const char* kRobotHelp =
+    "robot revision whose controller rules apply (ground height, rear-leg offset): dyret-2018, "
+    "dyret-2019 or a revision file (default: the gait file's robot, else dyret-2019)";
+
+void printGait(const GaitFile& file, const RobotRevision& robot, const Morphology& morphology,
+               const GaitAnalysis& analysis, const std::string& source) {
   std::printf("gait file      %s\n", source.c_str());
+  std::printf("robot          %s\n", robot.name.c_str());
   std::printf("controller     %s\n", std::string(controllerName(file.gait)).c_str());
   const auto& fields = gaitFields(file.gait);
   for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -37,7 +44,8 @@ void printGait(const GaitFile& file, const Morphology& morphology, const GaitAna
                 std::string(fields[i].unit).c_str());
   }
   std::printf("morphology     femur / tibia extension (mm)\n");
-  const GaitPlanner planner(file.gait, morphology, file.groundRule());
+  const GaitPlanner planner(file.gait, morphology,
+                            robot.candidate(file.gait, morphology, file.ground_height).rules());
   for (Leg leg : kAllLegs) {
     std::printf("  %-3s %8s / %-8s ground height %s mm\n", std::string(legCode(leg)).c_str(),
                 formatNumber(morphology.leg(leg).femur_mm).c_str(),
@@ -112,6 +120,7 @@ void registerGaitCommands(CLI::App& app) {
   struct ShowOptions {
     std::string file;
     std::string morphology;
+    std::string robot;
     double voltage_v = kNominalSupplyV;
     int samples = 1000;
     bool json = false;
@@ -125,6 +134,7 @@ void registerGaitCommands(CLI::App& app) {
   show->add_option("--morphology", show_options->morphology,
                    "override the file's: short, tall, F,T or F,T x 4 (FL, FR, BR, BL)")
       ->check(nonEmpty());
+  show->add_option("--robot", show_options->robot, kRobotHelp)->check(nonEmpty());
   show->add_option("--voltage", show_options->voltage_v, fieldHelp(environmentField("voltage_v")));
   show->add_option("--samples", show_options->samples, "samples per period (8..100000)");
   show->add_flag("--json", show_options->json, "print the analysis as JSON");
@@ -132,14 +142,17 @@ void registerGaitCommands(CLI::App& app) {
     checkField(show_options->voltage_v, environmentField("voltage_v"), "--voltage");
     checkRange(show_options->samples, 8, 100000, "--samples", "");
     const GaitFile file = loadGaitFile(show_options->file, dyretLimits());
-    const Morphology morphology = morphologyFor(file, show_options->morphology);
-    const GaitPlanner planner(file.gait, morphology, file.groundRule());
+    const RobotRevision robot = robotForGait(file, show_options->file, show_options->robot);
+    const Morphology morphology =
+        morphologyFor(file, show_options->file, robot, show_options->morphology);
+    const GaitPlanner planner(file.gait, morphology,
+                              robot.candidate(file.gait, morphology, file.ground_height).rules());
     const GaitAnalysis analysis = analyzeGait(planner, dyretLegGeometries(morphology),
                                               show_options->voltage_v, show_options->samples);
     if (show_options->json) {
       std::cout << gaitAnalysisJson(analysis) << "\n";
     } else {
-      printGait(file, morphology, analysis, show_options->file);
+      printGait(file, robot, morphology, analysis, show_options->file);
     }
   });
 
@@ -147,6 +160,7 @@ void registerGaitCommands(CLI::App& app) {
   struct TrajectoryOptions {
     std::string file;
     std::string morphology;
+    std::string robot;
     int samples = 100;
   };
   auto trajectory_options = std::make_shared<TrajectoryOptions>();
@@ -156,14 +170,19 @@ void registerGaitCommands(CLI::App& app) {
       "(rad; nan where unreachable) at N evenly spaced gait phases");
   trajectory->add_option("file", trajectory_options->file, "gait file")->required();
   trajectory->add_option("--samples", trajectory_options->samples, "phases in [0, 1) (1..100000)");
+  trajectory->add_option("--robot", trajectory_options->robot, kRobotHelp)->check(nonEmpty());
   trajectory->add_option("--morphology", trajectory_options->morphology,
                          "override the file's: short, tall, F,T or F,T x 4")
       ->check(nonEmpty());
   trajectory->callback([trajectory_options] {
     checkRange(trajectory_options->samples, 1, 100000, "--samples", "");
     const GaitFile file = loadGaitFile(trajectory_options->file, dyretLimits());
-    const Morphology morphology = morphologyFor(file, trajectory_options->morphology);
-    const GaitPlanner planner(file.gait, morphology, file.groundRule());
+    const RobotRevision robot =
+        robotForGait(file, trajectory_options->file, trajectory_options->robot);
+    const Morphology morphology =
+        morphologyFor(file, trajectory_options->file, robot, trajectory_options->morphology);
+    const GaitPlanner planner(file.gait, morphology,
+                              robot.candidate(file.gait, morphology, file.ground_height).rules());
     const auto legs = dyretLegGeometries(morphology);
     std::string out = "phase,leg,x_mm,y_mm,z_mm,coxa_rad,femur_rad,tibia_rad\n";
     const int n = trajectory_options->samples;
