@@ -9,10 +9,11 @@
 namespace dyret::hw {
 
 SimulatedRobot::SimulatedRobot(const RobotModel& model, const Surface& surface, double voltage_v,
-                               std::uint64_t noise_seed)
+                               std::uint64_t noise_seed, const LegServos& servos)
     : model_(model), surface_(surface), noise_seed_(noise_seed) {
   config_.extensions_as_joints = true;
   config_.voltage_v = voltage_v;
+  config_.servos = servos;
   steps_per_period_ =
       std::max(1, int(std::lround(1.0 / (config_.control_rate_hz * config_.time_step_s))));
   place({});

@@ -16,8 +16,9 @@ namespace dyret::hw {
 /// protocols; tests drive the supervisor with it directly.
 class SimulatedRobot : public RobotBackend {
  public:
+  /// `servos`: the robot revision's (the hardware path drives dyret-2019).
   SimulatedRobot(const RobotModel& model, const Surface& surface, double voltage_v,
-                 std::uint64_t noise_seed);
+                 std::uint64_t noise_seed, const LegServos& servos = kDyret2019Servos);
   ~SimulatedRobot() override;
 
   std::string name() const override { return "simulation"; }

@@ -428,26 +428,31 @@ void PhysicsWorld::setBasePush(const Eigen::Vector3d& force_n) {
 void PhysicsWorld::step() {
   Impl& d = *impl_;
   const double dt = d.config.time_step_s;
-  const double gain = d.config.servo_position_gain_per_s * dt;  // Bullet's kp is per step
   for (int l = 0; l < 4; ++l) {
     for (int j = 0; j < 3; ++j) {
       btMultiBodyJointMotor& motor = *d.motors[l * 3 + j];
       const int link = d.joint_link[l][j];
       const double speed = d.multibody->getJointVel(link);
-      // The servo's proportional loop: the torque grows with the position error up to the
-      // torque-speed line (a Dynamixel's PWM is P x error), so the legs are compliant near the
-      // target instead of fighting each other through the ground at full torque.
-      const double error =
-          std::abs(d.joint_sign[l][j] * d.targets[l][j] - d.multibody->getJointPos(link));
-      const double max_torque = d.torque_enabled
-                                    ? std::min(d.servos[j].maxTorqueNm(speed),
-                                               d.config.servo_holding_torque_nm +
-                                                   d.config.servo_stiffness_nm_per_rad * error)
-                                    : 0.0;
+      // The servo's own loop: a duty cycle proportional to the position error (outside the
+      // backlash) drives its DC motor, tau = k_t (d V - k_e w) / R = (k_t k_e / R) (w* - w)
+      // with w* = d V / k_e. The joint motor is that: it pushes towards the speed w* with at
+      // most the motor's torque at the present speed, so it never pushes the wrong way and
+      // cannot overshoot w* within a step (an implicit damper, stable at 250 Hz).
+      const double target = d.joint_sign[l][j] * d.targets[l][j];
+      const double error = target - d.multibody->getJointPos(link);
+      const double half_backlash = 0.5 * d.config.servo_backlash_rad;
+      const double engaged = std::copysign(std::max(std::abs(error) - half_backlash, 0.0), error);
+      const double p_gain =
+          j == 0 ? d.config.servo_p_gain_coxa : d.config.servo_p_gain_femur_tibia;
+      const double duty = d.torque_enabled ? positionLoopDuty(engaged, p_gain) : 0.0;
+      const ServoModel& servo = d.servos[j];
+      // Torque off: the bridge is open, no drive and no back-EMF braking.
+      const double max_torque = d.torque_enabled ? std::abs(servo.torqueNm(duty, speed)) : 0.0;
+      d.state.joints[l][j].duty = duty;
       motor.setMaxAppliedImpulse(btScalar(max_torque * dt));
-      motor.setPositionTarget(btScalar(d.joint_sign[l][j] * d.targets[l][j]), btScalar(gain));
-      motor.setVelocityTarget(0, 1);
-      motor.setRhsClamp(btScalar(d.servos[j].noLoadSpeedRadPerS()));
+      motor.setPositionTarget(btScalar(target), 0);
+      motor.setVelocityTarget(btScalar(duty * servo.noLoadSpeedRadPerS()), 1);
+      motor.setRhsClamp(btScalar(2.0 * servo.noLoadSpeedRadPerS()));
       d.state.joints[l][j].max_torque_nm = max_torque;
     }
   }

@@ -19,7 +19,8 @@ struct JointReading {
   double position_rad{0.0};
   double velocity_rad_per_s{0.0};
   double torque_nm{0.0};      ///< what the servo applied during the step
-  double max_torque_nm{0.0};  ///< its limit for that step, from the torque-speed line
+  double max_torque_nm{0.0};  ///< its limit for that step: its motor at the loop's duty and speed
+  double duty{0.0};           ///< the position loop's PWM duty cycle for that step (-1..1)
 };
 
 struct FootReading {

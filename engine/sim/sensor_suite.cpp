@@ -29,11 +29,11 @@ void SensorSuite::update(const PhysicsState& state) {
   for (int l = 0; l < 4; ++l) {
     for (int j = 0; j < 3; ++j) {
       const ServoModel& servo = servos_[j];
-      const double current = servo.currentA(state.joints[l][j].torque_nm);
-      power_w_ += servo.voltageV() * current;
-      const double resistance =
-          servo.voltageV() / std::max(servo.spec().stallCurrentA(servo.voltageV()), 1e-9);
-      thermal_[l][j].advance(current, resistance, dt);
+      const JointReading& joint = state.joints[l][j];
+      power_w_ += servo.electricalPowerW(joint.torque_nm, joint.duty);
+      // Copper losses come from the motor current, not the supply's.
+      thermal_[l][j].advance(servo.motorCurrentA(joint.torque_nm), servo.motor().resistance_ohm,
+                             dt);
       temperatures_c_[l][j] = thermal_[l][j].temperatureC();
     }
   }

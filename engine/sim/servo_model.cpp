@@ -2,28 +2,62 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "engine/core/angles.h"
 
 namespace dyret {
 
-ServoModel::ServoModel(const ServoSpec& spec, double voltage_v)
-    : spec_(&spec),
-      voltage_v_(voltage_v),
-      stall_torque_nm_(spec.stallTorqueNm(voltage_v)),
-      no_load_rad_per_s_(rpmToRadPerSec(spec.noLoadRpm(voltage_v))),
-      torque_constant_nm_per_a_(spec.stallTorqueNm(voltage_v) /
-                                std::max(spec.stallCurrentA(voltage_v), 1e-9)) {}
+namespace {
 
-double ServoModel::maxTorqueNm(double speed_rad_per_s) const {
-  if (no_load_rad_per_s_ <= 0.0) {
-    return 0.0;
-  }
-  return std::max(0.0, stall_torque_nm_ * (1.0 - std::abs(speed_rad_per_s) / no_load_rad_per_s_));
+constexpr double kPulsesPerRad = 4096.0 / (2.0 * std::numbers::pi);
+constexpr double kPwmLimit = 885.0;
+
+}  // namespace
+
+DcMotor fitDcMotor(const ServoSpec& spec) {
+  const auto mean = [](double a, double b) { return 0.5 * (a + b); };
+  DcMotor m;
+  m.resistance_ohm = mean(12.0 / spec.stall_current_a_at_12v, 14.8 / spec.stall_current_a_at_14v8);
+  m.back_emf_v_s_per_rad = mean(12.0 / rpmToRadPerSec(spec.no_load_rpm_at_12v),
+                                14.8 / rpmToRadPerSec(spec.no_load_rpm_at_14v8));
+  m.torque_constant_nm_per_a = mean(spec.stall_torque_nm_at_12v / spec.stall_current_a_at_12v,
+                                    spec.stall_torque_nm_at_14v8 / spec.stall_current_a_at_14v8);
+  return m;
 }
 
-double ServoModel::currentA(double torque_nm) const {
-  return std::abs(torque_nm) / torque_constant_nm_per_a_ + kIdleCurrentA;
+double positionLoopDuty(double error_rad, double p_gain) {
+  const double pwm = (p_gain / 128.0) * error_rad * kPulsesPerRad;
+  return std::clamp(pwm / kPwmLimit, -1.0, 1.0);
+}
+
+ServoModel::ServoModel(const ServoSpec& spec, double voltage_v)
+    : spec_(&spec), voltage_v_(voltage_v), motor_(fitDcMotor(spec)) {}
+
+double ServoModel::torqueNm(double duty, double speed_rad_per_s) const {
+  const double current =
+      (duty * voltage_v_ - motor_.back_emf_v_s_per_rad * speed_rad_per_s) / motor_.resistance_ohm;
+  return motor_.torque_constant_nm_per_a * current;
+}
+
+double ServoModel::maxTorqueNm(double speed_rad_per_s) const {
+  return std::max(0.0, torqueNm(1.0, std::abs(speed_rad_per_s)));
+}
+
+double ServoModel::motorCurrentA(double torque_nm) const {
+  return std::abs(torque_nm) / motor_.torque_constant_nm_per_a;
+}
+
+double ServoModel::supplyCurrentA(double torque_nm, double duty) const {
+  return std::abs(duty) * motorCurrentA(torque_nm) + kIdleCurrentA;
+}
+
+double ServoModel::stallTorqueNm() const {
+  return torqueNm(1.0, 0.0);
+}
+
+double ServoModel::noLoadSpeedRadPerS() const {
+  return voltage_v_ / motor_.back_emf_v_s_per_rad;
 }
 
 std::array<ServoModel, 3> servoModels(const LegServos& servos, double voltage_v) {

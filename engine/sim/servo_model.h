@@ -10,8 +10,25 @@
 
 namespace dyret {
 
-/// A Dynamixel servo at a supply voltage: the torque it can give at a speed, the current and
-/// electrical power it draws for a torque, a first-order temperature estimate.
+/// The DC motor behind a Dynamixel's gearbox, referred to the output shaft: winding resistance,
+/// back-EMF constant and torque constant (the torque constant includes the gear's losses, so it
+/// is below the back-EMF constant). Fitted to the datasheet's stall torque, stall current and
+/// no-load speed at 12 V and 14.8 V: each constant is the mean of its two datasheet values
+/// (R = V / I_stall, k_e = V / w_noload, k_t = tau_stall / I_stall).
+struct DcMotor {
+  double resistance_ohm{0.0};
+  double back_emf_v_s_per_rad{0.0};
+  double torque_constant_nm_per_a{0.0};
+};
+DcMotor fitDcMotor(const ServoSpec& spec);
+
+/// The position loop of a Dynamixel MX (2.0) in position mode: PWM = K_P x error, K_P = P gain
+/// (control table 84) / 128 per pulse of error (4096 pulses a turn), PWM limit 885 = 100 %.
+/// Returns the duty cycle in [-1, 1].
+double positionLoopDuty(double error_rad, double p_gain);
+
+/// A Dynamixel servo at a supply voltage: its DC motor driven by a PWM duty cycle, so the
+/// torque for a given duty, the torque-speed line and the stall torque all follow the supply.
 class ServoModel {
  public:
   /// Idle (standby) current of one servo, A: an estimate, not a datasheet value.
@@ -19,24 +36,30 @@ class ServoModel {
 
   ServoModel(const ServoSpec& spec, double voltage_v);
 
-  /// tau_max(w) = tau_stall(V) (1 - |w| / w_noload(V)), never below 0 (N m).
+  /// Output torque at a duty cycle (-1..1) and shaft speed: k_t (d V - k_e w) / R (N m, signed).
+  double torqueNm(double duty, double speed_rad_per_s) const;
+  /// The most it gives at a speed (full duty towards the motion), never below 0 (N m).
   double maxTorqueNm(double speed_rad_per_s) const;
-  /// |tau| / k_t + idle current, k_t = stall torque / stall current (A).
-  double currentA(double torque_nm) const;
-  /// V * current (W).
-  double electricalPowerW(double torque_nm) const { return voltage_v_ * currentA(torque_nm); }
+  /// Motor current for an output torque: |tau| / k_t (A).
+  double motorCurrentA(double torque_nm) const;
+  /// Current drawn from the supply: the PWM bridge passes the motor current for the duty's
+  /// share of the time, plus the idle current (A).
+  double supplyCurrentA(double torque_nm, double duty) const;
+  /// V x supply current (W).
+  double electricalPowerW(double torque_nm, double duty) const {
+    return voltage_v_ * supplyCurrentA(torque_nm, duty);
+  }
 
-  double stallTorqueNm() const { return stall_torque_nm_; }
-  double noLoadSpeedRadPerS() const { return no_load_rad_per_s_; }
+  double stallTorqueNm() const;
+  double noLoadSpeedRadPerS() const;
   double voltageV() const { return voltage_v_; }
+  const DcMotor& motor() const { return motor_; }
   const ServoSpec& spec() const { return *spec_; }
 
  private:
   const ServoSpec* spec_;
   double voltage_v_;
-  double stall_torque_nm_;
-  double no_load_rad_per_s_;
-  double torque_constant_nm_per_a_;
+  DcMotor motor_;
 };
 
 /// The models of a leg's three servos (coxa, femur, tibia) at a voltage.

@@ -13,15 +13,15 @@ struct SimConfig {
   int solver_iterations{10};
   /// Rate of new foot targets from the gait controller, as on the robot (Hz).
   double control_rate_hz{50.0};
-  /// Servo position loop: the velocity it commands is gain * error, capped at the no-load speed;
-  /// the torque to reach it is limited by the torque-speed line. Per second, so the servo behaves
-  /// the same at any time step.
-  double servo_position_gain_per_s{60.0};
-  /// The torque a servo may use grows with its position error (N m per rad) from a small
-  /// holding torque, as a Dynamixel's PWM is proportional to the error (P gain about 850/128:
-  /// roughly 50 N m/rad on an MX-106), up to its torque-speed line.
-  double servo_stiffness_nm_per_rad{50.0};
-  double servo_holding_torque_nm{0.2};
+  /// The Dynamixel's position P gain (control table 84) as the robot's hardware node writes it:
+  /// 1024 at the coxa, 844 at femur and tibia. The torque a servo gives is its DC motor's at the
+  /// duty P / 128 x error (pulses) / 885 and its speed (ServoModel), so stiffness and strength
+  /// both follow the supply voltage.
+  double servo_p_gain_coxa{1024.0};
+  double servo_p_gain_femur_tibia{844.0};
+  /// Gear backlash (rad): a dead band of this width around the goal in which the motor gives no
+  /// torque. A calibration parameter (the datasheets give none).
+  double servo_backlash_rad{0.0};
   /// Servo supply voltage (V), 10-16.
   double voltage_v{kNominalSupplyV};
   /// The servo of each joint of a leg (coxa, femur, tibia): the robot revision's.

@@ -28,4 +28,24 @@ inline EvaluationEnvironment labCarpet() {
   return environment;
 }
 
+/// A gait the robot cannot follow: 300 mm steps at 2 Hz with the feet 25 ms in the air, on
+/// dyret-2018's tall legs (20 / 76 mm) and rear-leg offset; walked with weakRobotAt10V() it falls.
+inline Candidate unfollowableGait() {
+  HighLevelGait wild;
+  wild.step_length_mm = 300;
+  wild.frequency_hz = 2.0;
+  wild.step_height_mm = 100;
+  wild.lift_duration = 0.05;
+  return Candidate{wild, Morphology::uniform(20.0, 76.0, MorphologyLimits{}), {}, -30.0};
+}
+
+/// Lab carpet at 10 V with dyret-2018's servos (MX-64AT everywhere) and pose rate.
+inline EvaluationEnvironment weakRobotAt10V() {
+  EvaluationEnvironment environment = labCarpet();
+  environment.voltage_v = 10.0;
+  environment.sim.servos = {&kMx64at, &kMx64at, &kMx64at};
+  environment.sim.control_rate_hz = 30.0;
+  return environment;
+}
+
 }  // namespace dyret::test

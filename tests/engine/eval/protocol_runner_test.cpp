@@ -1,7 +1,8 @@
-// The simulated evaluation gives the same bits through the protocol runner as the evaluation
-// loop it replaced: the digests below were taken from that loop (commit b99c33b) and cover
+// The simulated evaluation gives the same bits, whatever is refactored: digests of every field of
 // walks there and back, the forward-axis protocol, a fall, a low voltage, rough ground with the
-// raw samples kept, and the observer's calls.
+// raw samples kept, and the observer's calls. First taken from the evaluation loop the protocol
+// runner replaced (commit b99c33b, equal through the runner); retaken on purpose when the servo
+// model became the Dynamixel's position loop driving a DC motor (a change of physics).
 #include <gtest/gtest.h>
 
 
@@ -25,13 +26,6 @@ struct GoldenCase {
   std::uint64_t digest;
 };
 
-Candidate fallingGait() {
-  HighLevelGait wild;
-  wild.step_length_mm = 300;
-  wild.frequency_hz = 2.0;
-  wild.step_height_mm = 100;
-  return Candidate{wild, Morphology{}, {}};
-}
 
 EvaluationEnvironment at(double voltage_v) {
   EvaluationEnvironment e = labCarpet();
@@ -57,11 +51,11 @@ Candidate baseOnBuiltInTallLegs() {
 
 TEST(ProtocolRunner, SimulatedEvaluationsGiveTheSameBitsAsBefore) {
   const std::vector<GoldenCase> cases = {
-      {"p2-base p3", preset("p2-base"), "p3", labCarpet(), 1, 0xadcd930da14dcd39ULL},
-      {"p2-base-tall p4", baseOnBuiltInTallLegs(), "p4", labCarpet(), 3, 0x084f6287dbfb7ee2ULL},
-      {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0x2a9b49723a0a7f4bULL},
-      {"falling p3", fallingGait(), "p3", labCarpet(), 1, 0x153b604ded2a8c3dULL},
-      {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5, 0x9dd1f2d8772569a7ULL},
+      {"p2-base p3", preset("p2-base"), "p3", labCarpet(), 1, 0x94db4c02ef928a55ULL},
+      {"p2-base-tall p4", baseOnBuiltInTallLegs(), "p4", labCarpet(), 3, 0x767b63ee4ce3d4ceULL},
+      {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0xf45fbad10b405a21ULL},
+      {"falling p3", test::unfollowableGait(), "p3", test::weakRobotAt10V(), 1, 0x0e22d4dcb458b4b6ULL},
+      {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5, 0x8fca442fcdc6471dULL},
   };
   for (const GoldenCase& c : cases) {
     int observed = 0;

@@ -1,9 +1,9 @@
 // A supervised evaluation of the simulated robot, operator scripted, through the protocol runner:
-// a scored walk there and back gives the same bits as the supervisor's own walk loop it replaced
-// (digest taken from that loop, commit b99c33b). A fall (p2-extended at 10 V, scored as fallen
-// after one retry) differs from that loop on purpose: the fall rule now reads every IMU sample of
-// a period, not only its last, so the first fall is seen one sample earlier (0.60 rad at 1.41 s
-// instead of 0.66), and its reason says when and where; the digest was retaken then.
+// a scored walk there and back, and a fall retried once then scored as fallen, give the same bits
+// whatever is refactored. The walk's digest was first taken from the supervisor's own walk loop
+// the runner replaced (commit b99c33b); both were retaken on purpose when the servo model became
+// the Dynamixel's position loop driving a DC motor (a change of physics), and the fall is now an
+// unfollowable gait on dyret-2018's servos at 10 V (the P2 extended gait no longer falls there).
 #include "engine/hw/supervisor.h"
 
 #include <gtest/gtest.h>
@@ -24,9 +24,10 @@ struct Supervised {
 };
 
 Supervised superviseInSimulation(const Candidate& candidate, const char* protocol,
-                                 double voltage_v = kNominalSupplyV) {
+                                 double voltage_v = kNominalSupplyV,
+                                 const LegServos& servos = kDyret2019Servos) {
   const RobotModel& model = test::dyretModel();
-  SimulatedRobot robot(model, *findSurfacePreset("lab-carpet"), voltage_v, 4);
+  SimulatedRobot robot(model, *findSurfacePreset("lab-carpet"), voltage_v, 4, servos);
   ScriptedOperator op;
   op.setEcho(false);
   SupervisorOptions options;
@@ -63,18 +64,25 @@ TEST(Supervisor, AScoredWalkThereAndBackGivesTheSameBitsAsBefore) {
   EXPECT_GT(s.result.speed_m_per_min, 1.0);
   EXPECT_EQ(s.events.front(), "attempt: attempt 1 started");
   EXPECT_EQ(s.events.back().rfind("scored: speed ", 0), 0U) << s.events.back();
-  EXPECT_EQ(digest(s), 0x8628a6eb5eb87fb4ULL) << std::hex << digest(s);
+  EXPECT_EQ(digest(s), 0xcb0526c5f80085a4ULL) << std::hex << digest(s);
 }
 
 TEST(Supervisor, AFallIsRetriedThenScoredAsFallenWithTheSameBitsAsBefore) {
-  const Supervised s = superviseInSimulation(test::preset("p2-extended"), "p3", 10.0);
+  Candidate unfollowable = test::unfollowableGait();
+  unfollowable.morphology = Morphology{};  // no leg-length step before the walk
+  const Supervised s =
+      superviseInSimulation(unfollowable, "p3", 10.0, test::weakRobotAt10V().sim.servos);
   ASSERT_EQ(s.result.status, EvaluationStatus::kFell) << s.result.reason;
   EXPECT_DOUBLE_EQ(s.result.stability, -1.0);
   EXPECT_EQ(s.result.reason.rfind("tilted ", 0), 0U) << s.result.reason;
   EXPECT_NE(s.result.reason.find(" s while settling"), std::string::npos) << s.result.reason;
-  ASSERT_EQ(s.transcript.size(), 2U);
-  EXPECT_EQ(s.transcript[0].rfind("after_fall: retry", 0), 0U) << s.transcript[0];
-  EXPECT_EQ(digest(s), 0x2a9cd6beff1cea14ULL) << std::hex << digest(s);
+  // The operator is asked to start, then after each fall: retry once, then score it fallen.
+  ASSERT_EQ(s.transcript.size(), 3U);
+  EXPECT_EQ(s.transcript[0].rfind("ready: ", 0), 0U) << s.transcript[0];
+  EXPECT_EQ(s.transcript[1].rfind("after_fall: retry (tilted ", 0), 0U) << s.transcript[1];
+  EXPECT_NE(s.transcript[1].find("while walking forward"), std::string::npos) << s.transcript[1];
+  EXPECT_EQ(s.transcript[2].rfind("after_fall: fallen", 0), 0U) << s.transcript[2];
+  EXPECT_EQ(digest(s), 0xdbe956d55cffa074ULL) << std::hex << digest(s);
 }
 
 }  // namespace
