@@ -32,6 +32,8 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(RSVG REQUIRED librsvg-2.0 cairo)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
+# Derivative-free optimisation for `dyret-cli calibrate` (Nelder-Mead).
+find_package(NLopt 2.7 REQUIRED)
 
 # Recorded in every run's manifest.
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"

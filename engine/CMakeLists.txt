@@ -33,6 +33,7 @@ target_sources(dyret_engine PRIVATE
   io/dyret_ros_format.cpp
   io/gait_file.cpp
   io/json_reports.cpp
+  io/calibration_file.cpp
   io/gait_robot.cpp
   io/measurements_file.cpp
   io/morphology_option.cpp
@@ -51,6 +52,8 @@ target_sources(dyret_engine PRIVATE
   eval/batch_evaluator.cpp
   eval/environment_fields.cpp
   eval/evaluation.cpp
+  eval/calibration.cpp
+  eval/calibration_fit.cpp
   eval/fall_rule.cpp
   eval/fidelity.cpp
   eval/objectives.cpp
@@ -107,7 +110,7 @@ target_sources(dyret_engine PRIVATE
 target_include_directories(dyret_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyret_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET Threads::Threads SQLite::SQLite3 ${CMAKE_DL_LIBS})
+  PRIVATE urdfdom::urdfdom_model yaml-cpp nlohmann_json::nlohmann_json PkgConfig::BULLET Threads::Threads SQLite::SQLite3 NLopt::nlopt ${CMAKE_DL_LIBS})
 # librsvg and cairo: their headers only (engine/raster loads them when a PNG is drawn).
 target_include_directories(dyret_engine PRIVATE ${RSVG_INCLUDE_DIRS})
 target_compile_definitions(dyret_engine PRIVATE

@@ -26,6 +26,7 @@ packages=(
   cmake g++ make pkg-config
   libgtest-dev googletest
   libeigen3-dev libbullet-dev liburdfdom-dev libyaml-cpp-dev libsqlite3-dev libcli11-dev nlohmann-json3-dev librsvg2-dev
+  libnlopt-dev
 )
 if [[ "$build_gui" == "ON" ]]; then
   packages+=(

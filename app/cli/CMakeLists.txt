@@ -6,6 +6,7 @@ add_executable(dyret-cli
   model_command.cpp
   evaluate_command.cpp
   fidelity_command.cpp
+  calibrate_command.cpp
   bench_command.cpp
   hardware_options.cpp
   robot_emulator_command.cpp

@@ -21,6 +21,7 @@ void registerGaitCommands(CLI::App& app);
 void registerEvaluateCommand(CLI::App& app);
 void registerBenchCommand(CLI::App& app);
 void registerFidelityCommand(CLI::App& app);
+void registerCalibrateCommand(CLI::App& app);
 void registerRunCommands(CLI::App& app);
 void registerStatisticsCommands(CLI::App& app);
 void registerRobotEmulatorCommand(CLI::App& app);

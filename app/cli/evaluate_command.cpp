@@ -14,6 +14,7 @@
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
 #include "engine/io/morphology_option.h"
+#include "engine/io/calibration_file.h"
 #include "engine/io/gait_robot.h"
 #include "engine/io/surface_file.h"
 #include "engine/model/supply_voltage.h"
@@ -25,6 +26,7 @@ void registerEvaluateCommand(CLI::App& app) {
   struct Options {
     std::string file;
     std::string robot;
+    std::string calibration;
     std::string morphology;
     std::string surface = "lab-carpet";
     double voltage_v = kNominalSupplyV;
@@ -45,6 +47,8 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->add_option("--robot", o->robot,
                   "robot revision: dyret-2018, dyret-2019 or a revision file (default: the gait "
                   "file's robot, else dyret-2019)")
+      ->check(nonEmpty());
+  cmd->add_option("--calibration", o->calibration, "calibration file (from calibrate) to apply")
       ->check(nonEmpty());
   cmd->add_option("--morphology", o->morphology,
                   "override the file's: short, tall, F,T or F,T x 4")
@@ -90,6 +94,9 @@ void registerEvaluateCommand(CLI::App& app) {
     environment.sim.time_step_s = o->time_step_s;
     environment.strict_reachability = o->strict_reach;
     environment.noise.enabled = !o->deterministic;
+    if (!o->calibration.empty()) {
+      applyCalibration(loadCalibration(o->calibration), environment);
+    }
     const EvaluationResult result = evaluateInSimulation(model, candidate, *protocol, environment,
                                                          static_cast<std::uint64_t>(o->seed));
     if (o->json) {

@@ -8,6 +8,7 @@
 #include "app/cli/commands.h"
 #include "engine/core/format.h"
 #include "engine/eval/fidelity.h"
+#include "engine/io/calibration_file.h"
 #include "engine/io/measurements_file.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/sim/sim_fields.h"
@@ -84,6 +85,7 @@ void printTable(const FidelityReport& r) {
 void registerFidelityCommand(CLI::App& app) {
   struct Options {
     std::string file;
+    std::string calibration;
     int seeds = 10;
     int threads = 2;
     double time_step_s = SimConfig{}.time_step_s;
@@ -99,6 +101,8 @@ void registerFidelityCommand(CLI::App& app) {
   cmd->add_option("measurements", o->file, "measured walks (format: dyret-measurements/1)")
       ->required();
   cmd->add_option("--seeds", o->seeds, "re-evaluations per cell (2..100)");
+  cmd->add_option("--calibration", o->calibration, "calibration file (from calibrate) to apply")
+      ->check(nonEmpty());
   cmd->add_option("--threads", o->threads, "evaluation threads (1..256)");
   cmd->add_option("--time-step", o->time_step_s, fieldHelp(*findField(simFields(), "time_step_s")));
   cmd->add_flag("--deterministic", o->deterministic,
@@ -108,11 +112,18 @@ void registerFidelityCommand(CLI::App& app) {
     checkRange(o->seeds, 2, 100, "--seeds", "");
     checkRange(o->threads, 1, 256, "--threads", "");
     checkField(o->time_step_s, *findField(simFields(), "time_step_s"), "--time-step");
-    const MeasuredWalks walks = loadMeasurements(o->file);
+    MeasuredWalks walks = loadMeasurements(o->file);
     const RobotModel model = loadRobotModel(walks.robot.urdfPath());
     EvaluationEnvironment environment;
     environment.sim.time_step_s = o->time_step_s;
     environment.noise.enabled = !o->deterministic;
+    if (!o->calibration.empty()) {
+      const Calibration calibration = loadCalibration(o->calibration);
+      for (MeasuredCell& cell : walks.cells) {
+        applyCalibration(calibration, cell.surface);
+      }
+      applyCalibration(calibration, environment.sim);
+    }
     const FidelityReport report =
         measureFidelity(model, walks, environment, o->seeds, o->threads,
                         [](const std::string& line) { std::cerr << "fidelity: " << line << "\n"; });

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   dyret::cli::registerEvaluateCommand(app);
   dyret::cli::registerBenchCommand(app);
   dyret::cli::registerFidelityCommand(app);
+  dyret::cli::registerCalibrateCommand(app);
   dyret::cli::registerRunCommands(app);
   dyret::cli::registerStatisticsCommands(app);
   dyret::cli::registerRobotEmulatorCommand(app);

@@ -40,4 +40,23 @@ std::string excerpt(const std::string& value, std::size_t max) {
   return value.substr(0, max) + "...";
 }
 
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw ConfigError(path.string() + ": cannot be written");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw ConfigError(path.string() + ": cannot be written");
+  }
+}
+
 }  // namespace dyret

@@ -17,6 +17,10 @@ inline constexpr std::size_t kMaxInputFileBytes = 4u << 20;
 std::optional<std::string> readWholeFile(const std::filesystem::path& path,
                                          std::size_t max_bytes = kMaxInputFileBytes);
 
+/// Writes `text` beside `path`, then renames it there, so a failed write never leaves half a
+/// file. @throws ConfigError "<path>: cannot be written"
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
 /// At most `max` characters of a value, for echoing it in a message ("..." when cut).
 std::string excerpt(const std::string& value, std::size_t max = 60);
 

@@ -413,22 +413,7 @@ std::string formatGaitFile(const GaitFile& file, GaitFormat format) {
 }
 
 void saveGaitFile(const GaitFile& file, const std::filesystem::path& path, GaitFormat format) {
-  const std::string text = formatGaitFile(file, format);
-  // Write beside the target, then rename, so a failed write never leaves half a file.
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) {
-      throw ConfigError(path.string() + ": cannot be written");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw ConfigError(path.string() + ": cannot be written");
-  }
+  writeFileAtomically(path, formatGaitFile(file, format));
 }
 
 }  // namespace dyret

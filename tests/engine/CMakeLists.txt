@@ -31,7 +31,8 @@ dyret_add_gtest(engine_io_tests SOURCES
   io/gait_file_fuzz_test.cpp
   io/morphology_option_test.cpp
   io/robot_revision_file_test.cpp
-  io/measurements_file_test.cpp)
+  io/measurements_file_test.cpp
+  io/calibration_file_test.cpp)
 
 dyret_add_gtest(engine_sim_tests SOURCES
   sim/imu_model_test.cpp
@@ -48,6 +49,7 @@ dyret_add_gtest(engine_eval_tests SOURCES
   eval/protocol_runner_test.cpp
   eval/step_convergence_test.cpp
   eval/fidelity_test.cpp
+  eval/calibration_fit_test.cpp
   eval/protocol_test.cpp)
 
 dyret_add_gtest(engine_eval_memory_tests LABELS slow SOURCES

@@ -225,6 +225,13 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
        "(robot dyret-2018)"},
       {"bench --repeats 0", "--repeats"},
       {"fidelity /nonexistent.yaml", "no such file"},
+      {"evaluate " + preset("p2-base") + " --calibration /nonexistent.yaml", "no such file"},
+      {"calibrate " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
+           " --fit gravity --out " + (dir / "c.yaml").string(),
+       "--fit: 'gravity'"},
+      {"calibrate " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
+           " --out " + (dir / "c.yaml").string() + " --evaluations 0",
+       "--evaluations"},
       {"fidelity " + (dir / "bad.yaml").string(), "bad.yaml:2: name: unknown key"},
       {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() + " --seeds 1",
        "--seeds"},
