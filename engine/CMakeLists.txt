@@ -56,6 +56,7 @@ target_sources(dyret_engine PRIVATE
   eval/calibration_fit.cpp
   eval/fall_rule.cpp
   eval/fidelity.cpp
+  eval/measured_walks.cpp
   eval/objectives.cpp
   eval/protocol.cpp
   eval/protocol_runner.cpp

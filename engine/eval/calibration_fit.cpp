@@ -9,7 +9,6 @@
 
 #include "engine/core/error.h"
 #include "engine/core/format.h"
-#include "engine/eval/batch_evaluator.h"
 
 namespace dyret {
 
@@ -91,24 +90,22 @@ struct Objective {
 };
 
 double objective(unsigned n, const double* x, Objective& o) {
-  {
-    const Calibration c = calibrationAt(o.variables, std::vector<double>(x, x + n), o.base);
-    const double loss = calibrationLoss(*o.model, *o.walks, *o.environment, c, o.options->seeds,
-                                        o.options->threads);
-    ++o.evaluations;
-    if (loss < o.best_loss) {
-      o.best_loss = loss;
-      o.best = c;
-    }
-    if (*o.progress) {
-      std::string line = "step " + std::to_string(o.evaluations) + ": loss " + formatFixed(loss, 4);
-      for (unsigned i = 0; i < n; ++i) {
-        line += ", " + o.variables[i].name() + " " + formatNumber(o.variables[i].value(x[i]));
-      }
-      (*o.progress)(line);
-    }
-    return loss;
+  const Calibration c = calibrationAt(o.variables, std::vector<double>(x, x + n), o.base);
+  const double loss = calibrationLoss(*o.model, *o.walks, *o.environment, c, o.options->seeds,
+                                      o.options->threads);
+  ++o.evaluations;
+  if (loss < o.best_loss) {
+    o.best_loss = loss;
+    o.best = c;
   }
+  if (*o.progress) {
+    std::string line = "step " + std::to_string(o.evaluations) + ": loss " + formatFixed(loss, 4);
+    for (unsigned i = 0; i < n; ++i) {
+      line += ", " + o.variables[i].name() + " " + formatNumber(o.variables[i].value(x[i]));
+    }
+    (*o.progress)(line);
+  }
+  return loss;
 }
 
 /// NLopt is C: an exception must not cross it. The callback keeps it and stops the run.
@@ -135,21 +132,12 @@ std::optional<CalibrationParameter> parseCalibrationParameter(const std::string&
 double calibrationLoss(const RobotModel& model, const MeasuredWalks& walks,
                        const EvaluationEnvironment& environment, const Calibration& calibration,
                        int seeds, int threads) {
-  const EvaluationProtocol& protocol = *findProtocol(walks.protocol);
   double loss = 0.0;
   for (const MeasuredCell& cell : walks.cells) {
-    EvaluationEnvironment e = environment;
-    walks.robot.applyTo(e.sim);
-    e.surface = cell.surface;
-    e.voltage_v = cell.voltage_v;
-    applyCalibration(calibration, e);
-    std::vector<BatchItem> batch;
-    for (int s = 0; s < seeds; ++s) {
-      batch.push_back({cell.candidate, static_cast<std::uint64_t>(s + 1)});
-    }
     double sum = 0.0;
     int falls = 0;
-    for (const EvaluationResult& r : evaluateBatch(model, batch, protocol, e, threads)) {
+    for (const EvaluationResult& r :
+         walkMeasuredCell(model, walks, cell, environment, seeds, threads, &calibration)) {
       sum += r.speed_m_per_min;
       falls += r.status == EvaluationStatus::kFell ? 1 : 0;
     }

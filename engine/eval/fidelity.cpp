@@ -4,22 +4,15 @@
 #include <map>
 
 #include "engine/core/format.h"
-#include "engine/eval/batch_evaluator.h"
 #include "engine/stats/nonparametric.h"
 
 namespace dyret {
 
 namespace {
 
-CellFidelity walkCell(const RobotModel& model, const MeasuredCell& cell,
-                      const EvaluationProtocol& protocol, EvaluationEnvironment environment,
+CellFidelity walkCell(const RobotModel& model, const MeasuredWalks& walks,
+                      const MeasuredCell& cell, const EvaluationEnvironment& environment,
                       int seeds, int threads) {
-  environment.surface = cell.surface;
-  environment.voltage_v = cell.voltage_v;
-  std::vector<BatchItem> batch;
-  for (int s = 0; s < seeds; ++s) {
-    batch.push_back({cell.candidate, static_cast<std::uint64_t>(s + 1)});
-  }
   CellFidelity f;
   f.condition = cell.condition;
   f.label = cell.label;
@@ -27,7 +20,8 @@ CellFidelity walkCell(const RobotModel& model, const MeasuredCell& cell,
   f.measured_mean = cell.mean_m_per_min;
   f.measured_min = cell.min_m_per_min;
   f.measured_max = cell.max_m_per_min;
-  for (const EvaluationResult& r : evaluateBatch(model, batch, protocol, environment, threads)) {
+  for (const EvaluationResult& r :
+       walkMeasuredCell(model, walks, cell, environment, seeds, threads)) {
     f.speeds.push_back(r.speed_m_per_min);
     f.falls += r.status == EvaluationStatus::kFell ? 1 : 0;
   }
@@ -50,11 +44,8 @@ FidelityReport measureFidelity(const RobotModel& model, const MeasuredWalks& wal
   report.source = walks.source;
   report.robot = walks.robot.name;
   report.seeds = seeds;
-  EvaluationEnvironment base = environment;
-  walks.robot.applyTo(base.sim);
-  const EvaluationProtocol& protocol = *findProtocol(walks.protocol);
   for (const MeasuredCell& cell : walks.cells) {
-    report.cells.push_back(walkCell(model, cell, protocol, base, seeds, threads));
+    report.cells.push_back(walkCell(model, walks, cell, environment, seeds, threads));
     const CellFidelity& f = report.cells.back();
     report.worst_abs_rel_err = std::max(report.worst_abs_rel_err, std::abs(f.rel_err));
     if (progress) {

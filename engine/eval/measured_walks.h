@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/eval/robot_revision.h"
 
@@ -29,5 +30,14 @@ struct MeasuredWalks {
   std::string protocol{"p3"};
   std::vector<MeasuredCell> cells;
 };
+
+/// One cell walked `seeds` times (noise seeds 1..seeds) by the walks' protocol on `environment`
+/// with the robot's servos and rate, the cell's surface and voltage, and `calibration` on top
+/// when given. The results do not depend on `threads`.
+std::vector<EvaluationResult> walkMeasuredCell(const RobotModel& model, const MeasuredWalks& walks,
+                                               const MeasuredCell& cell,
+                                               EvaluationEnvironment environment, int seeds,
+                                               int threads,
+                                               const Calibration* calibration = nullptr);
 
 }  // namespace dyret
