@@ -7,6 +7,8 @@
 #include <QLabel>
 #include <QSlider>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <functional>
 
 #include "engine/gait/gait_fields.h"
 
@@ -14,6 +16,49 @@ namespace dyret {
 
 namespace {
 constexpr int kSteps = 1000;
+
+/// A spin box that takes what is typed when Enter is pressed or focus leaves; a value out of
+/// range is then clamped to the nearest bound and says so (clamped()).
+class CommittingSpinBox : public QDoubleSpinBox {
+ public:
+  using QDoubleSpinBox::QDoubleSpinBox;
+  std::function<void(double typed, double used)> clamped;
+
+  // A number out of range may be typed (it is clamped on commit, with a note); the base class
+  // would refuse the keystroke silently.
+  QValidator::State validate(QString& input, int& pos) const override {
+    const QValidator::State state = QDoubleSpinBox::validate(input, pos);
+    if (state != QValidator::Invalid)
+      return state;
+    bool ok = false;
+    QString number = input;
+    locale().toDouble(number.remove(prefix()).remove(suffix()).trimmed(), &ok);
+    return ok ? QValidator::Intermediate : QValidator::Invalid;
+  }
+
+  void fixup(QString& input) const override {
+    QString number = input;
+    number.remove(prefix()).remove(suffix());
+    bool ok = false;
+    const double typed = locale().toDouble(number.trimmed(), &ok);
+    if (ok && (typed < minimum() || typed > maximum())) {
+      const double used = std::clamp(typed, minimum(), maximum());
+      input = textFromValue(used);
+      if (clamped)
+        clamped(typed, used);
+      return;
+    }
+    QDoubleSpinBox::fixup(input);
+  }
+};
+
+QString unitSuffix(const GaitField& f) {
+  if (f.key == "lift_duration")
+    return " of period";
+  if (f.unit.empty())
+    return " ×";
+  return " " + QString::fromUtf8(f.unit.data(), int(f.unit.size()));
+}
 
 int toSlider(const GaitField& f, double v) {
   return int(std::lround((v - f.min) / (f.max - f.min) * kSteps));
@@ -32,6 +77,8 @@ GaitPanel::GaitPanel(QWidget* parent)
   complexity_->setRange(0, 100);
   complexity_->setValue(50);
   complexity_->setObjectName("complexity");
+  complexity_->setToolTip(tr("Complexity of the variable-complexity controller's foot path "
+                             "(0-100 %%); the high-level controller has none"));
   auto* layout = new QVBoxLayout(this);
   auto* top = new QFormLayout;
   top->addRow(tr("Controller"), controller_);
@@ -41,6 +88,12 @@ GaitPanel::GaitPanel(QWidget* parent)
   fields_layout_ = new QFormLayout(fields_widget_);
   fields_layout_->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(fields_widget_);
+  note_ = new QLabel(this);
+  note_->setObjectName("note");
+  note_->setWordWrap(true);
+  note_->setStyleSheet("color: #b9770e;");
+  note_->hide();
+  layout->addWidget(note_);
   layout->addStretch(1);
 
   connect(controller_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
@@ -49,6 +102,7 @@ GaitPanel::GaitPanel(QWidget* parent)
       return;
     }
     gait_ = high ? GaitParams{HighLevelGait{}} : GaitParams{VariableComplexityGait{}};
+    last_edited_ = "controller";
     rebuild();
     emit gaitChanged(gait_);
   });
@@ -86,6 +140,7 @@ void GaitPanel::rebuild() {
   }
   sliders_.clear();
   spins_.clear();
+  help_.clear();
   const auto& fields = gaitFields(gait_);
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const GaitField& f = fields[i];
@@ -95,13 +150,32 @@ void GaitPanel::rebuild() {
     auto* slider = new QSlider(Qt::Horizontal, row);
     slider->setRange(0, kSteps);
     slider->setObjectName(QString::fromStdString(f.path()));
-    auto* spin = new QDoubleSpinBox(row);
+    auto* spin = new CommittingSpinBox(row);
     spin->setRange(f.min, f.max);
     spin->setDecimals(f.unit == "mm" ? 1 : 3);
     spin->setSingleStep((f.max - f.min) / 100.0);
-    spin->setSuffix(f.unit.empty() ? QString()
-                                   : " " + QString::fromUtf8(f.unit.data(), int(f.unit.size())));
-    spin->setMinimumWidth(105);
+    spin->setSuffix(unitSuffix(f));
+    spin->setMinimumWidth(125);
+    spin->setObjectName(QString::fromStdString(f.path()) + "_value");
+    // Typing "1.2" gives 1.2 Hz: the value is taken on Enter or when focus leaves, not per key.
+    spin->setKeyboardTracking(false);
+    spin->setCorrectionMode(QAbstractSpinBox::CorrectToNearestValue);
+    const QString label = QString::fromUtf8(f.label.data(), int(f.label.size()));
+    spin->clamped = [this, label, suffix = unitSuffix(f)](double typed, double used) {
+      showNote(tr("%1: %2 is out of range; set to %3%4")
+                   .arg(label)
+                   .arg(typed)
+                   .arg(used)
+                   .arg(suffix));
+    };
+    const QString help = tr("%1: %2.\nRange %3 to %4%5.")
+                             .arg(label, QString::fromUtf8(f.meaning.data(), int(f.meaning.size())))
+                             .arg(f.min)
+                             .arg(f.max)
+                             .arg(unitSuffix(f));
+    slider->setToolTip(help);
+    spin->setToolTip(help);
+    help_.push_back(help);
     slider->setValue(toSlider(f, gaitFieldValue(gait_, i)));
     spin->setValue(gaitFieldValue(gait_, i));
     h->addWidget(slider, 1);
@@ -124,6 +198,7 @@ void GaitPanel::rebuild() {
 }
 
 void GaitPanel::fieldEdited(std::size_t index, double value) {
+  last_edited_ = QString::fromStdString(gaitFields(gait_)[index].path());
   setGaitFieldValue(gait_, index, value);
   updating_ = true;
   const GaitField& f = gaitFields(gait_)[index];
@@ -133,7 +208,8 @@ void GaitPanel::fieldEdited(std::size_t index, double value) {
   emit gaitChanged(gait_);
 }
 
-void GaitPanel::markProblems(const std::set<std::string>& paths) {
+void GaitPanel::markProblems(const std::set<std::string>& paths,
+                             const std::map<std::string, std::string>& reasons) {
   const auto& fields = gaitFields(gait_);
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const bool bad =
@@ -141,7 +217,29 @@ void GaitPanel::markProblems(const std::set<std::string>& paths) {
     sliders_[i]->setStyleSheet(bad ? "QSlider::handle:horizontal { background: #d03030; }"
                                    : QString());
     spins_[i]->setStyleSheet(bad ? "color: #d03030;" : QString());
+    // A red mark says which check failed, with its numbers, above the parameter's help.
+    QString tip = help_[i];
+    if (bad) {
+      auto reason = reasons.find(fields[i].path());
+      if (reason == reasons.end())
+        reason = reasons.find(std::string(fields[i].key));
+      tip = (reason != reasons.end() ? QString::fromStdString(reason->second)
+                                     : tr("This parameter is part of a failed check (Feasibility)")) +
+            "\n\n" + tip;
+    }
+    sliders_[i]->setToolTip(tip);
+    spins_[i]->setToolTip(tip);
   }
+}
+
+void GaitPanel::showNote(const QString& text) {
+  note_->setText(text);
+  note_->setVisible(!text.isEmpty());
+  emit note(text);
+}
+
+QString GaitPanel::noteText() const {
+  return note_->isHidden() ? QString() : note_->text();
 }
 
 QSlider* GaitPanel::slider(const std::string& path) const {

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <QString>
 #include <QWidget>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QSlider;
 class QFormLayout;
+class QLabel;
 
 namespace dyret {
 
@@ -26,8 +29,13 @@ class GaitPanel : public QWidget {
   void setGait(const GaitParams& gait);
   const GaitParams& gait() const { return gait_; }
   double complexity() const;
-  /// Field paths (e.g. "frequency_hz") to show in red.
-  void markProblems(const std::set<std::string>& paths);
+  /// Field paths (e.g. "frequency_hz") to show in red; `reasons` (by path) go in their tooltips.
+  void markProblems(const std::set<std::string>& paths,
+                    const std::map<std::string, std::string>& reasons = {});
+  /// The field path of the last edit ("step_height_mm"; "controller" for a controller switch).
+  const QString& lastEditedField() const { return last_edited_; }
+  /// The note under the fields (a typed value clamped), empty when none.
+  QString noteText() const;
   /// The slider of a field path, for tests and scripts.
   QSlider* slider(const std::string& path) const;
   QDoubleSpinBox* spinBox(const std::string& path) const;
@@ -35,10 +43,13 @@ class GaitPanel : public QWidget {
  signals:
   void gaitChanged(const dyret::GaitParams& gait);
   void complexityChanged(double complexity);
+  /// Something the user should know about an edit (a typed value was out of range).
+  void note(const QString& text);
 
  private:
   void rebuild();
   void fieldEdited(std::size_t index, double value);
+  void showNote(const QString& text);
 
   GaitParams gait_{HighLevelGait{}};
   QComboBox* controller_;
@@ -47,6 +58,9 @@ class GaitPanel : public QWidget {
   QFormLayout* fields_layout_;
   std::vector<QSlider*> sliders_;
   std::vector<QDoubleSpinBox*> spins_;
+  std::vector<QString> help_;  ///< each field's tooltip: meaning, unit, range
+  QLabel* note_{nullptr};
+  QString last_edited_;
   bool updating_{false};
 };
 

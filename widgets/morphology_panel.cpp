@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QSlider>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace dyret {
@@ -90,7 +91,17 @@ void MorphologyPanel::setMeasured(const std::array<LegExtension, 4>& measured) {
   updateTransition();
 }
 
+QString MorphologyPanel::transitionText() const {
+  return transition_->text();
+}
+
+void MorphologyPanel::setActuatorSpeed(double mm_per_s) {
+  actuator_speed_mm_per_s_ = mm_per_s;
+  updateTransition();
+}
+
 void MorphologyPanel::edited(int leg, int part, int value) {
+  last_edited_ = sliders_[leg][part]->objectName();
   std::array<LegExtension, 4> legs = morphology_.legs();
   const double mm = value / 10.0;
   for (int l = 0; l < 4; ++l) {
@@ -109,9 +120,11 @@ void MorphologyPanel::updateTransition() {
         {longest, std::abs(morphology_.leg(leg).femur_mm - measured_[legIndex(leg)].femur_mm),
          std::abs(morphology_.leg(leg).tibia_mm - measured_[legIndex(leg)].tibia_mm)});
   }
-  transition_->setText(
-      longest < 0.5 ? tr("Leg lengths reached")
-                    : tr("Transition on the robot: about %1 s at 1 mm/s").arg(longest, 0, 'f', 0));
+  const double speed = std::max(actuator_speed_mm_per_s_, 1e-3);
+  transition_->setText(longest < 0.5 ? tr("Leg lengths reached")
+                                     : tr("Transition on the robot: about %1 s at %2 mm/s")
+                                           .arg(longest / speed, 0, 'f', 1)
+                                           .arg(speed, 0, 'f', 0));
 }
 
 }  // namespace dyret

@@ -12,7 +12,7 @@ class QSlider;
 namespace dyret {
 
 /// Femur and tibia extension (mm) for all legs together or per leg, with the time the real
-/// robot would need to get there (about 1 mm/s).
+/// robot would need to get there at its actuators' speed.
 class MorphologyPanel : public QWidget {
   Q_OBJECT
 
@@ -26,6 +26,11 @@ class MorphologyPanel : public QWidget {
   /// Slider of leg (0-3) femur (0) or tibia (1); with "all legs", leg 0 moves all.
   QSlider* slider(int leg, int part) const { return sliders_[leg][part]; }
   QCheckBox* perLegBox() const { return per_leg_; }
+  /// The leg-length actuators' speed (the model's prismatic joints' velocity limit).
+  void setActuatorSpeed(double mm_per_s);
+  /// The slider of the last edit ("FL_femur"); every leg's when all legs move together.
+  const QString& lastEditedControl() const { return last_edited_; }
+  QString transitionText() const;
 
  signals:
   void morphologyChanged(const dyret::Morphology& morphology);
@@ -42,6 +47,8 @@ class MorphologyPanel : public QWidget {
   std::array<std::array<QLabel*, 2>, 4> values_{};
   std::array<QWidget*, 4> rows_{};
   QLabel* transition_;
+  double actuator_speed_mm_per_s_{25.0};
+  QString last_edited_;
   bool updating_{false};
 };
 

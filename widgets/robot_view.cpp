@@ -282,7 +282,11 @@ void RobotView::paintGL() {
 void RobotView::updateReadout() {
   const QString cot =
       readout_.cost_of_transport ? QString::number(*readout_.cost_of_transport, 'f', 1) : "-";
-  const QString state = readout_.fallen    ? tr("<b style='color:#ff7864'>FALLEN</b>")
+  const QString status = QString::fromStdString(readout_.status).toHtmlEscaped();
+  const QString state = !status.isEmpty()
+                            ? (readout_.alarm ? QString("<b style='color:#ff7864'>%1</b>").arg(status)
+                                              : QString("<b style='color:#f5b041'>%1</b>").arg(status))
+                        : readout_.fallen  ? tr("<b style='color:#ff7864'>FALLEN</b> (Ctrl+R resets)")
                         : readout_.walking ? tr("walking")
                                            : tr("standing");
   readout_label_->setText(

@@ -3,8 +3,8 @@ add_library(dyret_workbench_app STATIC
   evolution_dock.h
   evolution_worker.cpp
   evolution_worker.h
-  gait_edit_command.cpp
-  gait_edit_command.h
+  editor_edit_command.cpp
+  editor_edit_command.h
   main_window.cpp
   new_run_dialog.cpp
   panel_operator.cpp

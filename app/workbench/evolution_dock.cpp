@@ -30,6 +30,8 @@ EvolutionDock::EvolutionDock(QWidget* parent)
       plot_(new ParetoPlot(this)),
       worker_(new EvolutionWorker),
       reader_(new RunReader) {
+  start_->setObjectName("new_run");
+  resume_->setObjectName("resume_run");
   registerWorkbenchMetaTypes();
   auto* layout = new QVBoxLayout(this);
   auto* controls = new QHBoxLayout;
@@ -130,9 +132,16 @@ void EvolutionDock::showNewRunForm() {
   }
 }
 
+void EvolutionDock::setRobotRunActive(bool active) {
+  robot_run_active_ = active;
+  start_->setEnabled(!running_ && !active);
+  start_->setToolTip(active ? tr("A robot run is writing its run file") : QString());
+  resume_->setEnabled(resumable());
+}
+
 void EvolutionDock::setRunning(bool running) {
   running_ = running;
-  start_->setEnabled(!running);
+  start_->setEnabled(!running && !robot_run_active_);
   pause_->setEnabled(running);
   stop_->setEnabled(running);
   resume_->setEnabled(resumable());
@@ -175,8 +184,8 @@ void EvolutionDock::startRunFromText(const QString& config_text, const QString& 
 
 bool EvolutionDock::resumable() const {
   // Not a finished run, and not one another process writes (that one is shown read-only).
-  return !running_ && !ended_here_ && !run_path_.isEmpty() && !shown_finished_ &&
-         shown_writer_.isEmpty();
+  return !running_ && !robot_run_active_ && !ended_here_ && !run_path_.isEmpty() &&
+         !shown_finished_ && shown_writer_.isEmpty();
 }
 
 void EvolutionDock::openRun(const QString& path) {

@@ -43,6 +43,8 @@ class EvolutionDock : public QWidget {
   ParetoPlot* plot() const { return plot_; }
   QString runPath() const { return run_path_; }
   bool running() const { return running_; }
+  /// A robot run is writing its file: New run and Resume wait for it (one writer at a time).
+  void setRobotRunActive(bool active);
   /// Asks the reader thread to re-read the run file; the plots update when it is read.
   void refresh();
   /// How many reads of the run file have reached the plots (tests wait on it).
@@ -76,6 +78,7 @@ class EvolutionDock : public QWidget {
   int shown_generations_{-1};
   QString run_path_;
   bool running_{false};
+  bool robot_run_active_{false};
   bool shown_finished_{false};  ///< of the run file as last read
   QString shown_writer_;        ///< another process writing it, as last read
   bool stopped_for_good_{false};

@@ -16,7 +16,7 @@
 #include <QToolBar>
 
 #include "app/workbench/evolution_dock.h"
-#include "app/workbench/gait_edit_command.h"
+#include "app/workbench/editor_edit_command.h"
 #include "app/workbench/robot_dock.h"
 #include "app/workbench/simulation_worker.h"
 #include "engine/core/build_info.h"
@@ -114,7 +114,11 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
+  view_menu_ = menuBar()->addMenu(tr("&View"));
   QMenu* help_menu = menuBar()->addMenu(tr("&Help"));
+  QAction* shortcuts = help_menu->addAction(tr("&Keyboard shortcuts"));
+  shortcuts->setShortcut(QKeySequence::HelpContents);  // F1
+  connect(shortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
   connect(help_menu->addAction(tr("&About")), &QAction::triggered, this, [this] {
     QMessageBox::about(this, tr("About DyRET Workbench"),
                        tr("<b>DyRET Workbench %1</b><p>Design, evolve and supervise gaits and leg "
@@ -136,6 +140,10 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
   setCentralWidget(view_);
   buildDocks();
   buildToolBar();
+  view_menu_->addSeparator();
+  QAction* reset_layout = view_menu_->addAction(tr("&Reset layout"));
+  connect(reset_layout, &QAction::triggered, this, &MainWindow::resetLayout);
+  default_layout_ = saveState(kLayoutVersion);  // as built, before a saved layout is restored
   startSimulation();
   editorChanged();
   statusBar()->showMessage(
@@ -150,6 +158,49 @@ MainWindow::~MainWindow() {
   simulation_thread_.wait();
 }
 
+void MainWindow::resetLayout() {
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    d->setFloating(false);
+    d->show();
+  }
+  restoreState(default_layout_, kLayoutVersion);
+  statusBar()->showMessage(tr("Layout reset"));
+}
+
+QString MainWindow::shortcutsText() {
+  return tr("<table>"
+            "<tr><th colspan=2 align=left>Simulation</th></tr>"
+            "<tr><td>Space</td><td>pause / play</td></tr>"
+            "<tr><td>.</td><td>one step while paused</td></tr>"
+            "<tr><td>Ctrl+R</td><td>reset the robot (after a fall)</td></tr>"
+            "<tr><td>mouse drag / wheel</td><td>orbit / zoom the 3D view</td></tr>"
+            "<tr><th colspan=2 align=left>Editor</th></tr>"
+            "<tr><td>Ctrl+Z / Ctrl+Shift+Z</td><td>undo / redo an edit (gait, control point, "
+            "leg lengths)</td></tr>"
+            "<tr><td>Enter</td><td>take a typed value</td></tr>"
+            "<tr><th colspan=2 align=left>Files</th></tr>"
+            "<tr><td>Ctrl+O</td><td>open a gait file</td></tr>"
+            "<tr><td>Ctrl+S</td><td>export the gait</td></tr>"
+            "<tr><td>Ctrl+Q</td><td>quit</td></tr>"
+            "<tr><th colspan=2 align=left>Robot supervisor (during a robot run)</th></tr>"
+            "<tr><td>Esc</td><td><b>E-STOP: torque off</b></td></tr>"
+            "<tr><td>Return</td><td>Ready (or attach the note being typed)</td></tr>"
+            "<tr><td>F</td><td>the robot fell</td></tr>"
+            "<tr><td>R / S / D</td><td>after a fall: retry / score as fallen / discard</td></tr>"
+            "<tr><td>U</td><td>resume after a problem</td></tr>"
+            "<tr><th colspan=2 align=left>Help</th></tr>"
+            "<tr><td>F1</td><td>this list</td></tr>"
+            "</table>");
+}
+
+void MainWindow::showShortcuts() {
+  auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard shortcuts"), shortcutsText(),
+                              QMessageBox::Close, this);
+  box->setObjectName("shortcuts");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
@@ -158,18 +209,30 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::buildDocks() {
-  const auto dock = [this](const QString& title, QWidget* widget, Qt::DockWidgetArea area) {
+  const auto dock = [this](const QString& title, QWidget* widget, Qt::DockWidgetArea area,
+                           bool scrolled = true) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(title);
-    auto* scroll = new QScrollArea(d);
-    scroll->setWidget(widget);
-    scroll->setWidgetResizable(true);
-    d->setWidget(scroll);
+    if (scrolled) {
+      auto* scroll = new QScrollArea(d);
+      scroll->setWidget(widget);
+      scroll->setWidgetResizable(true);
+      d->setWidget(scroll);
+    } else {
+      d->setWidget(widget);  // it scrolls what may scroll itself
+    }
     addDockWidget(area, d);
+    view_menu_->addAction(d->toggleViewAction());
     return d;
   };
   gait_panel_ = new GaitPanel;
   morphology_panel_ = new MorphologyPanel(MorphologyLimits::fromModel(*robot_));
+  for (const Joint& joint : robot_->joints()) {
+    if (joint.type == Joint::Type::kPrismatic && joint.velocity > 0.0) {
+      morphology_panel_->setActuatorSpeed(1000.0 * joint.velocity);
+      break;
+    }
+  }
   feasibility_ = new FeasibilityPanel;
   spline_ = new SplineEditor;
   auto* gait_dock = dock(tr("Gait"), gait_panel_, Qt::RightDockWidgetArea);
@@ -183,9 +246,18 @@ void MainWindow::buildDocks() {
   evolution_dock->setMinimumHeight(330);
   tabifyDockWidget(feasibility_dock, robot_dock);
   robot_supervisor_ = new RobotDock;
-  auto* supervisor_dock = dock(tr("Robot supervisor"), robot_supervisor_, Qt::BottomDockWidgetArea);
+  // The supervisor's safety bar (E-STOP) must never scroll away: the panel scrolls its body only.
+  auto* supervisor_dock =
+      dock(tr("Robot supervisor"), robot_supervisor_, Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(evolution_dock, supervisor_dock);
   evolution_dock->raise();
+  connect(robot_supervisor_, &RobotDock::runningChanged, this, [this, supervisor_dock](bool on) {
+    evolution_->setRobotRunActive(on);
+    if (on) {
+      supervisor_dock->show();
+      supervisor_dock->raise();  // a robot run: the operator's panel and its E-STOP in sight
+    }
+  });
   connect(robot_supervisor_, &RobotDock::runOpened, this, [this](const QString& path) {
     // Give the run a moment to create its file; the dock refreshes every second after.
     QTimer::singleShot(1500, this, [this, path] { evolution_->openRun(path); });
@@ -207,16 +279,22 @@ void MainWindow::buildDocks() {
   connect(robot_supervisor_, &RobotDock::runFinished, this, [this] { showing_robot_ = false; });
   feasibility_dock->raise();
   resizeDocks({feasibility_dock, evolution_dock}, {420, 980}, Qt::Horizontal);
-  const auto apply = [this](const GaitParams& gait) {
-    showGait(gait);
+  const auto apply = [this](const EditorState& state) {
+    showGait(state.gait);
+    shown_morphology_ = state.morphology;
+    morphology_panel_->setMorphology(state.morphology);
     editorChanged();
   };
   connect(gait_panel_, &GaitPanel::gaitChanged, this, [this, apply](const GaitParams& gait) {
-    undo_->push(new GaitEditCommand(shown_gait_, gait, GaitEditCommand::kSlider, apply));
+    const QString field = gait_panel_->lastEditedField();
+    undo_->push(new EditorEditCommand({shown_gait_, shown_morphology_}, {gait, shown_morphology_},
+                                      "gait." + field, tr("change %1").arg(field), apply));
     shown_gait_ = gait;
     spline_->setGait(gait);
     editorChanged();
   });
+  connect(gait_panel_, &GaitPanel::note, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 8000); });
   connect(evolution_, &EvolutionDock::message, this,
           [this](const QString& text) { statusBar()->showMessage(text); });
   connect(evolution_, &EvolutionDock::candidateSelected, this,
@@ -232,10 +310,19 @@ void MainWindow::buildDocks() {
   });
   connect(spline_, &SplineEditor::editFinished, this,
           [this, apply](const GaitParams& before, const GaitParams& after) {
-            undo_->push(new GaitEditCommand(before, after, GaitEditCommand::kDrag, apply));
+            undo_->push(new EditorEditCommand({before, shown_morphology_},
+                                              {after, shown_morphology_}, "point",
+                                              tr("move control point"), apply));
           });
   connect(morphology_panel_, &MorphologyPanel::morphologyChanged, this,
-          [this] { editorChanged(); });
+          [this, apply](const Morphology& morphology) {
+            const QString control = morphology_panel_->lastEditedControl();
+            undo_->push(new EditorEditCommand({shown_gait_, shown_morphology_},
+                                              {shown_gait_, morphology}, "morphology." + control,
+                                              tr("change %1").arg(control), apply));
+            shown_morphology_ = morphology;
+            editorChanged();
+          });
 }
 
 void MainWindow::buildToolBar() {
@@ -332,7 +419,7 @@ void MainWindow::editorChanged() {
   const GaitAnalysis analysis = analyzeGait(planner, legGeometries(*robot_, morphology),
                                             voltage_ ? voltage_->value() : kNominalSupplyV, 400);
   feasibility_->showAnalysis(analysis);
-  gait_panel_->markProblems(fieldsAtFault(gait, analysis));
+  gait_panel_->markProblems(fieldsAtFault(gait, analysis), faultReasons(gait, analysis));
   // The control point nearest to the first unreachable foot target turns red.
   std::vector<int> bad_points;
   if (analysis.first_unreachable) {
@@ -390,6 +477,7 @@ void MainWindow::showGait(const GaitParams& gait) {
 void MainWindow::loadCandidate(const GaitParams& gait, const Morphology& morphology) {
   showGait(gait);
   undo_->clear();
+  shown_morphology_ = morphology;
   morphology_panel_->setMorphology(morphology);
   onSimulation([gait, morphology](SimulationWorker& w) { w.load(gait, morphology); });
   editorChanged();

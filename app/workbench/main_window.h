@@ -55,6 +55,12 @@ class MainWindow : public QMainWindow {
   /// Gait and morphology into the editor and the 3D view (a clicked individual, a file).
   void loadCandidate(const GaitParams& gait, const Morphology& morphology);
 
+  /// Every dock docked and shown where it was first built (View > Reset layout).
+  void resetLayout();
+  /// Help > Keyboard shortcuts (F1): every key of the window.
+  void showShortcuts();
+  static QString shortcutsText();
+
  protected:
   void closeEvent(QCloseEvent* event) override;
 
@@ -81,6 +87,9 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_{nullptr};
   QUndoStack* undo_{nullptr};
   GaitParams shown_gait_{HighLevelGait{}};
+  Morphology shown_morphology_;  ///< what the editor shows (the undo stack's "before")
+  QMenu* view_menu_{nullptr};
+  QByteArray default_layout_;
   QAction* play_{nullptr};
   QComboBox* surface_{nullptr};
   QDoubleSpinBox* voltage_{nullptr};

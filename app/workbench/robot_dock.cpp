@@ -5,6 +5,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -19,6 +20,10 @@
 #include "widgets/supervisor_panel.h"
 
 namespace dyret {
+
+QString RobotDock::robotRunsFolder() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/robot-runs";
+}
 
 RobotDock::RobotDock(QWidget* parent)
     : QWidget(parent),
@@ -35,6 +40,8 @@ RobotDock::RobotDock(QWidget* parent)
       worker_(new RobotRunWorker(*operator_)),
       draw_timer_(new QTimer(this)) {
   registerWorkbenchMetaTypes();
+  start_->setObjectName("new_robot_run");
+  resume_->setObjectName("resume_robot_run");
   servo_->setPlaceholderText("/dev/dyretDynamixel");
   board_->setPlaceholderText("/dev/dyretActuatorBoard");
   imu_->setPlaceholderText("/dev/dyretImu");
@@ -55,10 +62,20 @@ RobotDock::RobotDock(QWidget* parent)
   buttons->addWidget(resume_);
   buttons->addWidget(stop_);
   buttons->addStretch(1);
+  // The connection form scrolls with the panel's body; the safety bar above it never does.
+  auto* connection = new QWidget;
+  auto* connection_layout = new QVBoxLayout(connection);
+  connection_layout->setContentsMargins(0, 0, 0, 0);
+  connection_layout->addLayout(form);
+  connection_layout->addLayout(buttons);
+  panel_->setConnectionControls(connection);
   auto* layout = new QVBoxLayout(this);
-  layout->addLayout(form);
-  layout->addLayout(buttons);
+  layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(panel_, 1);
+  panel_->setPoseStreamConfigured(!pose_->text().trimmed().isEmpty());
+  connect(pose_, &QLineEdit::textChanged, this, [this](const QString& text) {
+    panel_->setPoseStreamConfigured(!text.trimmed().isEmpty());
+  });
 
   operator_->moveToThread(&thread_);  // its signals come from the run's thread anyway
   worker_->moveToThread(&thread_);
@@ -67,6 +84,14 @@ RobotDock::RobotDock(QWidget* parent)
 
   connect(operator_, &PanelOperator::stepChanged, panel_, &SupervisorPanel::setStep);
   connect(operator_, &PanelOperator::asked, panel_, &SupervisorPanel::ask);
+  // While the run waits for the operator no readings come: the view says why it stands still.
+  connect(operator_, &PanelOperator::asked, this, [this](int question, const QString&) {
+    if (question == SupervisorPanel::kFall)
+      redrawWithStatus("paused: fell (reset the robot)", true);
+    else if (question == SupervisorPanel::kProblem)
+      redrawWithStatus("paused: problem", true);
+  });
+  connect(worker_, &RobotRunWorker::eventRecorded, panel_, &SupervisorPanel::addEvent);
   connect(panel_, &SupervisorPanel::answered, this, [this](const hw::OperatorAnswer& answer) {
     using Kind = hw::OperatorAnswer::Kind;
     if (answer.kind == Kind::kRetry || answer.kind == Kind::kScoreAsFallen ||
@@ -80,7 +105,20 @@ RobotDock::RobotDock(QWidget* parent)
   connect(panel_, &SupervisorPanel::emergencyStopPressed, this, [this] {
     worker_->emergencyStop();
     operator_->cancel();
+    panel_->setEmergencyStopped();
+    start_->setEnabled(false);
+    resume_->setEnabled(false);
+    redrawWithStatus("EMERGENCY STOPPED: torque off (last measured pose)", true);
+    frozen_ = true;
     emit message(tr("EMERGENCY STOP: torque off"));
+  });
+  connect(panel_, &SupervisorPanel::emergencyStopAcknowledged, this, [this] {
+    frozen_ = false;
+    if (!running_) {
+      start_->setEnabled(true);
+      resume_->setEnabled(true);
+      emit runFinished();  // the operator lets the view go back to the simulation
+    }
   });
   // Ten a second is plenty for a person to read; the control loop never waits for a drawing.
   draw_timer_->setInterval(100);
@@ -94,19 +132,26 @@ RobotDock::RobotDock(QWidget* parent)
           });
   connect(worker_, &RobotRunWorker::failed, this, [this](const QString& text) {
     setRunning(false);
-    panel_->setLinkStatus(text, false);
+    panel_->setLinkStatus(tr("failed"), false);
+    panel_->showFailure(tr("The robot run did not start or stopped: %1").arg(text));
     emit message(text);
+    // Not modal: the control loop and the tests go on while it is shown.
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Robot run"),
+                                tr("The robot run did not start or stopped:\n%1").arg(text),
+                                QMessageBox::Ok, this);
+    box->setObjectName("robot_run_failed");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
   });
   connect(start_, &QPushButton::clicked, this, [this] {
-    NewRunDialog run_form(
-        QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/robot-runs", this);
+    NewRunDialog run_form(robotRunsFolder(), this);
     if (run_form.exec() == QDialog::Accepted) {
       startRun(run_form.configText(), run_form.configSource(), run_form.runPath());
     }
   });
   connect(resume_, &QPushButton::clicked, this, [this] {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Resume robot run"), QString(), tr("Runs (*.db)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Resume robot run"), robotRunsFolder(),
+                                                      tr("Runs (*.db)"));
     if (!path.isEmpty())
       resumeRun(path);
   });
@@ -141,7 +186,7 @@ void RobotDock::setPorts(const hw::HardwarePorts& p, bool lockstep) {
 
 void RobotDock::showLatestReading() {
   const std::optional<RobotRunWorker::LatestReading> latest = worker_->takeLatestReading();
-  if (!latest) {
+  if (!latest || frozen_) {
     return;
   }
   panel_->showReading(latest->reading);
@@ -151,15 +196,32 @@ void RobotDock::showLatestReading() {
   readout.power_w = r.power_w;
   readout.extensions = r.leg_length_mm;
   readout.walking = latest->walking;
-  emit robotScene(hw::sceneOfReading(*latest->model, r), readout);
+  if (latest->step.startsWith("paused") || latest->step == "cooldown")
+    readout.status = latest->step.toStdString();
+  last_scene_ = hw::sceneOfReading(*latest->model, r);
+  last_readout_ = readout;
+  emit robotScene(*last_scene_, readout);
+}
+
+void RobotDock::redrawWithStatus(const std::string& status, bool alarm) {
+  if (!last_scene_ || frozen_)
+    return;
+  last_readout_.status = status;
+  last_readout_.alarm = alarm;
+  last_readout_.walking = false;
+  emit robotScene(*last_scene_, last_readout_);
 }
 
 void RobotDock::setRunning(bool running) {
-  if (running_ && !running)
+  // After an emergency stop the view stays on the robot until the operator acknowledges.
+  if (running_ && !running && !panel_->emergencyStopped())
     emit runFinished();
+  if (running_ != running)
+    emit runningChanged(running);
   running_ = running;
-  start_->setEnabled(!running);
-  resume_->setEnabled(!running);
+  // A new run waits until the operator has acknowledged an emergency stop.
+  start_->setEnabled(!running && !panel_->emergencyStopped());
+  resume_->setEnabled(!running && !panel_->emergencyStopped());
   stop_->setEnabled(running);
   for (QLineEdit* e : {servo_, board_, imu_, pose_})
     e->setEnabled(!running);

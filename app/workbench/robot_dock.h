@@ -2,6 +2,7 @@
 
 #include <QThread>
 #include <QWidget>
+#include <optional>
 
 #include "engine/hw/hardware_robot.h"
 #include "app/workbench/metatypes.h"
@@ -35,6 +36,8 @@ class RobotDock : public QWidget {
   void resumeRun(const QString& run_path);
   bool running() const { return running_; }
   SupervisorPanel* panel() const { return panel_; }
+  /// Where robot runs are made and looked for.
+  static QString robotRunsFolder();
   PanelOperator* panelOperator() const { return operator_; }
 
  signals:
@@ -44,11 +47,15 @@ class RobotDock : public QWidget {
   /// The robot as measured, while a robot run is on; runFinished() when it ends.
   void robotScene(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);
   void runFinished();
+  /// A robot run starts or stops writing its run file (no other run may write meanwhile).
+  void runningChanged(bool running);
 
  private:
   void setRunning(bool running);
   /// Shows the newest reading in the panel and draws the measured robot (the draw timer).
   void showLatestReading();
+  /// Draws the last measured robot again with `status` over it (a pause, the emergency stop).
+  void redrawWithStatus(const std::string& status, bool alarm);
 
   QLineEdit* servo_;
   QLineEdit* board_;
@@ -64,6 +71,9 @@ class RobotDock : public QWidget {
   QThread thread_;
   QTimer* draw_timer_;
   bool running_{false};
+  bool frozen_{false};  ///< emergency-stopped: the view keeps the last measured pose
+  std::optional<SceneSnapshot> last_scene_;
+  LiveReadout last_readout_;
 };
 
 }  // namespace dyret

@@ -76,7 +76,16 @@ void RobotRunWorker::run(const QString& run_path,
   try {
     const std::unique_ptr<RunSession> session = open();
     RunStore& store = *session->store;
-    backend_->attachToRun(store, session->resumed_in_flight);
+    const auto tell = [this](EventKind kind, std::int64_t individual, const std::string& text) {
+      QString what = QString::fromStdString(text);
+      if (individual > 0)
+        what = tr("individual %1: %2").arg(individual).arg(what);
+      emit eventRecorded(QDateTime::currentDateTime(),
+                         QString::fromUtf8(eventKindName(kind).data(),
+                                           int(eventKindName(kind).size())),
+                         what);
+    };
+    backend_->attachToRun(store, session->resumed_in_flight, tell);
     hw::Supervisor& supervisor = backend_->supervisor();
     supervisor.setFallSignal(&operator_fall_);
     const int population = session->config.resolvedPopulation();
@@ -91,6 +100,7 @@ void RobotRunWorker::run(const QString& run_path,
         std::lock_guard<std::mutex> lock(notes_mutex_);
         for (const std::string& note : notes_) {
           store.recordEvent(EventKind::kNote, supervisor.currentIndividual(), note);
+          tell(EventKind::kNote, supervisor.currentIndividual(), note);
         }
         notes_.clear();
       }
@@ -99,7 +109,10 @@ void RobotRunWorker::run(const QString& run_path,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       s.seconds_per_evaluation = done > done_at_start ? elapsed / (done - done_at_start) : 0.0;
       std::lock_guard<std::mutex> lock(latest_mutex_);
-      latest_ = LatestReading{std::move(s), supervisor.step() == hw::SupervisorStep::kWalk, model};
+      latest_ = LatestReading{std::move(s), supervisor.step() == hw::SupervisorStep::kWalk,
+                              QString::fromUtf8(hw::stepName(supervisor.step()).data(),
+                                                int(hw::stepName(supervisor.step()).size())),
+                              model};
     });
     const RunEnding ending = runToTheEnd(
         *session, &stop_,

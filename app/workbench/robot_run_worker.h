@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QDateTime>
 #include <QObject>
 #include <QString>
 #include <atomic>
@@ -47,6 +48,7 @@ class RobotRunWorker : public QObject {
   struct LatestReading {
     SupervisedReading reading;
     bool walking{false};
+    QString step;  ///< the supervisor's step when it was read ("walk", "cooldown", ...)
     std::shared_ptr<const RobotModel> model;
   };
   std::optional<LatestReading> takeLatestReading();
@@ -62,6 +64,8 @@ class RobotRunWorker : public QObject {
   void progress(int evaluations, int total);
   void stopped(const QString& run_path, bool finished, const QString& why);
   void failed(const QString& message);
+  /// An event the run file has just recorded (the gate events, notes), for the event log.
+  void eventRecorded(const QDateTime& at, const QString& kind, const QString& text);
 
  private:
   void run(const QString& run_path, const std::function<std::unique_ptr<RunSession>()>& open);

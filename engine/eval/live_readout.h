@@ -2,6 +2,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 
 #include "engine/model/morphology.h"
 
@@ -17,6 +18,10 @@ struct LiveReadout {
   double tilt_rad{0.0};
   bool fallen{false};
   bool walking{false};
+  /// What the robot is doing when it is neither walking nor standing ("paused: fall",
+  /// "EMERGENCY STOPPED: torque off"); shown instead of walking/standing when set.
+  std::string status;
+  bool alarm{false};  ///< the status is an alarm (shown in red)
   std::array<LegExtension, 4> extensions{};
 };
 

@@ -18,6 +18,7 @@ struct GaitField {
   std::string_view unit;   ///< "mm", "Hz", "periods", "" (fraction)
   double min;
   double max;
+  std::string_view meaning{};  ///< one line for a tooltip: what the parameter does
 
   /// "step_length_mm", "air1_mm[1]".
   std::string path() const;

@@ -136,6 +136,7 @@ std::array<LegAngles, 4> Supervisor::filter(const std::array<LegAngles, 4>& goal
 }
 
 void Supervisor::observe(const RobotReading& reading, const Morphology& commanded) {
+  last_commanded_ = commanded;
   if (observer_) {
     observer_(reading, commanded);
   }
@@ -230,18 +231,22 @@ Supervisor::Attempt Supervisor::attempt(const Candidate& candidate, std::int64_t
   }
 }
 
-void Supervisor::cooldown(std::int64_t individual) {
-  setStep(SupervisorStep::kCooldown,
-          "servos resting limp until " + formatFixed(options_.limits.cooldown_to_c, 0) + " C");
+void Supervisor::cooldown(std::int64_t individual, const std::string& why) {
+  const std::string target = formatFixed(options_.limits.cooldown_to_c, 0) + " C";
+  setStep(SupervisorStep::kCooldown, why + "; servos resting limp until " + target);
   torqueOffQuietly();
   double hottest = 0.0;
   for (;;) {
     if (emergency_stop_ != nullptr && emergency_stop_->load())
       throw Stop{};
     const RobotReading r = robot_.read();
+    if (observer_)
+      observer_(r, last_commanded_);  // the panel shows the temperatures fall
     hottest = hottestServoC(r);
     if (hottest <= options_.limits.cooldown_to_c)
       break;
+    setStep(SupervisorStep::kCooldown, why + "; servos resting limp until " + target +
+                                           ", hottest now " + formatFixed(hottest, 0) + " C");
     std::this_thread::sleep_for(std::chrono::duration<double>(options_.cooldown_poll_s));
   }
   record(EventKind::kCooldown, individual,
@@ -327,7 +332,7 @@ EvaluationResult Supervisor::evaluate(const Candidate& candidate, std::int64_t i
         }
         case End::kOverheated:
           record(EventKind::kInvalid, individual, "overheated: " + a.reason);
-          cooldown(individual);
+          cooldown(individual, a.reason);
           record(EventKind::kRetry, individual, "evaluated again after the cooldown");
           break;
         case End::kProblem:

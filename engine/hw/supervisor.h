@@ -99,7 +99,9 @@ class Supervisor : private ProtocolHooks {
   std::optional<double> measuredDistanceM() override;
 
   void setStep(SupervisorStep step, const std::string& instruction);
-  void cooldown(std::int64_t individual);
+  /// Rests the servos limp until the hottest is at the cooldown target; `why` names the servo
+  /// that overheated, its temperature and the limit.
+  void cooldown(std::int64_t individual, const std::string& why);
   void recover(const Attempt& problem, std::int64_t individual);
   void torqueOffQuietly();
   void checkEmergencyStop();
@@ -121,6 +123,7 @@ class Supervisor : private ProtocolHooks {
   SupervisorStep step_{SupervisorStep::kSetLegLengths};
   std::atomic<std::int64_t> current_individual_{0};
   std::string last_voltage_warning_;
+  Morphology last_commanded_;  ///< the leg lengths of the last observed reading
 };
 
 }  // namespace dyret::hw

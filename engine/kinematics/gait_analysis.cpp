@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/core/angles.h"
+#include "engine/core/format.h"
 #include "engine/model/servo_spec.h"
 
 namespace dyret {
@@ -109,6 +110,43 @@ std::set<std::string> fieldsAtFault(const GaitParams& gait, const GaitAnalysis& 
     fields.insert(high_level ? "step_height_mm" : "air2_mm");
   }
   return fields;
+}
+
+std::map<std::string, std::string> faultReasons(const GaitParams& gait,
+                                                const GaitAnalysis& analysis) {
+  const bool high_level = std::holds_alternative<HighLevelGait>(gait);
+  const std::string step_field = high_level ? "step_length_mm" : "ground_front_y_mm";
+  std::map<std::string, std::string> reasons;
+  const auto add = [&reasons](const std::string& field, const std::string& text) {
+    std::string& r = reasons[field];
+    r += (r.empty() ? "" : "\n") + text;
+  };
+  if (!analysis.within_speed_cap) {
+    const std::string text = "theoretical speed " +
+                             formatFixed(analysis.theoretical_speed_m_per_min, 2) + " m/min > " +
+                             formatFixed(analysis.speed_cap_m_per_min, 0) +
+                             " m/min cap; lower step length or frequency";
+    add(step_field, text);
+    add("frequency_hz", text);
+  }
+  if (!analysis.within_servo_limits) {
+    static const char* joints[] = {"coxa", "femur", "tibia"};
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (analysis.peak_rpm[j] > analysis.servo_limit_rpm[j]) {
+        add("frequency_hz", std::string(joints[j]) + " " + formatFixed(analysis.peak_rpm[j], 0) +
+                                " rpm > " + formatFixed(analysis.servo_limit_rpm[j], 0) +
+                                " rpm servo limit at " + formatFixed(analysis.voltage_v, 1) +
+                                " V; lower step length or frequency");
+      }
+    }
+  }
+  if (!analysis.reachable) {
+    add(high_level ? "step_height_mm" : "air2_mm",
+        std::to_string(analysis.unreachable_samples) + " of " +
+            std::to_string(analysis.samples) +
+            " foot targets out of the legs' reach; lower the step or lengthen the legs");
+  }
+  return reasons;
 }
 
 }  // namespace dyret

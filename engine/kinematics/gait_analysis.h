@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -65,5 +66,10 @@ GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometr
 /// the step (or ground points) and frequency for the speed cap, the frequency for the servos,
 /// the lift (or highest air point) for an unreachable foot target.
 std::set<std::string> fieldsAtFault(const GaitParams& gait, const GaitAnalysis& analysis);
+
+/// For each field fieldsAtFault() names, the failed check with its numbers and what to change
+/// ("tibia 65 rpm > 55 rpm servo limit at 14.8 V; lower step length or frequency").
+std::map<std::string, std::string> faultReasons(const GaitParams& gait,
+                                                const GaitAnalysis& analysis);
 
 }  // namespace dyret

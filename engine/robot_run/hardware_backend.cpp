@@ -46,9 +46,13 @@ std::unique_ptr<SupervisedRobotBackend> SupervisedRobotBackend::connect(
 }
 
 void SupervisedRobotBackend::attachToRun(RunStore& store,
-                                         const std::vector<std::int64_t>& resumed_in_flight) {
-  sink_ = [&store](EventKind kind, std::int64_t id, const std::string& text) {
+                                         const std::vector<std::int64_t>& resumed_in_flight,
+                                         SupervisorEventSink also) {
+  sink_ = [&store, also = std::move(also)](EventKind kind, std::int64_t id,
+                                           const std::string& text) {
     store.recordEvent(kind, id, text);
+    if (also)
+      also(kind, id, text);
   };
   recordInterruptedAttempts(store, resumed_in_flight, *operator_);
 }

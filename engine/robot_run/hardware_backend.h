@@ -43,8 +43,10 @@ class SupervisedRobotBackend : public EvaluationBackend {
       const std::atomic<bool>* emergency_stop, const SupervisorSettings& settings = {});
 
   /// Records gate events in the run's store from now on, and the attempts a stop or kill
-  /// interrupted (the individuals still to evaluate after a resume).
-  void attachToRun(RunStore& store, const std::vector<std::int64_t>& resumed_in_flight);
+  /// interrupted (the individuals still to evaluate after a resume). `also` hears every event
+  /// the store records, after it is recorded (a supervisor's event log).
+  void attachToRun(RunStore& store, const std::vector<std::int64_t>& resumed_in_flight,
+                   SupervisorEventSink also = {});
   Supervisor& supervisor() { return *supervisor_; }
 
   /// The supervisor's settings for an experiment: its protocol and voltage, the default gates.

@@ -1,7 +1,14 @@
 // The main window on the bundled robot: it shows the robot's name, the live simulation draws
 // into the 3D view, the editor steers it, and it closes cleanly.
 #include <QAction>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStatusBar>
@@ -28,6 +35,7 @@
 #include "engine/store/run_session.h"
 #include "tests/support/emulator_thread.h"
 #include "widgets/pareto_plot.h"
+#include "widgets/supervisor_panel.h"
 
 class MainWindowTest : public QObject {
   Q_OBJECT
@@ -116,7 +124,8 @@ class MainWindowTest : public QObject {
     evolution->startRun(config.fileName(), dir + "/tiny.db");
     QTRY_VERIFY_WITH_TIMEOUT(!evolution->running(), 60000);
     evolution->refresh();
-    const auto store = dyret::RunStore::open((dir + "/tiny.db").toStdString(), dyret::RunAccess::kRead);
+    const auto store =
+        dyret::RunStore::open((dir + "/tiny.db").toStdString(), dyret::RunAccess::kRead);
     const dyret::RunReport report = dyret::buildRunReport(*store);
     QCOMPARE(report.evaluations.size(), std::size_t(8));
     // The file is read on the reader thread; the plot follows.
@@ -156,6 +165,7 @@ class MainWindowTest : public QObject {
         "morphology_genes: all\n",
         "tiny.yaml", dir + "/robot.db");
     bool saw_lengths = false;
+    bool saw_new_run_disabled = false;
     QElapsedTimer clock;
     clock.start();
     while (dock->running() && clock.elapsed() < 60000) {
@@ -164,6 +174,10 @@ class MainWindowTest : public QObject {
         // Standing at the start line: the sliders show the legs' measured lengths.
         const double femur = window.morphologyPanel()->morphology().legs()[0].femur_mm;
         saw_lengths = saw_lengths || femur > 0.5;
+        // One writer: no evolution run may start while the robot run writes its file.
+        saw_new_run_disabled =
+            saw_new_run_disabled ||
+            !window.evolutionDock()->findChild<QPushButton*>("new_run")->isEnabled();
         dock->panelOperator()->answer({dyret::hw::OperatorAnswer::Kind::kReady});
       } else if (q == dyret::PanelOperator::Question::kFall) {
         dock->panelOperator()->answer({dyret::hw::OperatorAnswer::Kind::kScoreAsFallen});
@@ -174,8 +188,153 @@ class MainWindowTest : public QObject {
     }
     QVERIFY(!dock->running());
     QVERIFY(saw_lengths);
+    QVERIFY(saw_new_run_disabled);
+    QVERIFY(window.evolutionDock()->findChild<QPushButton*>("new_run")->isEnabled());
     QTRY_COMPARE_WITH_TIMEOUT(window.evolutionDock()->runPath(), dir + "/robot.db", 5000);
     QTRY_COMPARE_WITH_TIMEOUT(window.evolutionDock()->plot()->pointCount(), std::size_t(2), 10000);
+  }
+
+  // The E-STOP is in sight at every window size down to 1024 x 700, outside any scroll area, and
+  // a robot run raises the supervisor's dock.
+  void theEmergencyStopIsInSightAtEverySize() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.findChild<QDockWidget*>("Robot supervisor")->raise();
+    dyret::SupervisorPanel* panel = window.robotDock()->panel();
+    QPushButton* estop = panel->emergencyStopButton();
+    for (const QSize size : {QSize(1600, 1000), QSize(1280, 800), QSize(1024, 700)}) {
+      window.resize(size);
+      QTest::qWait(100);
+      for (int state = 0; state < 3; ++state) {
+        if (state == 1) {
+          panel->setRunning(true);
+          panel->ask(dyret::SupervisorPanel::kReady, "individual 1");
+        } else if (state == 2) {
+          panel->setEmergencyStopped();
+        }
+        QApplication::processEvents();
+        const QRect in_window(estop->mapTo(&window, QPoint(0, 0)), estop->size());
+        QVERIFY2(estop->isVisible(),
+                 qPrintable(QString("%1x%2").arg(size.width()).arg(size.height())));
+        QVERIFY2(window.rect().contains(in_window),
+                 qPrintable(QString("%1x%2 state %3: E-STOP at %4,%5 %6x%7")
+                                .arg(size.width())
+                                .arg(size.height())
+                                .arg(state)
+                                .arg(in_window.x())
+                                .arg(in_window.y())
+                                .arg(in_window.width())
+                                .arg(in_window.height())));
+        for (QWidget* p = estop->parentWidget(); p != nullptr; p = p->parentWidget())
+          QVERIFY(qobject_cast<QScrollArea*>(p) == nullptr);
+      }
+      panel->setRunning(false);
+    }
+  }
+
+  // One Ctrl+Z undoes one control's edits; leg-length edits are on the same stack.
+  void undoStepsAreOneControlEachAndIncludeTheLegs() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const auto gait = [&] { return std::get<dyret::HighLevelGait>(window.gaitPanel()->gait()); };
+    const dyret::HighLevelGait before = gait();
+    window.gaitPanel()->slider("step_height_mm")->setValue(500);
+    window.gaitPanel()->slider("step_height_mm")->setValue(600);  // the same control: merged
+    window.gaitPanel()->slider("wag_amplitude_x_mm")->setValue(300);
+    QCOMPARE(window.undoStack()->count(), 2);
+    window.morphologyPanel()->slider(0, 0)->setValue(150);
+    window.morphologyPanel()->slider(0, 0)->setValue(200);
+    window.morphologyPanel()->slider(0, 1)->setValue(300);
+    QCOMPARE(window.undoStack()->count(), 4);
+    QVERIFY(window.undoStack()->canUndo());
+    window.undoStack()->undo();  // the tibia
+    QCOMPARE(window.morphologyPanel()->morphology().legs()[0].tibia_mm, 0.0);
+    QCOMPARE(window.morphologyPanel()->morphology().legs()[0].femur_mm, 20.0);
+    window.undoStack()->undo();  // the femur
+    QCOMPARE(window.morphologyPanel()->morphology().legs()[0].femur_mm, 0.0);
+    window.undoStack()->undo();  // the wag amplitude only
+    QCOMPARE(gait().wag_amplitude_x_mm, before.wag_amplitude_x_mm);
+    QVERIFY(gait().step_height_mm != before.step_height_mm);
+    window.undoStack()->undo();  // the step height
+    QCOMPARE(gait().step_height_mm, before.step_height_mm);
+    window.undoStack()->redo();
+    QCOMPARE(gait().step_height_mm, 60.0);
+    QCOMPARE(gait().wag_amplitude_x_mm, before.wag_amplitude_x_mm);
+  }
+
+  // A typed value is taken when Enter is pressed; out of range it is clamped, with a note.
+  void typedValuesAreTakenOnEnter() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QDoubleSpinBox* frequency = window.gaitPanel()->spinBox("frequency_hz");
+    frequency->setFocus();
+    frequency->selectAll();
+    QTest::keyClicks(frequency, "1.2");
+    QTest::keyClick(frequency, Qt::Key_Return);
+    QCOMPARE(std::get<dyret::HighLevelGait>(window.gaitPanel()->gait()).frequency_hz, 1.2);
+    QVERIFY(window.gaitPanel()->noteText().isEmpty());
+    frequency->selectAll();
+    QTest::keyClicks(frequency, "5");
+    QTest::keyClick(frequency, Qt::Key_Return);
+    QCOMPARE(std::get<dyret::HighLevelGait>(window.gaitPanel()->gait()).frequency_hz, 2.0);
+    QVERIFY2(window.gaitPanel()->noteText().contains("out of range"),
+             qPrintable(window.gaitPanel()->noteText()));
+  }
+
+  // A red mark says which check failed, with its numbers; every slider says what it is.
+  void aRedMarkSaysWhichCheckFailed() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSlider* step = window.gaitPanel()->slider("step_length_mm");
+    QVERIFY(step->toolTip().contains("Range 0 to 300 mm"));
+    QSlider* frequency = window.gaitPanel()->slider("frequency_hz");
+    frequency->setValue(frequency->maximum());
+    QVERIFY(frequency->styleSheet().contains("#d03030"));
+    QVERIFY2(frequency->toolTip().contains("rpm servo limit at 14.8 V"),
+             qPrintable(frequency->toolTip()));
+    QVERIFY(frequency->toolTip().contains("lower step length or frequency"));
+    QVERIFY(step->toolTip().contains("m/min cap"));
+  }
+
+  void theViewMenuListsEveryDockAndResetsTheLayout() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QMenu* view = nullptr;
+    for (QAction* a : window.menuBar()->actions()) {
+      if (a->text() == "&View")
+        view = a->menu();
+    }
+    QVERIFY(view != nullptr);
+    QStringList items;
+    for (QAction* a : view->actions())
+      items << a->text();
+    for (QDockWidget* d : window.findChildren<QDockWidget*>())
+      QVERIFY2(items.contains(d->windowTitle()), qPrintable(d->windowTitle()));
+    QVERIFY(items.contains("&Reset layout"));
+    QDockWidget* gait = window.findChild<QDockWidget*>("Gait");
+    gait->setFloating(true);  // dragged out by accident
+    window.findChild<QDockWidget*>("Feasibility")->hide();
+    window.resetLayout();
+    QVERIFY(!gait->isFloating());
+    QVERIFY(!window.findChild<QDockWidget*>("Feasibility")->isHidden());
+  }
+
+  void f1ListsTheKeyboardShortcuts() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QTest::keyClick(&window, Qt::Key_F1);
+    QTRY_VERIFY_WITH_TIMEOUT(window.findChild<QMessageBox*>("shortcuts") != nullptr, 5000);
+    const QString text = window.findChild<QMessageBox*>("shortcuts")->text();
+    for (const char* key : {"Esc", "Space", "Ctrl+R", "Ctrl+Z", "F1", "Return"})
+      QVERIFY2(text.contains(key), key);
   }
 
   void reportsAnUnreadableRobotInTheWindow() {
