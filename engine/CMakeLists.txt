@@ -95,6 +95,7 @@ target_sources(dyret_engine PRIVATE
   hw/simulated_robot.cpp
   hw/supervisor.cpp
   hw/xsens_protocol.cpp
+  store/individual_export.cpp
   store/run_json.cpp
   raster/svg_to_png.cpp
   stats/nonparametric.cpp

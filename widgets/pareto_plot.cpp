@@ -27,6 +27,10 @@ struct ParetoPlot::Impl {
   QwtPlotCurve* all{nullptr};
   QwtPlotCurve* population{nullptr};
   QwtPlotCurve* front{nullptr};
+  QwtPlotCurve* unfollowable{nullptr};
+  QwtPlotCurve* selected{nullptr};
+  std::optional<std::int64_t> selected_id;
+  QLabel* empty_hint{nullptr};
   QwtPlotCurve* hypervolume{nullptr};
   QwtPlot* gene_plot{nullptr};
   QwtPlotCurve* gene_values{nullptr};
@@ -34,6 +38,7 @@ struct ParetoPlot::Impl {
   QComboBox* gene{nullptr};
   QComboBox* x_axis{nullptr};
   QComboBox* y_axis{nullptr};
+  QWidget* axes_label{nullptr};
   PlotData report;
   int kx{0};
   int ky{1};
@@ -50,6 +55,14 @@ struct ParetoPlot::Impl {
     return curve;
   }
 
+  const PlotFlag* flagOf(std::int64_t id) const {
+    for (const PlotFlag& f : report.unfollowable) {
+      if (f.id == id)
+        return &f;
+    }
+    return nullptr;
+  }
+
   void redraw() {
     QVector<QPointF> all_points, population_points, front_points, hv_points;
     const auto value = [](const PlotPoint& ind, int k) {
@@ -64,6 +77,16 @@ struct ParetoPlot::Impl {
     for (const auto& ind : report.front) {
       front_points.push_back({value(ind, kx), value(ind, ky)});
     }
+    QVector<QPointF> flagged_points, selected_points;
+    for (const auto& e : report.evaluations) {
+      if (flagOf(e.id) != nullptr)
+        flagged_points.push_back({value(e, kx), value(e, ky)});
+      if (selected_id && e.id == *selected_id)
+        selected_points.push_back({value(e, kx), value(e, ky)});
+    }
+    unfollowable->setSamples(flagged_points);
+    selected->setSamples(selected_points);
+    empty_hint->setVisible(report.evaluations.empty());
     for (const auto& [evaluations, hv] : report.hypervolume) {
       hv_points.push_back({evaluations, hv});
     }
@@ -77,34 +100,52 @@ struct ParetoPlot::Impl {
         if (g >= 0 && g < static_cast<int>(members[m].size())) {
           const double jitter =
               members.size() > 1 ? 0.3 * (double(m) / (members.size() - 1) - 0.5) : 0.0;
-          gene_points.push_back({double(generation) + jitter, members[m][g]});
+          gene_points.push_back({double(generation + 1) + jitter, members[m][g]});
           values.push_back(members[m][g]);
         }
       }
       if (!values.empty()) {
         std::sort(values.begin(), values.end());
-        median_points.push_back({double(generation), values[values.size() / 2]});
+        median_points.push_back({double(generation + 1), values[values.size() / 2]});
       }
     }
     gene_values->setSamples(gene_points);
     gene_medians->setSamples(median_points);
+    const bool in_units =
+        g >= 0 && g < int(report.genes_in_units.size()) && report.genes_in_units[std::size_t(g)];
+    if (in_units) {
+      gene_plot->setAxisAutoScale(QwtPlot::yLeft);
+    } else {
+      gene_plot->setAxisScale(QwtPlot::yLeft, 0.0, 1.0);
+    }
+    gene_plot->setAxisTitle(QwtPlot::yLeft,
+                            g >= 0 && g < int(report.gene_titles.size())
+                                ? QString::fromStdString(report.gene_titles[std::size_t(g)])
+                                : QString());
     gene_plot->replot();
     all->setSamples(all_points);
     population->setSamples(population_points);
     front->setSamples(front_points);
     hypervolume->setSamples(hv_points);
-    // The population's colour tells its generation: blue early, red late.
+    // The population's colour tells its generation: blue early, green late (the front is red,
+    // points the robot cannot follow orange, the selected individual black).
     const double t = report.generations_planned > 1
                          ? double(report.generations_done) / report.generations_planned
                          : 1.0;
-    const QColor colour = QColor::fromHsvF(0.62 * (1.0 - std::clamp(t, 0.0, 1.0)), 0.8, 0.85);
+    const QColor colour =
+        QColor::fromHsvF(0.62 - 0.29 * std::clamp(t, 0.0, 1.0), 0.8, 0.8);
     population->setSymbol(
         new QwtSymbol(QwtSymbol::Ellipse, QBrush(colour), QPen(colour.darker(130)), QSize(9, 9)));
-    population->setTitle(QString("generation %1").arg(report.last_generation));
+    // Generations are counted from 1 everywhere the user reads them.
+    population->setTitle(QString("population, generation %1").arg(report.last_generation + 1));
     if (!report.objective_names.empty()) {
-      front_plot->setAxisTitle(QwtPlot::xBottom,
-                               QString::fromStdString(report.objective_names[kx]));
-      front_plot->setAxisTitle(QwtPlot::yLeft, QString::fromStdString(report.objective_names[ky]));
+      const auto title = [this](int k) {
+        return QString::fromStdString(k < int(report.objective_titles.size())
+                                          ? report.objective_titles[std::size_t(k)]
+                                          : report.objective_names[std::size_t(k)]);
+      };
+      front_plot->setAxisTitle(QwtPlot::xBottom, title(kx));
+      front_plot->setAxisTitle(QwtPlot::yLeft, title(ky));
     }
     front_plot->replot();
     hv_plot->replot();
@@ -113,27 +154,53 @@ struct ParetoPlot::Impl {
 
 ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
-  auto* layout = new QVBoxLayout(this);
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  // The front with its axis choice on the left (shown with three objectives), the hypervolume
+  // and the genes (with the gene choice) in tabs on the right: no row is spent above the plots.
+  auto* left = new QVBoxLayout;
   auto* axes = new QHBoxLayout;
   d.x_axis = new QComboBox(this);
   d.y_axis = new QComboBox(this);
-  axes->addWidget(new QWidget(this), 1);
+  axes->addWidget(new QLabel(tr("x, y:"), this));
   axes->addWidget(d.x_axis);
   axes->addWidget(d.y_axis);
-  layout->addLayout(axes);
-  auto* plots = new QHBoxLayout;
+  axes->addStretch(1);
+  left->addLayout(axes);
   d.front_plot = new QwtPlot(this);
-  d.front_plot->setTitle(tr("Evaluations and front"));
+  QwtText front_title(tr("Evaluations and front"));
+  QFont title_font = front_title.font();
+  title_font.setPointSizeF(title_font.pointSizeF() * 1.1);
+  title_font.setBold(true);
+  front_title.setFont(title_font);
+  d.front_plot->setTitle(front_title);
   d.front_plot->setCanvasBackground(Qt::white);
   d.front_plot->insertLegend(new QwtLegend(), QwtPlot::BottomLegend);
   (new QwtPlotGrid)->attach(d.front_plot);
   d.all = Impl::scatter(d.front_plot, tr("all evaluations"), QColor(150, 150, 150, 110), 5, true);
   d.population = Impl::scatter(d.front_plot, tr("population"), QColor(40, 100, 220), 9, true);
   d.front = Impl::scatter(d.front_plot, tr("front"), QColor(210, 30, 30), 13, false);
+  d.unfollowable = new QwtPlotCurve(tr("beyond the servos"));
+  d.unfollowable->setStyle(QwtPlotCurve::NoCurve);
+  d.unfollowable->setSymbol(new QwtSymbol(QwtSymbol::XCross, QBrush(Qt::NoBrush),
+                                          QPen(QColor(230, 126, 34), 2), QSize(13, 13)));
+  d.unfollowable->attach(d.front_plot);
+  d.selected = new QwtPlotCurve(tr("selected"));
+  d.selected->setStyle(QwtPlotCurve::NoCurve);
+  d.selected->setSymbol(new QwtSymbol(QwtSymbol::Star2, QBrush(Qt::black), QPen(Qt::black, 1),
+                                      QSize(17, 17)));
+  d.selected->attach(d.front_plot);
+  d.empty_hint = new QLabel(tr("No run shown: Evolution › New run…, or File › Open run…"),
+                            d.front_plot->canvas());
+  d.empty_hint->setObjectName("empty_hint");
+  d.empty_hint->setStyleSheet("color: #7f8c8d; font-size: 14pt; background: transparent;");
+  d.empty_hint->move(20, 20);
+  d.empty_hint->adjustSize();
   d.hv_plot = new QwtPlot(this);
-  d.hv_plot->setTitle(tr("Hypervolume"));
+
   d.hv_plot->setCanvasBackground(Qt::white);
   d.hv_plot->setAxisTitle(QwtPlot::xBottom, tr("evaluations"));
+  d.hv_plot->setAxisTitle(QwtPlot::yLeft, tr("hypervolume"));
   (new QwtPlotGrid)->attach(d.hv_plot);
   d.hypervolume = new QwtPlotCurve(tr("archive hypervolume"));
   d.hypervolume->setPen(QPen(QColor(40, 100, 220), 2));
@@ -141,7 +208,7 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
                                          QPen(Qt::NoPen), QSize(6, 6)));
   d.hypervolume->attach(d.hv_plot);
   d.gene_plot = new QwtPlot(this);
-  d.gene_plot->setTitle(tr("Genes per generation"));
+
   d.gene_plot->setCanvasBackground(Qt::white);
   d.gene_plot->setAxisTitle(QwtPlot::xBottom, tr("generation"));
   d.gene_plot->setAxisScale(QwtPlot::yLeft, 0.0, 1.0);
@@ -150,19 +217,31 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   d.gene_medians = new QwtPlotCurve(tr("median"));
   d.gene_medians->setPen(QPen(QColor(210, 30, 30), 2));
   d.gene_medians->attach(d.gene_plot);
-  d.gene = new QComboBox(this);
-  axes->insertWidget(0, new QLabel(tr("Gene"), this));
-  axes->insertWidget(1, d.gene);
-  // The front on the left; hypervolume and gene distributions share the right side.
+  auto* genes_tab = new QWidget(this);
+  auto* genes_layout = new QVBoxLayout(genes_tab);
+  genes_layout->setContentsMargins(0, 0, 0, 0);
+  auto* gene_row = new QHBoxLayout;
+  d.gene = new QComboBox(genes_tab);
+  d.gene->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  gene_row->addWidget(new QLabel(tr("Gene"), genes_tab));
+  gene_row->addWidget(d.gene);
+  gene_row->addStretch(1);
+  genes_layout->addLayout(gene_row);
+  genes_layout->addWidget(d.gene_plot, 1);
   auto* tabs = new QTabWidget(this);
   tabs->addTab(d.hv_plot, tr("Hypervolume"));
-  tabs->addTab(d.gene_plot, tr("Genes"));
-  plots->addWidget(d.front_plot, 3);
-  plots->addWidget(tabs, 2);
-  layout->addLayout(plots, 1);
+  tabs->addTab(genes_tab, tr("Genes"));
+  left->addWidget(d.front_plot, 1);
+  // Qwt's own minimum (its legend, titles and a large canvas) would push the other docks away.
+  for (QwtPlot* p : {d.front_plot, d.hv_plot, d.gene_plot})
+    p->setMinimumSize(160, 160);
+  layout->addLayout(left, 3);
+  layout->addWidget(tabs, 2);
   // Axis choice only matters with three objectives (shown once a run with three is loaded).
   d.x_axis->setVisible(false);
   d.y_axis->setVisible(false);
+  axes->itemAt(0)->widget()->setVisible(false);
+  d.axes_label = axes->itemAt(0)->widget();
   d.front_plot->canvas()->installEventFilter(this);
   d.front_plot->canvas()->setMouseTracking(true);
   const auto axes_changed = [this] {
@@ -206,8 +285,38 @@ void ParetoPlot::showData(const PlotData& report) {
     // Axis choice matters with three objectives.
     d.x_axis->setVisible(report.objective_names.size() > 2);
     d.y_axis->setVisible(report.objective_names.size() > 2);
+    d.axes_label->setVisible(report.objective_names.size() > 2);
   }
   d.redraw();
+}
+
+void ParetoPlot::setSelected(std::optional<std::int64_t> id) {
+  impl_->selected_id = id;
+  impl_->redraw();
+}
+
+std::optional<std::int64_t> ParetoPlot::selected() const {
+  return impl_->selected_id;
+}
+
+std::size_t ParetoPlot::unfollowableCount() const {
+  return impl_->report.unfollowable.size();
+}
+
+QString ParetoPlot::axisTitle(bool x) const {
+  return impl_->front_plot->axisTitle(x ? QwtPlot::xBottom : QwtPlot::yLeft).text();
+}
+
+QString ParetoPlot::geneAxisTitle() const {
+  return impl_->gene_plot->axisTitle(QwtPlot::yLeft).text();
+}
+
+QString ParetoPlot::populationTitle() const {
+  return impl_->population->title().text();
+}
+
+bool ParetoPlot::showsEmptyHint() const {
+  return !impl_->empty_hint->isHidden();
 }
 
 void ParetoPlot::setAxes(int x_objective, int y_objective) {
@@ -248,6 +357,7 @@ bool ParetoPlot::eventFilter(QObject* watched, QEvent* event) {
   if (watched == impl_->front_plot->canvas()) {
     if (event->type() == QEvent::MouseButtonRelease) {
       if (const auto id = individualAt(static_cast<QMouseEvent*>(event)->pos())) {
+        setSelected(*id);
         emit individualSelected(*id);
       }
     } else if (event->type() == QEvent::MouseMove) {
@@ -255,11 +365,16 @@ bool ParetoPlot::eventFilter(QObject* watched, QEvent* event) {
       if (const auto id = individualAt(mouse->pos())) {
         for (const auto& e : impl_->report.evaluations) {
           if (e.id == *id) {
-            QString text = tr("individual %1 (generation %2)").arg(e.id).arg(e.generation);
+            QString text =
+                tr("individual %1 (generation %2)").arg(e.id).arg(e.generation + 1);
             for (std::size_t k = 0; k < impl_->report.objective_names.size(); ++k) {
               text += QString("\n%1: %2")
                           .arg(QString::fromStdString(impl_->report.objective_names[k]))
                           .arg(e.values[k], 0, 'f', 4);
+            }
+            if (const PlotFlag* flag = impl_->flagOf(e.id)) {
+              text += tr("\nThe robot cannot follow it: %1")
+                          .arg(QString::fromStdString(flag->reason));
             }
             QToolTip::showText(mouse->globalPos(), text, impl_->front_plot->canvas());
           }
@@ -270,19 +385,19 @@ bool ParetoPlot::eventFilter(QObject* watched, QEvent* event) {
   return QWidget::eventFilter(watched, event);
 }
 
-bool ParetoPlot::exportTo(const QString& path) const {
+QStringList ParetoPlot::exportTo(const QString& path) const {
   QwtPlotRenderer renderer;
   const QString base = path.left(path.lastIndexOf('.'));
   const QString extension = path.mid(path.lastIndexOf('.') + 1);
   if (extension != "png" && extension != "svg") {
-    return false;
+    return {};
   }
-  renderer.renderDocument(impl_->front_plot, path, extension, QSizeF(160, 120), 110);
-  renderer.renderDocument(impl_->hv_plot, base + "-hypervolume." + extension, extension,
-                          QSizeF(160, 120), 110);
-  renderer.renderDocument(impl_->gene_plot, base + "-genes." + extension, extension,
-                          QSizeF(160, 120), 110);
-  return true;
+  const QStringList files = {path, base + "-hypervolume." + extension,
+                             base + "-genes." + extension};
+  renderer.renderDocument(impl_->front_plot, files[0], extension, QSizeF(160, 120), 110);
+  renderer.renderDocument(impl_->hv_plot, files[1], extension, QSizeF(160, 120), 110);
+  renderer.renderDocument(impl_->gene_plot, files[2], extension, QSizeF(160, 120), 110);
+  return files;
 }
 
 }  // namespace dyret

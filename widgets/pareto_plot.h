@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QStringList>
 #include <QWidget>
 #include <memory>
 #include <optional>
@@ -28,8 +29,21 @@ class ParetoPlot : public QWidget {
   std::optional<QPoint> canvasPosition(std::int64_t id) const;
   QWidget* canvas() const;
   std::size_t pointCount() const;
-  /// Saves the plots as PNG or SVG (by the extension). @return false when it cannot.
-  bool exportTo(const QString& path) const;
+  /// Highlights an individual (a click does too); nullopt clears it.
+  void setSelected(std::optional<std::int64_t> id);
+  std::optional<std::int64_t> selected() const;
+  /// Front points flagged as beyond the robot's servos.
+  std::size_t unfollowableCount() const;
+  /// What the user reads (for tests): axis titles, the gene plot's, the population's legend.
+  QString axisTitle(bool x) const;
+  QString geneAxisTitle() const;
+  QString populationTitle() const;
+  /// The "No run shown" hint over empty axes.
+  bool showsEmptyHint() const;
+  /// Saves the plots as PNG or SVG (by the extension): the front at `path`, the hypervolume and
+  /// the genes beside it (NAME-hypervolume.EXT, NAME-genes.EXT). @return the files written, none
+  /// for another extension.
+  QStringList exportTo(const QString& path) const;
 
  signals:
   void individualSelected(qint64 id);

@@ -16,16 +16,28 @@ struct PlotPoint {
   std::vector<double> values;  ///< objective values
 };
 
+/// A point the real robot cannot follow (a joint faster than its servo), and why.
+struct PlotFlag {
+  std::int64_t id{0};
+  std::string reason;
+};
+
 struct PlotData {
   std::vector<std::string> objective_names;
+  std::vector<std::string> objective_titles;  ///< with units, for the axes
   std::vector<PlotPoint> evaluations;
   std::vector<PlotPoint> population;                   ///< the last population
   std::vector<PlotPoint> front;                        ///< the front of all evaluations
   std::vector<std::pair<double, double>> hypervolume;  ///< (evaluations, hypervolume)
-  /// Gene values (in [0, 1]) of each generation's surviving population, and the genes' names.
+  /// Gene values of each generation's surviving population (in the genes' units where
+  /// genes_in_units says so, else in [0, 1]), the genes' names and axis titles.
   std::vector<std::vector<std::vector<double>>> population_genes;
   std::vector<std::string> gene_names;
-  int last_generation{0};
+  std::vector<std::string> gene_titles;
+  std::vector<bool> genes_in_units;
+  /// Front points the robot cannot follow.
+  std::vector<PlotFlag> unfollowable;
+  int last_generation{0};  ///< 0-based as stored; shown from 1 (generation 1 is the first)
   int generations_done{0};
   int generations_planned{0};
 };

@@ -136,7 +136,9 @@ void registerGaitCommands(CLI::App& app) {
       ->check(nonEmpty());
   show->add_option("--robot", show_options->robot, kRobotHelp)->check(nonEmpty());
   show->add_option("--voltage", show_options->voltage_v, fieldHelp(environmentField("voltage_v")));
-  show->add_option("--samples", show_options->samples, "samples per period (8..100000)");
+  show->add_option("--samples", show_options->samples,
+                   "samples per period for reachability and joint limits (8..100000); joint "
+                   "speeds are always between poses at 50 Hz");
   show->add_flag("--json", show_options->json, "print the analysis as JSON");
   show->callback([show_options] {
     checkField(show_options->voltage_v, environmentField("voltage_v"), "--voltage");
@@ -147,8 +149,9 @@ void registerGaitCommands(CLI::App& app) {
         morphologyFor(file, show_options->file, robot, show_options->morphology);
     const GaitPlanner planner(file.gait, morphology,
                               robot.candidate(file.gait, morphology, file.ground_height).rules());
-    const GaitAnalysis analysis = analyzeGait(planner, dyretLegGeometries(morphology),
-                                              show_options->voltage_v, show_options->samples);
+    const GaitAnalysis analysis =
+        analyzeGait(planner, dyretLegGeometries(morphology), show_options->voltage_v,
+                    show_options->samples, LegJointLimits{}, robot.servos);
     if (show_options->json) {
       std::cout << gaitAnalysisJson(analysis) << "\n";
     } else {

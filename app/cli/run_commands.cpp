@@ -17,6 +17,7 @@
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
 #include "engine/store/run_report_builder.h"
+#include "engine/store/individual_export.h"
 #include "engine/store/run_session.h"
 
 namespace dyret::cli {
@@ -311,33 +312,9 @@ void registerRunCommands(CLI::App& app) {
   exporter->callback([x] {
     const GaitFormat format = requireGaitFormat(x->to);
     const auto store = RunStore::open(x->run, RunAccess::kRead);
-    const ExperimentConfig config = runConfig(*store);
-    if (config.isTestProblem()) {
-      throw ConfigError(x->run + ": a " + config.problem + " run has no gaits to export");
-    }
-    const auto individual = requireIndividual(*store, x->run, x->individual);
-    const Candidate candidate = config.genome.decode(individual.genes);
-    GaitFile file{config.robot.name, candidate.gait, candidate.morphology, candidate.ground,
-                  Provenance{}};
-    if (candidate.ground == GroundHeightRule{}) {
-      file.ground_height.reset();
-    }
-    Provenance provenance;
-    provenance.run = x->run;
-    provenance.individual = individual.id;
-    provenance.generation = individual.generation;
-    const auto specs = config.resolvedObjectives();
-    for (const StoredEvaluation& ev : store->evaluations()) {
-      if (ev.individual_id == individual.id && ev.kind == EvaluationKind::kEvolution &&
-          ev.disposition == Disposition::kTold) {
-        for (std::size_t k = 0; k < specs.size(); ++k) {
-          provenance.objectives[specs[k].name] = ev.objectives[k];
-        }
-      }
-    }
-    provenance.date = store->manifest()["created_at"];
-    provenance.tool = "dyret-workbench " + programVersion();
-    file.provenance = provenance;
+    requireIndividual(*store, x->run, x->individual);  // names the --individual option
+    const GaitFile file =
+        exportIndividual(*store, x->run, x->individual, "dyret-workbench " + programVersion());
     saveGaitFile(file, x->out, format);
   });
 }

@@ -14,6 +14,7 @@
 #include "app/workbench/run_reader.h"
 #include "engine/core/error.h"
 #include "engine/core/text_file.h"
+#include "engine/store/individual_export.h"
 #include "engine/store/run_session.h"
 #include "widgets/pareto_plot.h"
 
@@ -40,13 +41,14 @@ EvolutionDock::EvolutionDock(QWidget* parent)
   controls->addWidget(pause_);
   controls->addWidget(resume_);
   controls->addWidget(stop_);
-  controls->addStretch(1);
+  // One row for the run's controls and progress: the plots get the height.
+  controls->addWidget(progress_, 1);
   layout->addLayout(controls);
-  auto* line = new QHBoxLayout;
-  line->addWidget(progress_, 1);
-  line->addWidget(status_, 2);
-  layout->addLayout(line);
+  status_->setWordWrap(false);
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  layout->addWidget(status_);
   layout->addWidget(plot_, 1);
+  layout->setContentsMargins(4, 4, 4, 4);
   setRunning(false);
 
   worker_->moveToThread(&thread_);
@@ -69,6 +71,7 @@ EvolutionDock::EvolutionDock(QWidget* parent)
             }
             progress_->setRange(0, int(total));
             progress_->setValue(int(evaluations));
+            progress_->setFormat(tr("%p%"));
             const double seconds = clock_.elapsed() / 1000.0;
             const double rate = seconds > 0 ? (evaluations - evaluations_at_start_) / seconds : 0.0;
             const double eta = rate > 0 ? (total - evaluations) / rate : 0.0;
@@ -179,6 +182,7 @@ void EvolutionDock::startRunFromText(const QString& config_text, const QString& 
       },
       Qt::QueuedConnection);
   refresh_timer_.start();
+  emit runStarted(run_path);
   emit message(tr("Evolving into %1").arg(run_path));
 }
 
@@ -224,6 +228,12 @@ void EvolutionDock::showLoaded(const QString& path, const PlotData& plot_data,
   shown_writer_ = summary.writer;
   resume_->setEnabled(resumable());
   if (!running_) {
+    // A run read from its file: the bar shows its generations, full when it is finished.
+    progress_->setRange(0, std::max(1, summary.generations_planned));
+    progress_->setValue(summary.finished ? progress_->maximum()
+                                         : std::min(summary.generations_done,
+                                                    std::max(1, summary.generations_planned)));
+    progress_->setFormat(summary.finished ? tr("finished") : tr("%v/%m generations"));
     QString text = tr("%1: %2 evaluations, %3/%4 generations, hypervolume %5")
                        .arg(summary.file_name)
                        .arg(summary.evaluations)
@@ -253,8 +263,10 @@ void EvolutionDock::selectIndividual(qint64 id) {
       emit message(tr("Individual %1 has no gait to show").arg(id));
       return;
     }
-    const Candidate candidate = config.genome.decode(individual->genes);
-    emit candidateSelected(candidate.gait, candidate.morphology,
+    // The gait file an export of it writes, with the run's provenance (as `dyret-cli export`).
+    selected_file_ = exportIndividual(*store, run_path_.toStdString(), id,
+                                      "dyret-workbench " + programVersion());
+    emit candidateSelected(selected_file_->gait, selected_file_->morphology,
                            tr("individual %1 of %2").arg(id).arg(QFileInfo(run_path_).fileName()));
   } catch (const Error& e) {
     emit message(QString::fromStdString(e.what()));

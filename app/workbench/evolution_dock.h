@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "engine/gait/gait_params.h"
+#include "engine/io/gait_file.h"
 #include "engine/model/morphology.h"
 
 class QLabel;
@@ -41,6 +42,9 @@ class EvolutionDock : public QWidget {
   /// Opens the new-run form; starts the run it describes.
   void showNewRunForm();
   ParetoPlot* plot() const { return plot_; }
+  QProgressBar* progressBar() const { return progress_; }
+  /// The last individual clicked, as the gait file an export writes (with provenance).
+  const std::optional<GaitFile>& selectedFile() const { return selected_file_; }
   QString runPath() const { return run_path_; }
   bool running() const { return running_; }
   /// A robot run is writing its file: New run and Resume wait for it (one writer at a time).
@@ -54,6 +58,8 @@ class EvolutionDock : public QWidget {
   void candidateSelected(const dyret::GaitParams& gait, const dyret::Morphology& morphology,
                          const QString& label);
   void message(const QString& text);
+  /// A run made here starts writing its file (the window remembers it in Recent runs).
+  void runStarted(const QString& path);
 
  private:
   void selectIndividual(qint64 id);
@@ -83,6 +89,7 @@ class EvolutionDock : public QWidget {
   QString shown_writer_;        ///< another process writing it, as last read
   bool stopped_for_good_{false};
   bool ended_here_{false};  ///< Stop pressed: resumed from the CLI or File > Open run only
+  std::optional<GaitFile> selected_file_;
   QElapsedTimer clock_;
   qint64 evaluations_at_start_{-1};
 };

@@ -20,8 +20,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   QApplication app(argc, argv);
-  QApplication::setApplicationName("DyRET Workbench");
-  QApplication::setOrganizationName("dyret-workbench");
+  // Settings and run folders under ~/.config/dyret and ~/.local/share/dyret/dyret-workbench.
+  QApplication::setApplicationName("dyret-workbench");
+  QApplication::setApplicationDisplayName("DyRET Workbench");
+  QApplication::setOrganizationName("dyret");
   QApplication::setApplicationVersion(DYRET_VERSION);
 
   QCommandLineParser parser;

@@ -23,6 +23,7 @@
 #include "engine/core/error.h"
 #include "engine/gait/gait_fields.h"
 #include "engine/io/gait_file.h"
+#include "engine/store/individual_export.h"
 #include "engine/kinematics/gait_analysis.h"
 #include "engine/model/morphology.h"
 #include "engine/model/supply_voltage.h"
@@ -102,9 +103,9 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
     const QString path = QFileDialog::getSaveFileName(this, tr("Export plots"), "front.svg",
                                                       tr("SVG (*.svg);;PNG (*.png)"));
     if (!path.isEmpty() && evolution_ != nullptr) {
-      statusBar()->showMessage(evolution_->plot()->exportTo(path)
-                                   ? tr("Exported %1").arg(path)
-                                   : tr("Cannot export %1").arg(path));
+      const QStringList written = evolution_->plot()->exportTo(path);
+      statusBar()->showMessage(written.isEmpty() ? tr("Cannot export %1 (.svg or .png)").arg(path)
+                                                 : tr("Exported %1").arg(written.join(", ")));
     }
   });
   recent_menu_ = file_menu->addMenu(tr("Recent runs"));
@@ -242,7 +243,8 @@ void MainWindow::buildDocks() {
   evolution_ = new EvolutionDock;
   auto* feasibility_dock = dock(tr("Feasibility"), feasibility_, Qt::BottomDockWidgetArea);
   auto* robot_dock = dock(tr("Robot"), summary_, Qt::BottomDockWidgetArea);
-  auto* evolution_dock = dock(tr("Evolution"), evolution_, Qt::BottomDockWidgetArea);
+  // Plots shrink with their dock; in a scroll area they would be cut instead.
+  auto* evolution_dock = dock(tr("Evolution"), evolution_, Qt::BottomDockWidgetArea, false);
   evolution_dock->setMinimumHeight(330);
   tabifyDockWidget(feasibility_dock, robot_dock);
   robot_supervisor_ = new RobotDock;
@@ -258,7 +260,9 @@ void MainWindow::buildDocks() {
       supervisor_dock->raise();  // a robot run: the operator's panel and its E-STOP in sight
     }
   });
+  connect(evolution_, &EvolutionDock::runStarted, this, &MainWindow::rememberRun);
   connect(robot_supervisor_, &RobotDock::runOpened, this, [this](const QString& path) {
+    rememberRun(path);
     // Give the run a moment to create its file; the dock refreshes every second after.
     QTimer::singleShot(1500, this, [this, path] { evolution_->openRun(path); });
   });
@@ -279,6 +283,8 @@ void MainWindow::buildDocks() {
   connect(robot_supervisor_, &RobotDock::runFinished, this, [this] { showing_robot_ = false; });
   feasibility_dock->raise();
   resizeDocks({feasibility_dock, evolution_dock}, {420, 980}, Qt::Horizontal);
+  // Whole plots at 1600 x 1000: the bottom row gets the height the Pareto plot needs.
+  resizeDocks({evolution_dock}, {440}, Qt::Vertical);
   const auto apply = [this](const EditorState& state) {
     showGait(state.gait);
     shown_morphology_ = state.morphology;
@@ -300,6 +306,7 @@ void MainWindow::buildDocks() {
   connect(evolution_, &EvolutionDock::candidateSelected, this,
           [this](const GaitParams& gait, const Morphology& morphology, const QString& label) {
             loadCandidate(gait, morphology);
+            loaded_file_ = evolution_->selectedFile();
             statusBar()->showMessage(tr("Playing %1").arg(label));
           });
   connect(gait_panel_, &GaitPanel::complexityChanged, spline_, &SplineEditor::setComplexity);
@@ -455,13 +462,17 @@ void MainWindow::updateRecentRuns() {
   recent_menu_->setEnabled(!runs.isEmpty());
 }
 
-void MainWindow::openRun(const QString& path) {
+void MainWindow::rememberRun(const QString& path) {
   QSettings settings;
   QStringList runs = settings.value("recent/runs").toStringList();
   runs.removeAll(path);
   runs.prepend(path);
   settings.setValue("recent/runs", QStringList(runs.mid(0, 8)));
   updateRecentRuns();
+}
+
+void MainWindow::openRun(const QString& path) {
+  rememberRun(path);
   if (evolution_ != nullptr) {
     evolution_->openRun(path);
     statusBar()->showMessage(tr("Run %1").arg(path));
@@ -490,6 +501,7 @@ bool MainWindow::openGaitFile(const QString& path) {
   try {
     const GaitFile file = loadGaitFile(path.toStdString(), MorphologyLimits::fromModel(*robot_));
     loadCandidate(file.gait, file.morphology);
+    loaded_file_ = file;  // exported unedited, it keeps its provenance
     statusBar()->showMessage(tr("Loaded %1").arg(path));
     return true;
   } catch (const Error& e) {
@@ -499,24 +511,50 @@ bool MainWindow::openGaitFile(const QString& path) {
 }
 
 void MainWindow::saveGait() {
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export gait"), "gait.yaml",
-                                   tr("Gait file (*.yaml);;JSON (*.json);;DyRET ROS (*.ros.yaml)"));
-  if (path.isEmpty()) {
-    return;
+  // What the editor shows is an individual of a run, unedited: its file, provenance and all.
+  const bool unedited = loaded_file_ && loaded_file_->gait == gait_panel_->gait() &&
+                        loaded_file_->morphology == morphology_panel_->morphology();
+  const QString suggested =
+      unedited && loaded_file_->provenance && loaded_file_->provenance->individual
+          ? QString::fromStdString(exportFileName(loaded_file_->provenance->run,
+                                                  *loaded_file_->provenance->individual))
+          : QString("gait.yaml");
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export gait"), suggested,
+      tr("Gait file (*.yaml);;JSON (*.json);;DyRET ROS (*.ros.yaml)"));
+  if (!path.isEmpty()) {
+    exportGait(path);
   }
+}
+
+bool MainWindow::exportGait(const QString& path) {
+  const bool unedited = loaded_file_ && loaded_file_->gait == gait_panel_->gait() &&
+                        loaded_file_->morphology == morphology_panel_->morphology();
   GaitFile file;
-  file.gait = gait_panel_->gait();
-  file.morphology = morphology_panel_->morphology();
-  file.provenance = Provenance{"", std::nullopt, std::nullopt, {}, "", "dyret-workbench editor"};
+  if (unedited) {
+    file = *loaded_file_;
+  } else {
+    file.gait = gait_panel_->gait();
+    file.morphology = morphology_panel_->morphology();
+    file.provenance = Provenance{"", std::nullopt, std::nullopt, {}, "", "dyret-workbench editor"};
+    if (loaded_file_ && loaded_file_->provenance && loaded_file_->provenance->individual) {
+      // Edited from an individual: say which, without claiming its objectives.
+      file.robot = loaded_file_->robot;
+      file.provenance->tool = "dyret-workbench editor, edited from individual " +
+                              std::to_string(*loaded_file_->provenance->individual) + " of " +
+                              loaded_file_->provenance->run;
+    }
+  }
   const GaitFormat format = path.endsWith(".ros.yaml") ? GaitFormat::kDyretRos
                             : path.endsWith(".json")   ? GaitFormat::kJson
                                                        : GaitFormat::kYaml;
   try {
     saveGaitFile(file, path.toStdString(), format);
     statusBar()->showMessage(tr("Exported %1").arg(path));
+    return true;
   } catch (const Error& e) {
     statusBar()->showMessage(QString::fromStdString(e.what()));
+    return false;
   }
 }
 

@@ -4,6 +4,9 @@
 #include <QString>
 #include <QThread>
 #include <memory>
+#include <optional>
+
+#include "engine/io/gait_file.h"
 
 #include "engine/gait/gait_params.h"
 #include "engine/model/morphology.h"
@@ -48,6 +51,11 @@ class MainWindow : public QMainWindow {
   RobotDock* robotDock() const { return robot_supervisor_; }
   /// Shows a run file in the evolution dock (and keeps refreshing it).
   void openRun(const QString& path);
+  /// Writes what the editor shows as a gait file (by the extension: .yaml, .json, .ros.yaml):
+  /// an unedited individual of a run with its provenance, as `dyret-cli export` writes it.
+  bool exportGait(const QString& path);
+  /// Puts a run file first in File > Recent runs.
+  void rememberRun(const QString& path);
 
   /// Loads a gait file into the editor and the live simulation. @return false (and says why in
   /// the status bar) when the file is bad.
@@ -89,6 +97,7 @@ class MainWindow : public QMainWindow {
   GaitParams shown_gait_{HighLevelGait{}};
   Morphology shown_morphology_;  ///< what the editor shows (the undo stack's "before")
   QMenu* view_menu_{nullptr};
+  std::optional<GaitFile> loaded_file_;  ///< the file or individual last loaded into the editor
   QByteArray default_layout_;
   QAction* play_{nullptr};
   QComboBox* surface_{nullptr};

@@ -3,7 +3,9 @@
 #include <QFileInfo>
 
 #include "engine/core/error.h"
+#include "engine/kinematics/gait_analysis.h"
 #include "engine/store/run_report_builder.h"
+#include "engine/store/run_session.h"
 #include "engine/store/run_store.h"
 #include "widgets/pareto_plot_data.h"
 
@@ -36,7 +38,32 @@ void RunReader::read(const QString& path) {
                            .arg(QString::fromStdString(writer->process.host));
       summary.writer_detail = QString::fromStdString(writer->describe());
     }
-    const PlotData data = plotDataFromReport(report);
+    PlotData data;
+    if (report.problem == "dyret") {
+      const ExperimentConfig config = runConfig(*store);
+      const DyretGenome genome = config.genome;
+      data = plotDataFromReport(report, [&genome](const std::vector<double>& genes) {
+        return genome.geneValues(genes);
+      });
+      // Front points the robot's servos cannot follow, at the run's voltage, on its robot.
+      for (const auto& ind : report.front) {
+        const Candidate candidate = genome.decode(ind.genes);
+        const GaitPlanner planner(candidate.gait, candidate.morphology, candidate.rules());
+        const GaitAnalysis analysis =
+            analyzeGait(planner, dyretLegGeometries(candidate.morphology), config.voltage_v, 200,
+                        LegJointLimits{}, config.robot.servos);
+        if (!analysis.within_servo_limits) {
+          std::string reason;
+          for (const auto& [field, text] : faultReasons(candidate.gait, analysis)) {
+            if (field == "frequency_hz")
+              reason = text;
+          }
+          data.unfollowable.push_back({ind.id, reason});
+        }
+      }
+    } else {
+      data = plotDataFromReport(report);
+    }
     busy_ = false;
     emit loaded(path, data, summary);
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 
 #include "engine/core/demand.h"
 #include "engine/gait/complexity_map.h"
+#include "engine/gait/gait_fields.h"
 
 namespace dyret {
 
@@ -43,6 +44,32 @@ std::vector<std::string> DyretGenome::geneNames() const {
                                "rear_femur_extension_mm", "rear_tibia_extension_mm"});
   }
   return names;
+}
+
+std::vector<std::optional<double>> DyretGenome::geneValues(const std::vector<double>& genes) const {
+  const Candidate candidate = decode(genes);
+  const std::vector<std::string> names = geneNames();
+  const auto& fields = gaitFields(candidate.gait);
+  std::vector<std::optional<double>> values(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    const bool rear = name.rfind("rear_", 0) == 0;
+    const LegExtension& leg = candidate.morphology.leg(rear ? Leg::kBackLeft : Leg::kFrontLeft);
+    if (name.find("femur_extension_mm") != std::string::npos) {
+      values[i] = leg.femur_mm;
+      continue;
+    }
+    if (name.find("tibia_extension_mm") != std::string::npos) {
+      values[i] = leg.tibia_mm;
+      continue;
+    }
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      if (fields[f].component < 0 && fields[f].key == name) {
+        values[i] = gaitFieldValue(candidate.gait, f);
+      }
+    }
+  }
+  return values;
 }
 
 Candidate DyretGenome::decode(const std::vector<double>& raw) const {

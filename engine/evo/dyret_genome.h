@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct DyretGenome {
   Candidate decode(const std::vector<double>& genes) const;
   /// Names of the genes (for reports and distributions).
   std::vector<std::string> geneNames() const;
+  /// Each gene's value in its own unit (the name's: mm, Hz, periods) as the decoded candidate
+  /// has it; nullopt for a gene that is no single parameter (the variable-complexity
+  /// controller's ground and air genes pass through the complexity map).
+  std::vector<std::optional<double>> geneValues(const std::vector<double>& genes) const;
   /// The high-level controller's cap: step length x frequency <= 10 m/min.
   bool withinSpeedCap(const std::vector<double>& genes) const;
 };

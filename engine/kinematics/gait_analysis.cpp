@@ -27,14 +27,15 @@ std::array<LegGeometry, 4> dyretLegGeometries(const Morphology& morphology) {
 }
 
 GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometry, 4>& legs,
-                         double voltage_v, int samples, const LegJointLimits& limits) {
+                         double voltage_v, int samples, const LegJointLimits& limits,
+                         const LegServos& servos) {
   GaitAnalysis analysis;
   analysis.samples = std::max(samples, 8);
   analysis.voltage_v = voltage_v;
   analysis.guideline_rpm = kServoSpeedGuidelineRpm;
   analysis.joint_limit_rad = std::min(std::abs(limits.lower_rad), std::abs(limits.upper_rad));
   for (int joint = 0; joint < 3; ++joint) {
-    analysis.servo_limit_rpm[joint] = servoForJoint(joint).noLoadRpm(voltage_v);
+    analysis.servo_limit_rpm[joint] = servos[std::size_t(joint)]->noLoadRpm(voltage_v);
   }
   analysis.theoretical_speed_m_per_min = theoreticalSpeedMPerMin(planner.gait());
   analysis.speed_cap_m_per_min = kTheoreticalSpeedCapMPerMin;
@@ -42,23 +43,22 @@ GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometr
       analysis.theoretical_speed_m_per_min <= kTheoreticalSpeedCapMPerMin + 1e-9;
 
   const int n = analysis.samples;
-  // Seconds between neighbouring samples: one period is 1 / f.
-  const double dt_s = 1.0 / (planner.frequencyHz() * n);
+  // Poses per period at the controller's rate (at least 8), and the seconds between two.
+  const int poses = std::max(8, int(std::lround(kJointSpeedPoseRateHz / planner.frequencyHz())));
+  const double pose_dt_s = 1.0 / (planner.frequencyHz() * poses);
 
   for (Leg leg : kAllLegs) {
-    std::vector<IkResult> ik(n);
     for (int i = 0; i < n; ++i) {
       const double phase = double(i) / n;
       const Eigen::Vector3d target = planner.footTarget(leg, phase);
-      ik[i] = solveLegIk(leg, target, legs[legIndex(leg)], limits);
-      if (ik[i].reachable()) {
-        const double angles[3] = {ik[i].angles.coxa_rad, ik[i].angles.femur_rad,
-                                  ik[i].angles.tibia_rad};
+      const IkResult ik = solveLegIk(leg, target, legs[legIndex(leg)], limits);
+      if (ik.reachable()) {
+        const double angles[3] = {ik.angles.coxa_rad, ik.angles.femur_rad, ik.angles.tibia_rad};
         for (int joint = 0; joint < 3; ++joint) {
           analysis.peak_abs_angle_rad[joint] =
               std::max(analysis.peak_abs_angle_rad[joint], std::abs(angles[joint]));
         }
-        if (!ik[i].withinLimits()) {
+        if (!ik.withinLimits()) {
           ++analysis.joint_limit_samples;
           analysis.within_joint_limits = false;
         }
@@ -66,15 +66,20 @@ GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometr
         ++analysis.unreachable_samples;
         analysis.reachable = false;
         if (!analysis.first_unreachable) {
-          analysis.first_unreachable = UnreachableTarget{leg, phase, target, ik[i].status};
+          analysis.first_unreachable = UnreachableTarget{leg, phase, target, ik.status};
         }
       }
     }
-    // Joint speed between neighbours where both have angles.
+    // Joint speed between consecutive poses where both have angles.
+    std::vector<IkResult> pose(poses);
+    for (int i = 0; i < poses; ++i) {
+      pose[i] = solveLegIk(leg, planner.footTarget(leg, double(i) / poses), legs[legIndex(leg)],
+                           limits);
+    }
     auto& peaks = analysis.peak_rpm_per_leg[legIndex(leg)];
-    for (int i = 0; i < n; ++i) {
-      const IkResult& a = ik[i];
-      const IkResult& b = ik[(i + 1) % n];
+    for (int i = 0; i < poses; ++i) {
+      const IkResult& a = pose[i];
+      const IkResult& b = pose[(i + 1) % poses];
       if (!a.reachable() || !b.reachable()) {
         continue;
       }
@@ -82,7 +87,8 @@ GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometr
                                 wrapAngle(b.angles.femur_rad - a.angles.femur_rad),
                                 wrapAngle(b.angles.tibia_rad - a.angles.tibia_rad)};
       for (int joint = 0; joint < 3; ++joint) {
-        peaks[joint] = std::max(peaks[joint], radPerSecToRpm(std::abs(deltas[joint]) / dt_s));
+        peaks[joint] =
+            std::max(peaks[joint], radPerSecToRpm(std::abs(deltas[joint]) / pose_dt_s));
       }
     }
     for (int joint = 0; joint < 3; ++joint) {

@@ -8,6 +8,7 @@
 
 #include "engine/gait/gait_planner.h"
 #include "engine/kinematics/leg_kinematics.h"
+#include "engine/model/servo_spec.h"
 #include "engine/model/supply_voltage.h"
 
 namespace dyret {
@@ -56,11 +57,18 @@ std::array<LegGeometry, 4> legGeometries(const RobotModel& model, const Morpholo
 /// The same with the DyRET controller's lengths (72 / 185 / 255 mm).
 std::array<LegGeometry, 4> dyretLegGeometries(const Morphology& morphology);
 
-/// Samples one period at `samples` evenly spaced gait phases: IK of every foot target, joint
-/// speeds from the differences between neighbouring samples (wrapping around the period).
+/// Joint speeds are what the servos are asked for between two poses the controller sends at
+/// this rate (the robot's 50 Hz): the same figure whatever else samples the gait.
+inline constexpr double kJointSpeedPoseRateHz = 50.0;
+
+/// Reachability and joint limits at `samples` evenly spaced gait phases; peak joint speeds from
+/// the angle change between consecutive poses at kJointSpeedPoseRateHz over one period (wrapping
+/// around), so every caller (editor, `gait show`, the run reader) reports the same number. The
+/// servo limits are the no-load speeds of `servos` at `voltage_v`.
 GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometry, 4>& legs,
                          double voltage_v = kNominalSupplyV, int samples = 1000,
-                         const LegJointLimits& limits = {});
+                         const LegJointLimits& limits = {},
+                         const LegServos& servos = kDyret2019Servos);
 
 /// The gait fields (gait_fields.h paths) an editor should mark for what the analysis found:
 /// the step (or ground points) and frequency for the speed cap, the frequency for the servos,

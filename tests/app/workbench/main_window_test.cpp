@@ -7,7 +7,9 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QSlider>
@@ -30,6 +32,7 @@
 #include "app/workbench/evolution_dock.h"
 #include "app/workbench/panel_operator.h"
 #include "app/workbench/robot_dock.h"
+#include "engine/io/gait_file.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_report_builder.h"
 #include "engine/store/run_session.h"
@@ -121,6 +124,7 @@ class MainWindowTest : public QObject {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     dyret::EvolutionDock* evolution = window.evolutionDock();
+    QVERIFY(evolution->plot()->showsEmptyHint());  // not bare axes: what to do
     evolution->startRun(config.fileName(), dir + "/tiny.db");
     QTRY_VERIFY_WITH_TIMEOUT(!evolution->running(), 60000);
     evolution->refresh();
@@ -144,6 +148,25 @@ class MainWindowTest : public QObject {
     QVERIFY(window.gaitPanel()->gait() == expected.gait);
     QVERIFY(window.morphologyPanel()->morphology() == expected.morphology);
     QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->readout().time_s > 0.5, 10000);
+    // Readable plots: units on the axes, generations counted from 1, genes in their units, the
+    // clicked individual highlighted, a finished run's bar full, the run in Recent runs.
+    QVERIFY(!evolution->plot()->showsEmptyHint());
+    QCOMPARE(evolution->plot()->axisTitle(true), QString("speed (m/min)"));
+    QVERIFY(evolution->plot()->axisTitle(false).startsWith("stability"));
+    QCOMPARE(evolution->plot()->populationTitle(), QString("population, generation 2"));
+    QCOMPARE(evolution->plot()->selected(), std::optional<std::int64_t>(id));
+    QCOMPARE(evolution->progressBar()->value(), evolution->progressBar()->maximum());
+    QVERIFY(QSettings().value("recent/runs").toStringList().contains(dir + "/tiny.db"));
+    // Exported from the window, the individual keeps its provenance, as `dyret-cli export`.
+    QVERIFY(window.exportGait(dir + "/exported.yaml"));
+    const dyret::GaitFile exported = dyret::loadGaitFile((dir + "/exported.yaml").toStdString());
+    QVERIFY(exported.provenance.has_value());
+    QCOMPARE(exported.provenance->individual, std::optional<std::int64_t>(id));
+    QCOMPARE(QString::fromStdString(exported.provenance->run), dir + "/tiny.db");
+    QVERIFY(exported.provenance->generation.has_value());
+    QCOMPARE(exported.provenance->objectives.size(), std::size_t(2));
+    QVERIFY(!exported.provenance->date.empty());
+    QVERIFY(exported.gait == expected.gait);
   }
 
   // A supervised run on the (emulated) robot from the window: the 3D view shows the robot as

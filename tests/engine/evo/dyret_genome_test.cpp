@@ -49,6 +49,27 @@ TEST(DyretGenome, MorphologyGenesCanBeFixedOrSplit) {
   EXPECT_EQ(split.geneNames().size(), 12U);
 }
 
+// The gene plots show genes in their units: the decoded candidate's values, by name.
+TEST(DyretGenome, GeneValuesAreTheDecodedParametersInTheirUnits) {
+  DyretGenome split;
+  split.morphology_genes = DyretGenome::MorphologyGenes::kFrontRear;
+  std::vector<double> genes(12, 1.0);
+  genes[11] = 0.0;  // rear tibia
+  const auto values = split.geneValues(genes);
+  ASSERT_EQ(values.size(), 12U);
+  EXPECT_DOUBLE_EQ(*values[0], 300.0);  // step length, mm
+  EXPECT_DOUBLE_EQ(*values[3], 2.0);    // frequency, Hz
+  EXPECT_DOUBLE_EQ(*values[8], 25.0);   // front femur, mm
+  EXPECT_DOUBLE_EQ(*values[11], 0.0);   // rear tibia, mm
+  DyretGenome complexity;
+  complexity.controller = DyretGenome::Controller::kVariableComplexity;
+  const auto vc = complexity.geneValues(std::vector<double>(complexity.geneCount(), 0.5));
+  EXPECT_TRUE(vc[1].has_value());    // frequency: one parameter
+  EXPECT_FALSE(vc[5].has_value());   // a ground gene goes through the complexity map
+  EXPECT_FALSE(vc[9].has_value());   // so does an air gene
+  EXPECT_TRUE(vc[16].has_value());   // femur extension
+}
+
 TEST(DyretGenome, VariableComplexityStaysInsideTheWindows) {
   for (double c : {0.0, 0.2, 0.5, 1.0}) {
     DyretGenome genome;

@@ -21,6 +21,29 @@ TEST(GaitAnalysis, BaseGaitIsReachableAtItsTheoreticalSpeed) {
   EXPECT_DOUBLE_EQ(a.guideline_rpm, 25.0);
 }
 
+// The editor, `gait show --samples N` and the run reader must agree on a gait's peak joint speed:
+// it is taken between poses at the controller's rate, whatever the sampling of reachability.
+TEST(GaitAnalysis, PeakJointSpeedDoesNotDependOnTheSampling) {
+  const GaitPlanner planner(HighLevelGait{}, Morphology{});
+  const auto legs = dyretLegGeometries(Morphology{});
+  const GaitAnalysis coarse = analyzeGait(planner, legs, kNominalSupplyV, 100);
+  for (int samples : {400, 2000, 20000}) {
+    const GaitAnalysis fine = analyzeGait(planner, legs, kNominalSupplyV, samples);
+    for (int joint = 0; joint < 3; ++joint) {
+      EXPECT_EQ(fine.peak_rpm[joint], coarse.peak_rpm[joint]) << samples << " joint " << joint;
+    }
+  }
+}
+
+TEST(GaitAnalysis, ServoLimitsAreTheRevisionsServos) {
+  const GaitPlanner planner(HighLevelGait{}, Morphology{});
+  const LegServos mx64at{&kMx64at, &kMx64at, &kMx64at};
+  const GaitAnalysis a = analyzeGait(planner, dyretLegGeometries(Morphology{}), kNominalSupplyV,
+                                     200, LegJointLimits{}, mx64at);
+  EXPECT_DOUBLE_EQ(a.servo_limit_rpm[1], kMx64at.noLoadRpm(kNominalSupplyV));
+  EXPECT_DOUBLE_EQ(a.servo_limit_rpm[2], kMx64at.noLoadRpm(kNominalSupplyV));
+}
+
 TEST(GaitAnalysis, JointSpeedScalesWithFrequency) {
   HighLevelGait slow;
   HighLevelGait fast = slow;
@@ -28,8 +51,9 @@ TEST(GaitAnalysis, JointSpeedScalesWithFrequency) {
   const auto legs = dyretLegGeometries(Morphology{});
   const GaitAnalysis a = analyzeGait(GaitPlanner(slow, Morphology{}), legs);
   const GaitAnalysis b = analyzeGait(GaitPlanner(fast, Morphology{}), legs);
+  // Twice the frequency, half the poses per period at 50 Hz: about twice the speed.
   for (int joint = 0; joint < 3; ++joint) {
-    EXPECT_NEAR(b.peak_rpm[joint], 2 * a.peak_rpm[joint], 1e-6 * a.peak_rpm[joint]);
+    EXPECT_NEAR(b.peak_rpm[joint], 2 * a.peak_rpm[joint], 0.05 * a.peak_rpm[joint]);
   }
 }
 
