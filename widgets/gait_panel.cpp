@@ -78,11 +78,20 @@ GaitPanel::GaitPanel(QWidget* parent)
   complexity_->setValue(50);
   complexity_->setObjectName("complexity");
   complexity_->setToolTip(tr("Complexity of the variable-complexity controller's foot path "
-                             "(0-100 %%); the high-level controller has none"));
+                             "(0-100 %)"));
   auto* layout = new QVBoxLayout(this);
   auto* top = new QFormLayout;
   top->addRow(tr("Controller"), controller_);
-  top->addRow(tr("Complexity"), complexity_);
+  // The complexity is the variable-complexity controller's only: shown with it, with its value.
+  complexity_row_ = new QWidget(this);
+  auto* complexity_layout = new QHBoxLayout(complexity_row_);
+  complexity_layout->setContentsMargins(0, 0, 0, 0);
+  complexity_value_ = new QLabel(complexity_row_);
+  complexity_value_->setMinimumWidth(50);
+  complexity_layout->addWidget(complexity_, 1);
+  complexity_layout->addWidget(complexity_value_);
+  complexity_label_ = new QLabel(tr("Complexity"), this);
+  top->addRow(complexity_label_, complexity_row_);
   layout->addLayout(top);
   fields_widget_ = new QWidget(this);
   fields_layout_ = new QFormLayout(fields_widget_);
@@ -106,8 +115,11 @@ GaitPanel::GaitPanel(QWidget* parent)
     rebuild();
     emit gaitChanged(gait_);
   });
-  connect(complexity_, &QSlider::valueChanged, this,
-          [this](int v) { emit complexityChanged(v / 100.0); });
+  connect(complexity_, &QSlider::valueChanged, this, [this](int v) {
+    complexity_value_->setText(QString("%1 %").arg(v));
+    emit complexityChanged(v / 100.0);
+  });
+  complexity_value_->setText(QString("%1 %").arg(complexity_->value()));
   rebuild();
 }
 
@@ -134,7 +146,9 @@ void GaitPanel::setGait(const GaitParams& gait) {
 void GaitPanel::rebuild() {
   updating_ = true;
   controller_->setCurrentIndex(std::holds_alternative<HighLevelGait>(gait_) ? 0 : 1);
-  complexity_->setEnabled(std::holds_alternative<VariableComplexityGait>(gait_));
+  const bool variable = std::holds_alternative<VariableComplexityGait>(gait_);
+  complexity_row_->setVisible(variable);
+  complexity_label_->setVisible(variable);
   while (fields_layout_->rowCount() > 0) {
     fields_layout_->removeRow(0);
   }

@@ -29,6 +29,8 @@ class GaitPanel : public QWidget {
   void setGait(const GaitParams& gait);
   const GaitParams& gait() const { return gait_; }
   double complexity() const;
+  /// The complexity row (shown for the variable-complexity controller only).
+  QWidget* complexityRow() const { return complexity_row_; }
   /// Field paths (e.g. "frequency_hz") to show in red; `reasons` (by path) go in their tooltips.
   void markProblems(const std::set<std::string>& paths,
                     const std::map<std::string, std::string>& reasons = {});
@@ -54,6 +56,9 @@ class GaitPanel : public QWidget {
   GaitParams gait_{HighLevelGait{}};
   QComboBox* controller_;
   QSlider* complexity_;
+  QWidget* complexity_row_{nullptr};
+  QLabel* complexity_label_{nullptr};
+  QLabel* complexity_value_{nullptr};
   QWidget* fields_widget_;
   QFormLayout* fields_layout_;
   std::vector<QSlider*> sliders_;

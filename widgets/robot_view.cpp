@@ -138,6 +138,17 @@ void RobotView::resetView() {
 }
 
 void RobotView::initializeGL() {
+  // The three unit meshes go to the GL once, as display lists; a frame only places them.
+  meshes_ = glGenLists(3);
+  glNewList(meshes_ + 0, GL_COMPILE);
+  box(1, 1, 1);
+  glEndList();
+  glNewList(meshes_ + 1, GL_COMPILE);
+  cylinder(1, 1);
+  glEndList();
+  glNewList(meshes_ + 2, GL_COMPILE);
+  sphere(1);
+  glEndList();
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
@@ -216,15 +227,19 @@ void RobotView::drawShape(const SceneShape& shape) {
   glPushMatrix();
   multiply(shape.pose);
   glColor4f(shape.rgba[0], shape.rgba[1], shape.rgba[2], shape.rgba[3]);
+  // Scaled unit meshes (GL_NORMALIZE keeps the lighting right).
   switch (shape.type) {
     case Shape::Type::kBox:
-      box(shape.size.x(), shape.size.y(), shape.size.z());
+      glScaled(shape.size.x(), shape.size.y(), shape.size.z());
+      glCallList(meshes_ + 0);
       break;
     case Shape::Type::kCylinder:
-      cylinder(shape.size.x(), shape.size.y());
+      glScaled(shape.size.x(), shape.size.x(), shape.size.y());
+      glCallList(meshes_ + 1);
       break;
     case Shape::Type::kSphere:
-      sphere(shape.size.x());
+      glScaled(shape.size.x(), shape.size.x(), shape.size.x());
+      glCallList(meshes_ + 2);
       break;
   }
   glPopMatrix();

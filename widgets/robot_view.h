@@ -41,6 +41,7 @@ class RobotView : public QOpenGLWidget {
   void wheelEvent(QWheelEvent* event) override;
 
  private:
+  unsigned meshes_{0};  ///< display lists: unit box, cylinder, sphere (made in initializeGL)
   void drawGround();
   void drawShape(const SceneShape& shape);
   void updateReadout();

@@ -14,17 +14,10 @@ namespace dyret {
 
 namespace {
 
-// Views span y -200..200 mm; z -30..130 mm (side) and x -60..60 mm (top).
-constexpr double kYMin = -200, kYMax = 200, kZMin = -30, kZMax = 130, kXMin = -60, kXMax = 60;
-
-double clampField(const GaitParams& gait, const char* key, int component, double value) {
-  for (const GaitField& f : gaitFields(gait)) {
-    if (f.key == key && f.component == component) {
-      return std::clamp(value, f.min, f.max);
-    }
-  }
-  return value;
-}
+// Views span at least y -200..200 mm, z -30..130 mm (side) and x -60..60 mm (top), and grow
+// to hold every control point with a margin (a long step, a high air point).
+constexpr double kZMin = -30, kXMin = -60, kXMax = 60;
+constexpr double kMinHalfY = 200, kMinZMax = 130;
 
 }  // namespace
 
@@ -33,8 +26,38 @@ SplineEditor::SplineEditor(QWidget* parent) : QWidget(parent) {
   setMouseTracking(false);
 }
 
+double SplineEditor::clampField(const char* key, int component, double value) {
+  for (const GaitField& f : gaitFields(gait_)) {
+    if (f.key == key && f.component == component) {
+      const double clamped = std::clamp(value, f.min, f.max);
+      if (clamped != value) {
+        // Said where the user looks while dragging, not silently.
+        limit_note_ = tr("%1 at its limit: %2 mm")
+                          .arg(QString::fromUtf8(f.label.data(), int(f.label.size())))
+                          .arg(clamped, 0, 'f', 0);
+      }
+      return clamped;
+    }
+  }
+  return value;
+}
+
+void SplineEditor::fitView() {
+  double half_y = kMinHalfY;
+  double z_max = kMinZMax;
+  for (const QPointF& point : sidePoints()) {
+    half_y = std::max(half_y, std::abs(point.x()) + 50.0);
+    z_max = std::max(z_max, point.y() + 30.0);
+  }
+  half_y_ = std::ceil(half_y / 100.0) * 100.0;
+  z_max_ = std::ceil(z_max / 40.0) * 40.0 + 10.0;
+}
+
 void SplineEditor::setGait(const GaitParams& gait) {
   gait_ = gait;
+  if (!dragging_) {
+    fitView();  // not under the mouse: the scale stays while a point is dragged
+  }
   update();
 }
 
@@ -58,22 +81,22 @@ QRectF SplineEditor::topRect() const {
 
 QPointF SplineEditor::toSide(double y, double z) const {
   const QRectF r = sideRect();
-  return {r.left() + (y - kYMin) / (kYMax - kYMin) * r.width(),
-          r.bottom() - (z - kZMin) / (kZMax - kZMin) * r.height()};
+  return {r.left() + (y + half_y_) / (2 * half_y_) * r.width(),
+          r.bottom() - (z - kZMin) / (z_max_ - kZMin) * r.height()};
 }
 QPointF SplineEditor::toTop(double y, double x) const {
   const QRectF r = topRect();
-  return {r.left() + (y - kYMin) / (kYMax - kYMin) * r.width(),
+  return {r.left() + (y + half_y_) / (2 * half_y_) * r.width(),
           r.bottom() - (x - kXMin) / (kXMax - kXMin) * r.height()};
 }
 QPointF SplineEditor::fromSide(const QPointF& p) const {
   const QRectF r = sideRect();
-  return {kYMin + (p.x() - r.left()) / r.width() * (kYMax - kYMin),
-          kZMin + (r.bottom() - p.y()) / r.height() * (kZMax - kZMin)};
+  return {-half_y_ + (p.x() - r.left()) / r.width() * (2 * half_y_),
+          kZMin + (r.bottom() - p.y()) / r.height() * (z_max_ - kZMin)};
 }
 QPointF SplineEditor::fromTop(const QPointF& p) const {
   const QRectF r = topRect();
-  return {kYMin + (p.x() - r.left()) / r.width() * (kYMax - kYMin),
+  return {-half_y_ + (p.x() - r.left()) / r.width() * (2 * half_y_),
           kXMin + (r.bottom() - p.y()) / r.height() * (kXMax - kXMin)};
 }
 
@@ -108,43 +131,44 @@ QPointF SplineEditor::sideViewPosition(int point) const {
 }
 
 void SplineEditor::moveSidePoint(int point, const QPointF& yz) {
+  limit_note_.clear();
   const double y = yz.x();
   const double z = yz.y();
   if (auto* g = std::get_if<HighLevelGait>(&gait_)) {
     switch (point) {
       case 0:
-        g->step_length_mm = clampField(gait_, "step_length_mm", -1, 2 * y);
+        g->step_length_mm = clampField("step_length_mm", -1, 2 * y);
         break;
       case 1:
-        g->step_length_mm = clampField(gait_, "step_length_mm", -1, -2 * y);
+        g->step_length_mm = clampField("step_length_mm", -1, -2 * y);
         break;
       case 2:
-        g->step_height_mm = clampField(gait_, "step_height_mm", -1, 1.5 * z);
-        g->step_length_mm = clampField(gait_, "step_length_mm", -1, -2 * y);
+        g->step_height_mm = clampField("step_height_mm", -1, 1.5 * z);
+        g->step_length_mm = clampField("step_length_mm", -1, -2 * y);
         break;
       case 3:
-        g->step_height_mm = clampField(gait_, "step_height_mm", -1, z);
+        g->step_height_mm = clampField("step_height_mm", -1, z);
         break;
       case 4:
         g->step_smoothing_mm =
-            clampField(gait_, "step_smoothing_mm", -1, y - g->step_length_mm / 2);
-        g->step_height_mm = clampField(gait_, "step_height_mm", -1, 4 * z);
+            clampField("step_smoothing_mm", -1, y - g->step_length_mm / 2);
+        g->step_height_mm = clampField("step_height_mm", -1, 4 * z);
         break;
     }
   } else {
     auto& vc = std::get<VariableComplexityGait>(gait_);
     switch (point) {
       case 0:
-        vc.ground_front_y_mm = clampField(gait_, "ground_front_y_mm", -1, y);
+        vc.ground_front_y_mm = clampField("ground_front_y_mm", -1, y);
         break;
       case 1:
-        vc.ground_back_y_mm = clampField(gait_, "ground_back_y_mm", -1, y);
+        vc.ground_back_y_mm = clampField("ground_back_y_mm", -1, y);
         break;
       default: {
         Eigen::Vector3d& air = point == 2 ? vc.air1_mm : point == 3 ? vc.air2_mm : vc.air3_mm;
         const char* key = point == 2 ? "air1_mm" : point == 3 ? "air2_mm" : "air3_mm";
-        air.y() = clampField(gait_, key, 1, y);
-        air.z() = clampField(gait_, key, 2, z);
+        air.y() = clampField(key, 1, y);
+        air.z() = clampField(key, 2, z);
       }
     }
   }
@@ -157,8 +181,9 @@ void SplineEditor::moveTopPoint(int point, double x) {
   if (g == nullptr || point < 2) {
     return;  // the high-level path and the ground points stay at x = 0
   }
+  limit_note_.clear();
   Eigen::Vector3d& air = point == 2 ? g->air1_mm : point == 3 ? g->air2_mm : g->air3_mm;
-  air.x() = clampField(gait_, point == 2 ? "air1_mm" : point == 3 ? "air2_mm" : "air3_mm", 0, x);
+  air.x() = clampField(point == 2 ? "air1_mm" : point == 3 ? "air2_mm" : "air3_mm", 0, x);
   update();
   emit gaitEdited(gait_);
 }
@@ -180,16 +205,17 @@ void SplineEditor::paintEvent(QPaintEvent*) {
 
   // Ground line and axes.
   p.setPen(QPen(QColor(120, 90, 60), 2));
-  p.drawLine(toSide(kYMin, 0), toSide(kYMax, 0));
+  p.drawLine(toSide(-half_y_, 0), toSide(half_y_, 0));
   p.setPen(QPen(QColor(210, 210, 210), 1, Qt::DotLine));
-  p.drawLine(toTop(kYMin, 0), toTop(kYMax, 0));
-  p.drawLine(toSide(0, kZMin), toSide(0, kZMax));
+  p.drawLine(toTop(-half_y_, 0), toTop(half_y_, 0));
+  p.drawLine(toSide(0, kZMin), toSide(0, z_max_));
   p.setPen(QColor(130, 130, 130));
-  for (int y = -200; y <= 200; y += 100) {
+  const int y_step = half_y_ > 300 ? 200 : 100;
+  for (int y = -int(half_y_); y <= int(half_y_); y += y_step) {
     p.drawText(toSide(y, kZMin) + QPointF(-10, 14), QString::number(y));
   }
-  for (int z = 0; z <= 120; z += 40) {
-    p.drawText(toSide(kYMin, z) + QPointF(-34, 4), QString::number(z));
+  for (int z = 0; z <= int(z_max_) - 10; z += 40) {
+    p.drawText(toSide(-half_y_, z) + QPointF(-34, 4), QString::number(z));
   }
 
   // Complexity windows of the variable-complexity controller's points.
@@ -262,6 +288,13 @@ void SplineEditor::paintEvent(QPaintEvent*) {
                    ? QString("P%1").arg(i)
                    : QStringList{"front", "back", "air 1", "air 2", "air 3"}[i]);
   }
+  if (dragging_ && !limit_note_.isEmpty()) {
+    const QPointF at = toSide(points[*dragging_].x(), points[*dragging_].y());
+    p.setPen(QColor(200, 40, 40));
+    p.drawText(QRectF(sideRect().left() + 4, std::max(sideRect().top() + 2, at.y() - 30),
+                      sideRect().width() - 8, 18),
+               Qt::AlignHCenter, limit_note_);
+  }
 }
 
 void SplineEditor::mousePressEvent(QMouseEvent* event) {
@@ -295,6 +328,9 @@ void SplineEditor::mouseReleaseEvent(QMouseEvent*) {
     emit editFinished(before_drag_, gait_);
   }
   dragging_.reset();
+  limit_note_.clear();
+  fitView();
+  update();
 }
 
 }  // namespace dyret

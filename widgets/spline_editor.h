@@ -29,6 +29,10 @@ class SplineEditor : public QWidget {
   std::vector<QPointF> sidePoints() const;  ///< (y, z)
   /// Widget position of a control point in the side view (for tests and scripts).
   QPointF sideViewPosition(int point) const;
+  /// What a drag ran into ("Step length at its limit: 300 mm"), empty when nothing.
+  const QString& limitNote() const { return limit_note_; }
+  /// The side view's forward extent (mm): it grows for long steps.
+  double viewHalfWidthMm() const { return half_y_; }
   /// Moves a control point to a side-view position (y, z in mm) as a drag would.
   void moveSidePoint(int point, const QPointF& y_z_mm);
 
@@ -54,6 +58,10 @@ class SplineEditor : public QWidget {
   QPointF fromTop(const QPointF& p) const;
   std::vector<double> pointX() const;
   void moveTopPoint(int point, double x_mm);
+  /// A gait field's value within its range; a clamp is noted (limitNote) for the drag.
+  double clampField(const char* key, int component, double value);
+  /// The views' extents for the points shown (not changed while a point is dragged).
+  void fitView();
 
   GaitParams gait_{HighLevelGait{}};
   double complexity_{0.5};
@@ -61,6 +69,9 @@ class SplineEditor : public QWidget {
   std::optional<int> dragging_;
   bool dragging_top_{false};
   GaitParams before_drag_{HighLevelGait{}};
+  QString limit_note_;
+  double half_y_{200.0};  ///< the views span y -half_y_..half_y_ (mm)
+  double z_max_{130.0};   ///< and z up to z_max_ (mm)
 };
 
 }  // namespace dyret

@@ -2,6 +2,7 @@ add_library(dyret_workbench_app STATIC
   evolution_dock.cpp
   evolution_dock.h
   evolution_worker.cpp
+  thread_priority.cpp
   evolution_worker.h
   editor_edit_command.cpp
   editor_edit_command.h

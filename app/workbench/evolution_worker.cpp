@@ -1,5 +1,6 @@
 #include "app/workbench/evolution_worker.h"
 
+#include "app/workbench/thread_priority.h"
 #include "engine/core/error.h"
 #include "engine/io/experiment_config.h"
 #include "engine/store/run_session.h"
@@ -23,6 +24,7 @@ bool runSession(RunSession& session, std::atomic<bool>& stop, EvolutionWorker& w
 
 void EvolutionWorker::start(const QString& config_text, const QString& source,
                             const QString& run_path) {
+  lowerCurrentThreadPriority();  // and the evaluation threads it starts
   // No exception may leave a slot.
   try {
     const std::string text = config_text.toStdString();
@@ -40,6 +42,7 @@ void EvolutionWorker::start(const QString& config_text, const QString& source,
 }
 
 void EvolutionWorker::resume(const QString& run_path) {
+  lowerCurrentThreadPriority();
   try {
     bool finished = false;
     {

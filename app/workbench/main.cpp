@@ -38,10 +38,18 @@ int main(int argc, char** argv) {
   parser.addOption(open_option);
   QCommandLineOption measure_option(
       "measure-responsiveness",
-      "Benchmark: evolve an experiment on another thread for N seconds while measuring "
+      "Benchmark: evolve an experiment beside the window for N seconds while measuring "
       "the UI thread's stalls and the 3D view's frame rate; print JSON and exit.",
       "N");
   parser.addOption(measure_option);
+  QCommandLineOption evolution_threads_option(
+      "evolution-threads",
+      "With --measure-responsiveness: the evolution's threads (0: idle; default 2).", "N");
+  parser.addOption(evolution_threads_option);
+  QCommandLineOption load_option(
+      "load", "With --measure-responsiveness: N busy threads more, as another program's load.",
+      "N");
+  parser.addOption(load_option);
   QCommandLineOption gait_option("gait", "Open a gait file in the editor.", "FILE");
   QCommandLineOption screenshot_option("screenshot",
                                        "Save a picture of the whole window, then exit.", "PNG");
@@ -96,7 +104,20 @@ int main(int argc, char** argv) {
                 << "' is not a number of seconds in 2..600\n";
       return 2;
     }
-    return dyret::runResponsivenessBenchmark(window, seconds);
+    const auto count = [&](const QCommandLineOption& option, int fallback) {
+      if (!parser.isSet(option))
+        return fallback;
+      bool number = false;
+      const int n = parser.value(option).toInt(&number);
+      return number && n >= 0 && n <= 16 ? n : -1;
+    };
+    const int evolution_threads = count(evolution_threads_option, 2);
+    const int load = count(load_option, 0);
+    if (evolution_threads < 0 || load < 0) {
+      std::cerr << "dyret-workbench: --evolution-threads and --load take a number in 0..16\n";
+      return 2;
+    }
+    return dyret::runResponsivenessBenchmark(window, seconds, evolution_threads, load);
   }
   if (parser.isSet(open_option)) {
     window.openRun(parser.value(open_option));

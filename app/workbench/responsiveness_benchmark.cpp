@@ -6,6 +6,10 @@
 #include <QFile>
 #include <QTimer>
 #include <algorithm>
+#include <atomic>
+#include <string>
+#include <thread>
+#include <vector>
 #include <iostream>
 
 #include "app/workbench/evolution_dock.h"
@@ -18,15 +22,27 @@
 
 namespace dyret {
 
-int runResponsivenessBenchmark(MainWindow& window, int seconds) {
+int runResponsivenessBenchmark(MainWindow& window, int seconds, int evolution_threads, int load) {
   window.show();
   auto* probe = new ResponsivenessProbe(window.robotView(), &window);
-  // The P3 preset on one evolution thread: the evolution has the other core to itself.
+  // Another program's load: busy threads at normal priority until the measurement ends.
+  std::atomic<bool> stop_load{false};
+  std::vector<std::thread> hogs;
+  for (int i = 0; i < load; ++i) {
+    hogs.emplace_back([&stop_load] {
+      volatile double x = 1.0;
+      while (!stop_load.load(std::memory_order_relaxed)) {
+        for (int k = 0; k < 100000; ++k)
+          x = x * 1.0000001 + 1e-9;
+      }
+    });
+  }
   QString config;
   try {
     const auto preset = resourceDir() / "experiments" / "p3-14v8.yaml";
-    config = QString::fromStdString(overrideExperimentKeys(
-        readWholeFile(preset).value_or(""), preset.string(), {{"threads", "1"}}));
+    config = QString::fromStdString(
+        overrideExperimentKeys(readWholeFile(preset).value_or(""), preset.string(),
+                               {{"threads", std::to_string(std::max(1, evolution_threads))}}));
   } catch (const Error& e) {
     std::cerr << "dyret-workbench: " << e.what() << "\n";
     return 2;
@@ -34,16 +50,18 @@ int runResponsivenessBenchmark(MainWindow& window, int seconds) {
   const QString run = QDir::tempPath() + QString("/dyret-responsiveness-%1.db")
                                              .arg(QCoreApplication::applicationPid());
   QFile::remove(run);
-  QTimer::singleShot(1000, &window, [&window, probe, config, run] {
-    window.evolutionDock()->startRunFromText(config, "p3-14v8.yaml", run);
+  QTimer::singleShot(1000, &window, [&window, probe, config, run, evolution_threads] {
+    if (evolution_threads > 0)
+      window.evolutionDock()->startRunFromText(config, "p3-14v8.yaml", run);
     probe->start();
   });
-  QTimer::singleShot(1000 + seconds * 1000, &window, [probe, run] {
+  QTimer::singleShot(1000 + seconds * 1000, &window, [probe, run, evolution_threads, load] {
     auto fps = probe->framesPerSecond();
     std::sort(fps.begin(), fps.end());
     const double median_fps = fps.empty() ? 0.0 : fps[fps.size() / 2];
     const double min_fps = fps.empty() ? 0.0 : fps.front();
-    std::cout << "{\"ui_max_stall_ms\": " << probe->maxStallMs()
+    std::cout << "{\"evolution_threads\": " << evolution_threads << ", \"load\": " << load
+              << ", \"ui_max_stall_ms\": " << probe->maxStallMs()
               << ", \"ui_median_stall_ms\": " << probe->medianStallMs()
               << ", \"view_fps_median\": " << median_fps << ", \"view_fps_min\": " << min_fps
               << "}" << std::endl;
@@ -52,7 +70,11 @@ int runResponsivenessBenchmark(MainWindow& window, int seconds) {
     }
     QApplication::exit(0);
   });
-  return QApplication::exec();
+  const int code = QApplication::exec();
+  stop_load = true;
+  for (std::thread& t : hogs)
+    t.join();
+  return code;
 }
 
 }  // namespace dyret

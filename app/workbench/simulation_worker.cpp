@@ -28,13 +28,14 @@ void SimulationWorker::start() {
   timer_ = new QTimer(this);
   timer_->setTimerType(Qt::PreciseTimer);
   connect(timer_, &QTimer::timeout, this, &SimulationWorker::tick);
-  timer_->start(10);
+  timer_->start(8);
   clock_.start();
   publish();
 }
 
 void SimulationWorker::tick() {
-  static constexpr qint64 kFrameMs = 25;  // with the 10 ms tick: a snapshot every 30 ms
+  // With the 8 ms tick a snapshot every second tick (16 ms): 60 frames a second when idle.
+  static constexpr double kFrameMs = 12.0;
   if (!simulation_) {
     return;
   }
@@ -44,9 +45,9 @@ void SimulationWorker::tick() {
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
   }
-  last_frame_ms_ += static_cast<qint64>(elapsed * 1000);
+  last_frame_ms_ += elapsed * 1000.0;
   if (last_frame_ms_ >= kFrameMs) {
-    last_frame_ms_ = 0;
+    last_frame_ms_ = 0.0;
     publish();
   }
 }

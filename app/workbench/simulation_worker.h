@@ -53,7 +53,7 @@ class SimulationWorker : public QObject {
   std::unique_ptr<Simulation> simulation_;
   QTimer* timer_{nullptr};
   QElapsedTimer clock_;
-  qint64 last_frame_ms_{0};
+  double last_frame_ms_{0.0};
 };
 
 }  // namespace dyret

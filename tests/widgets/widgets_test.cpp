@@ -1,11 +1,17 @@
 // The editor widgets: sliders change the gait and the morphology they show and emit it.
+#include <QApplication>
 #include <QCheckBox>
+#include <QLabel>
+#include <QMouseEvent>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QtTest>
 
+#include "engine/kinematics/gait_analysis.h"
+#include "widgets/feasibility_panel.h"
 #include "widgets/gait_panel.h"
+#include "widgets/spline_editor.h"
 #include "widgets/morphology_panel.h"
 #include "widgets/orbit_camera.h"
 
@@ -43,6 +49,51 @@ class WidgetsTest : public QObject {
     panel.markProblems({"frequency_hz"});
     QVERIFY(panel.slider("frequency_hz")->styleSheet().contains("#d03030"));
     QVERIFY(panel.slider("step_length_mm")->styleSheet().isEmpty());
+  }
+
+  void theComplexityRowIsTheVariableComplexityControllersOnly() {
+    dyret::GaitPanel panel;
+    panel.show();
+    QVERIFY(!panel.complexityRow()->isVisible());
+    panel.setGait(dyret::VariableComplexityGait{});
+    QVERIFY(panel.complexityRow()->isVisible());
+    QVERIFY(panel.complexityRow()->findChildren<QLabel*>().at(0)->text().endsWith("%"));
+    // The lift duration says what it is a share of.
+    QVERIFY(panel.spinBox("lift_duration")->suffix().contains("period"));
+  }
+
+  void aDraggedPointSaysItsLimitAndTheViewGrowsForLongSteps() {
+    dyret::SplineEditor editor;
+    editor.resize(430, 420);
+    editor.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&editor));
+    const QPoint from = editor.sideViewPosition(0).toPoint();  // P0: half the step length
+    QTest::mousePress(&editor, Qt::LeftButton, Qt::NoModifier, from);
+    QMouseEvent move(QEvent::MouseMove, QPoint(editor.width() - 5, from.y()), Qt::LeftButton,
+                     Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&editor, &move);
+    QVERIFY2(editor.limitNote().contains("Step length at its limit: 300 mm"),
+             qPrintable(editor.limitNote()));
+    QTest::mouseRelease(&editor, Qt::LeftButton, Qt::NoModifier, QPoint(editor.width() - 5, from.y()));
+    QVERIFY(editor.limitNote().isEmpty());
+    QCOMPARE(std::get<dyret::HighLevelGait>(editor.gait()).step_length_mm, 300.0);
+    // P4 is now at 150 + 50 mm: the view reaches beyond it.
+    QVERIFY(editor.viewHalfWidthMm() > 200.0 + 40.0);
+  }
+
+  void feasibilityWarningsAreExplainedInPlace() {
+    dyret::FeasibilityPanel panel;
+    const dyret::GaitPlanner planner(dyret::HighLevelGait{}, dyret::Morphology{});
+    panel.showAnalysis(dyret::analyzeGait(planner, dyret::dyretLegGeometries({})));
+    bool explained = false;
+    for (QLabel* label : panel.findChildren<QLabel*>()) {
+      if (label->styleSheet().contains("#b07000")) {  // an orange warning
+        QVERIFY2(!label->toolTip().isEmpty(), qPrintable(label->text()));
+        QVERIFY(label->text().contains("<small>"));
+        explained = true;
+      }
+    }
+    QVERIFY(explained);  // the default gait has warnings, each explained
   }
 
   void controllerChoiceRebuildsTheFields() {
