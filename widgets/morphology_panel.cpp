@@ -91,6 +91,25 @@ void MorphologyPanel::setMeasured(const std::array<LegExtension, 4>& measured) {
   updateTransition();
 }
 
+void MorphologyPanel::setLimits(const MorphologyLimits& limits) {
+  limits_ = limits;
+  updating_ = true;
+  for (auto& leg : sliders_) {
+    for (int part = 0; part < 2; ++part) {
+      const ExtensionRange& range = part == 0 ? limits_.femur : limits_.tibia;
+      leg[std::size_t(part)]->setRange(int(range.min_mm * 10), int(range.max_mm * 10));
+    }
+  }
+  updating_ = false;
+  // Lengths beyond the new ranges come back inside them.
+  std::array<LegExtension, 4> legs = morphology_.legs();
+  for (LegExtension& e : legs) {
+    e.femur_mm = std::clamp(e.femur_mm, limits_.femur.min_mm, limits_.femur.max_mm);
+    e.tibia_mm = std::clamp(e.tibia_mm, limits_.tibia.min_mm, limits_.tibia.max_mm);
+  }
+  setMorphology(Morphology::perLeg(legs, limits_));
+}
+
 QString MorphologyPanel::transitionText() const {
   return transition_->text();
 }

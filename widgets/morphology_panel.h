@@ -26,6 +26,9 @@ class MorphologyPanel : public QWidget {
   /// Slider of leg (0-3) femur (0) or tibia (1); with "all legs", leg 0 moves all.
   QSlider* slider(int leg, int part) const { return sliders_[leg][part]; }
   QCheckBox* perLegBox() const { return per_leg_; }
+  /// The leg-length ranges of another robot revision (shown lengths are clamped into them).
+  void setLimits(const MorphologyLimits& limits);
+  const MorphologyLimits& limits() const { return limits_; }
   /// The leg-length actuators' speed (the model's prismatic joints' velocity limit).
   void setActuatorSpeed(double mm_per_s);
   /// The slider of the last edit ("FL_femur"); every leg's when all legs move together.

@@ -10,6 +10,7 @@
 #include "app/workbench/responsiveness_benchmark.h"
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
+#include "engine/io/robot_revision_file.h"
 
 int main(int argc, char** argv) {
   // Without a display Qt would abort; say what is missing instead.
@@ -30,7 +31,14 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("Design, evolve and supervise gaits and leg lengths of DyRET");
   parser.addHelpOption();
   parser.addVersionOption();
-  QCommandLineOption urdf_option("urdf", "Robot description (default: the bundled DyRET).", "FILE");
+  QCommandLineOption urdf_option("urdf", "Robot description (default: the robot revision's).",
+                                 "FILE");
+  QCommandLineOption robot_option(
+      "robot",
+      "Robot revision: dyret-2018, dyret-2019 or a revision file (default dyret-2018: the "
+      "editor starts with the P2 base gait, made for it).",
+      "R");
+  parser.addOption(robot_option);
   QCommandLineOption quit_option("quit-after-ms", "Close the window after N ms (scripts, tests).",
                                  "N");
   QCommandLineOption open_option("open", "Open a run file (it refreshes while a CLI writes it).",
@@ -62,14 +70,18 @@ int main(int argc, char** argv) {
   parser.addOption(after_option);
   parser.process(app);
 
+  dyret::RobotRevision robot;
   QString urdf = parser.value(urdf_option);
-  if (urdf.isEmpty()) {
-    try {
-      urdf = QString::fromStdString(dyret::bundledRobotUrdf().string());
-    } catch (const dyret::Error& e) {
-      std::cerr << "dyret-workbench: " << e.what() << "\n";
-      return 2;
+  try {
+    robot = dyret::resolveRobotRevision(
+        parser.isSet(robot_option) ? parser.value(robot_option).toStdString()
+                                   : std::string("dyret-2018"));
+    if (urdf.isEmpty()) {
+      urdf = QString::fromStdString(robot.urdfPath().string());
     }
+  } catch (const dyret::Error& e) {
+    std::cerr << "dyret-workbench: " << e.what() << "\n";
+    return 2;
   }
   bool ok = true;
   const int quit_after_ms = parser.isSet(quit_option) ? parser.value(quit_option).toInt(&ok) : -1;
@@ -91,7 +103,7 @@ int main(int argc, char** argv) {
         (dyret::resourceDir() / "desktop" / "dyret-workbench.svg").string())));
   } catch (const dyret::Error&) {
   }
-  dyret::MainWindow window(urdf);
+  dyret::MainWindow window(urdf, robot);
   if (parser.isSet(gait_option) && !window.openGaitFile(parser.value(gait_option))) {
     std::cerr << "dyret-workbench: " << window.statusBar()->currentMessage().toStdString() << "\n";
     return 2;

@@ -23,6 +23,8 @@
 #include "engine/core/error.h"
 #include "engine/gait/gait_fields.h"
 #include "engine/io/gait_file.h"
+#include "engine/io/gait_robot.h"
+#include "engine/io/robot_revision_file.h"
 #include "engine/store/individual_export.h"
 #include "engine/kinematics/gait_analysis.h"
 #include "engine/model/morphology.h"
@@ -55,8 +57,8 @@ namespace {
 constexpr int kLayoutVersion = 3;
 }  // namespace
 
-MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
-    : QMainWindow(parent), summary_(new RobotSummaryWidget(this)) {
+MainWindow::MainWindow(const QString& urdf_path, const RobotRevision& robot, QWidget* parent)
+    : QMainWindow(parent), summary_(new RobotSummaryWidget(this)), revision_(robot) {
   registerWorkbenchMetaTypes();
   resize(1600, 1000);
   QMenu* file_menu = menuBar()->addMenu(tr("&File"));
@@ -136,7 +138,7 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
     return;
   }
   summary_->showRobot(*robot_, Morphology{}, urdf_path);
-  setWindowTitle(tr("DyRET Workbench — %1").arg(QString::fromStdString(robot_->name())));
+  updateTitle();
   view_ = new RobotView(this);
   setCentralWidget(view_);
   buildDocks();
@@ -147,8 +149,9 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
   default_layout_ = saveState(kLayoutVersion);  // as built, before a saved layout is restored
   startSimulation();
   editorChanged();
-  statusBar()->showMessage(
-      tr("Simulation: %1 on lab-carpet").arg(QString::fromStdString(robot_->name())));
+  statusBar()->showMessage(tr("Simulation: %1 (%2) on lab-carpet")
+                               .arg(QString::fromStdString(robot_->name()),
+                                    QString::fromStdString(revision_.name)));
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray(), kLayoutVersion);
@@ -157,6 +160,33 @@ MainWindow::MainWindow(const QString& urdf_path, QWidget* parent)
 MainWindow::~MainWindow() {
   simulation_thread_.quit();
   simulation_thread_.wait();
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(tr("DyRET Workbench — %1 (%2)")
+                     .arg(QString::fromStdString(robot_ ? robot_->name() : std::string("?")),
+                          QString::fromStdString(revision_.name)));
+}
+
+void MainWindow::setRobotRevision(const RobotRevision& revision) {
+  revision_ = revision;
+  if (robot_choice_ != nullptr) {
+    if (robot_choice_->findText(QString::fromStdString(revision.name)) < 0)
+      robot_choice_->addItem(QString::fromStdString(revision.name));
+    robot_choice_->setCurrentText(QString::fromStdString(revision.name));
+  }
+  updateTitle();
+  if (morphology_panel_ == nullptr)
+    return;
+  morphology_panel_->setLimits(revision.limits);
+  shown_morphology_ = morphology_panel_->morphology();
+  const Candidate candidate =
+      revision_.candidate(gait_panel_->gait(), morphology_panel_->morphology());
+  SimConfig config;
+  revision_.applyTo(config);
+  onSimulation([candidate, config](SimulationWorker& w) { w.setRobot(candidate, config); });
+  editorChanged();
+  statusBar()->showMessage(tr("Robot: %1").arg(QString::fromStdString(revision.name)));
 }
 
 void MainWindow::resetLayout() {
@@ -227,7 +257,7 @@ void MainWindow::buildDocks() {
     return d;
   };
   gait_panel_ = new GaitPanel;
-  morphology_panel_ = new MorphologyPanel(MorphologyLimits::fromModel(*robot_));
+  morphology_panel_ = new MorphologyPanel(revision_.limits);
   for (const Joint& joint : robot_->joints()) {
     if (joint.type == Joint::Type::kPrismatic && joint.velocity > 0.0) {
       morphology_panel_->setActuatorSpeed(1000.0 * joint.velocity);
@@ -305,8 +335,16 @@ void MainWindow::buildDocks() {
           [this](const QString& text) { statusBar()->showMessage(text); });
   connect(evolution_, &EvolutionDock::candidateSelected, this,
           [this](const GaitParams& gait, const Morphology& morphology, const QString& label) {
-            loadCandidate(gait, morphology);
             loaded_file_ = evolution_->selectedFile();
+            // The run's robot walks its individuals.
+            if (loaded_file_ && loaded_file_->robot && *loaded_file_->robot != revision_.name) {
+              try {
+                setRobotRevision(resolveRobotRevision(*loaded_file_->robot, "the run's robot"));
+              } catch (const Error& e) {
+                statusBar()->showMessage(QString::fromStdString(e.what()));
+              }
+            }
+            loadCandidate(gait, morphology);
             statusBar()->showMessage(tr("Playing %1").arg(label));
           });
   connect(gait_panel_, &GaitPanel::complexityChanged, spline_, &SplineEditor::setComplexity);
@@ -366,6 +404,30 @@ void MainWindow::buildToolBar() {
   voltage_->setSuffix(" V");
   bar->addWidget(new QLabel(tr(" Voltage "), bar));
   bar->addWidget(voltage_);
+  // The robot revision simulated and checked against (its servos, leg ranges, controller rules).
+  robot_choice_ = new QComboBox(bar);
+  robot_choice_->setObjectName("robot_revision");
+  robot_choice_->setToolTip(tr("Robot revision: servos, leg-length ranges, the controller's "
+                               "ground rule, rear-leg offset and pose rate"));
+  for (const std::string& name : bundledRobotRevisions()) {
+    robot_choice_->addItem(QString::fromStdString(name));
+  }
+  if (robot_choice_->findText(QString::fromStdString(revision_.name)) < 0) {
+    robot_choice_->addItem(QString::fromStdString(revision_.name));  // a revision file
+  }
+  robot_choice_->setCurrentText(QString::fromStdString(revision_.name));
+  bar->addWidget(new QLabel(tr(" Robot "), bar));
+  bar->addWidget(robot_choice_);
+  connect(robot_choice_, qOverload<int>(&QComboBox::activated), this, [this](int) {
+    const std::string name = robot_choice_->currentText().toStdString();
+    if (name == revision_.name)
+      return;
+    try {
+      setRobotRevision(resolveRobotRevision(name, "Robot"));
+    } catch (const Error& e) {
+      statusBar()->showMessage(QString::fromStdString(e.what()));
+    }
+  });
   bar->addSeparator();
   QAction* follow = bar->addAction(tr("Follow"));
   follow->setCheckable(true);
@@ -400,9 +462,11 @@ void MainWindow::buildToolBar() {
 }
 
 void MainWindow::startSimulation() {
-  const Candidate candidate{gait_panel_->gait(), morphology_panel_->morphology(),
-                            GroundHeightRule{}};
-  worker_ = new SimulationWorker(*robot_, candidate);
+  const Candidate candidate =
+      revision_.candidate(gait_panel_->gait(), morphology_panel_->morphology());
+  SimConfig config;
+  revision_.applyTo(config);
+  worker_ = new SimulationWorker(*robot_, candidate, config);
   worker_->moveToThread(&simulation_thread_);
   connect(&simulation_thread_, &QThread::started, worker_, &SimulationWorker::start);
   connect(&simulation_thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -421,10 +485,13 @@ void MainWindow::startSimulation() {
 void MainWindow::editorChanged() {
   const GaitParams gait = gait_panel_->gait();
   const Morphology morphology = morphology_panel_->morphology();
-  // Feasibility, shown in place: the sliders of what is wrong turn red.
-  const GaitPlanner planner(gait, morphology);
-  const GaitAnalysis analysis = analyzeGait(planner, legGeometries(*robot_, morphology),
-                                            voltage_ ? voltage_->value() : kNominalSupplyV, 400);
+  // Feasibility, shown in place: the sliders of what is wrong turn red. The revision's
+  // controller rules and servos, as `dyret-cli gait show --robot` has them.
+  const GaitPlanner planner(gait, morphology, revision_.candidate(gait, morphology).rules());
+  const GaitAnalysis analysis =
+      analyzeGait(planner, legGeometries(*robot_, morphology),
+                  voltage_ ? voltage_->value() : kNominalSupplyV, 400, LegJointLimits{},
+                  revision_.servos);
   feasibility_->showAnalysis(analysis);
   gait_panel_->markProblems(fieldsAtFault(gait, analysis), faultReasons(gait, analysis));
   // The control point nearest to the first unreachable foot target turns red.
@@ -500,7 +567,11 @@ bool MainWindow::openGaitFile(const QString& path) {
   }
   try {
     const GaitFile file = loadGaitFile(path.toStdString(), MorphologyLimits::fromModel(*robot_));
-    loadCandidate(file.gait, file.morphology);
+    // The robot the file names (else the one shown) walks it.
+    if (file.robot && *file.robot != revision_.name) {
+      setRobotRevision(resolveRobotRevision(*file.robot, path.toStdString() + ": robot"));
+    }
+    loadCandidate(file.gait, gaitMorphologyOn(revision_, file, path.toStdString()));
     loaded_file_ = file;  // exported unedited, it keeps its provenance
     statusBar()->showMessage(tr("Loaded %1").arg(path));
     return true;
@@ -534,12 +605,12 @@ bool MainWindow::exportGait(const QString& path) {
   if (unedited) {
     file = *loaded_file_;
   } else {
+    file.robot = revision_.name;
     file.gait = gait_panel_->gait();
     file.morphology = morphology_panel_->morphology();
     file.provenance = Provenance{"", std::nullopt, std::nullopt, {}, "", "dyret-workbench editor"};
     if (loaded_file_ && loaded_file_->provenance && loaded_file_->provenance->individual) {
       // Edited from an individual: say which, without claiming its objectives.
-      file.robot = loaded_file_->robot;
       file.provenance->tool = "dyret-workbench editor, edited from individual " +
                               std::to_string(*loaded_file_->provenance->individual) + " of " +
                               loaded_file_->provenance->run;

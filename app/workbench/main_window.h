@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "engine/eval/robot_revision.h"
 #include "engine/io/gait_file.h"
 
 #include "engine/gait/gait_params.h"
@@ -36,8 +37,10 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  /// Opens the robot at `urdf_path`; shows the reason in the window when it cannot be loaded.
-  explicit MainWindow(const QString& urdf_path, QWidget* parent = nullptr);
+  /// Opens the robot at `urdf_path` as the revision `robot` (its servos, leg ranges and
+  /// controller rules); shows the reason in the window when it cannot be loaded.
+  explicit MainWindow(const QString& urdf_path, const RobotRevision& robot = RobotRevision{},
+                      QWidget* parent = nullptr);
   ~MainWindow() override;
 
   const RobotModel* robot() const { return robot_.get(); }
@@ -63,6 +66,10 @@ class MainWindow : public QMainWindow {
   /// Gait and morphology into the editor and the 3D view (a clicked individual, a file).
   void loadCandidate(const GaitParams& gait, const Morphology& morphology);
 
+  /// Simulates and checks against another robot revision (the toolbar's Robot choice; a gait
+  /// file or a run that names its robot).
+  void setRobotRevision(const RobotRevision& revision);
+  const RobotRevision& robotRevision() const { return revision_; }
   /// Every dock docked and shown where it was first built (View > Reset layout).
   void resetLayout();
   /// Help > Keyboard shortcuts (F1): every key of the window.
@@ -81,6 +88,7 @@ class MainWindow : public QMainWindow {
   void showGait(const GaitParams& gait);
   void updateRecentRuns();
   void saveGait();
+  void updateTitle();
 
   std::unique_ptr<RobotModel> robot_;
   RobotSummaryWidget* summary_;
@@ -97,6 +105,8 @@ class MainWindow : public QMainWindow {
   GaitParams shown_gait_{HighLevelGait{}};
   Morphology shown_morphology_;  ///< what the editor shows (the undo stack's "before")
   QMenu* view_menu_{nullptr};
+  RobotRevision revision_;
+  QComboBox* robot_choice_{nullptr};
   std::optional<GaitFile> loaded_file_;  ///< the file or individual last loaded into the editor
   QByteArray default_layout_;
   QAction* play_{nullptr};

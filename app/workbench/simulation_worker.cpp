@@ -2,8 +2,9 @@
 
 namespace dyret {
 
-SimulationWorker::SimulationWorker(const RobotModel& model, const Candidate& candidate)
-    : model_(model), candidate_(candidate) {}
+SimulationWorker::SimulationWorker(const RobotModel& model, const Candidate& candidate,
+                                   const SimConfig& config)
+    : model_(model), candidate_(candidate), config_(config) {}
 
 SimulationWorker::~SimulationWorker() = default;
 
@@ -20,7 +21,7 @@ void SimulationWorker::guard(Slot&& slot) {
 void SimulationWorker::start() {
   // No exception may leave a slot: report it instead.
   try {
-    simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_);
+    simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_, config_);
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
     return;
@@ -141,15 +142,29 @@ void SimulationWorker::load(const GaitParams& gait, const Morphology& morphology
     if (!simulation_) {
       return;
     }
-    // A fresh robot with the new legs, at once (as an evaluation would have it).
-    const bool paused = simulation_->paused();
-    const double speed = simulation_->speedFactor();
-    simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_);
-    simulation_->setVoltage(voltage_v_);
-    simulation_->setPaused(paused);
-    simulation_->setSpeedFactor(speed);
-    publish();
+    restart();
   });
+}
+
+void SimulationWorker::setRobot(const Candidate& candidate, const SimConfig& config) {
+  guard([&] {
+    candidate_ = candidate;
+    config_ = config;
+    if (simulation_) {
+      restart();
+    }
+  });
+}
+
+void SimulationWorker::restart() {
+  // A fresh robot with the new legs, at once (as an evaluation would have it).
+  const bool paused = simulation_->paused();
+  const double speed = simulation_->speedFactor();
+  simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_, config_);
+  simulation_->setVoltage(voltage_v_);
+  simulation_->setPaused(paused);
+  simulation_->setSpeedFactor(speed);
+  publish();
 }
 
 }  // namespace dyret

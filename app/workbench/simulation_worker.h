@@ -19,7 +19,8 @@ class SimulationWorker : public QObject {
   Q_OBJECT
 
  public:
-  SimulationWorker(const RobotModel& model, const Candidate& candidate);
+  /// @param config the robot revision's simulation (servos, pose rate)
+  SimulationWorker(const RobotModel& model, const Candidate& candidate, const SimConfig& config);
   ~SimulationWorker() override;
 
  public slots:
@@ -35,6 +36,9 @@ class SimulationWorker : public QObject {
   void reset();
   /// Restarts the simulation on a new candidate (a clicked individual), walking.
   void load(const dyret::GaitParams& gait, const dyret::Morphology& morphology);
+  /// Restarts the simulation on another robot revision: its controller's rules (in the
+  /// candidate), its servos and pose rate (in the config).
+  void setRobot(const dyret::Candidate& candidate, const dyret::SimConfig& config);
 
  signals:
   void frame(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);
@@ -45,9 +49,12 @@ class SimulationWorker : public QObject {
   void guard(Slot&& slot);
   void tick();
   void publish();
+  /// A new Simulation of candidate_ and config_, keeping pause, speed and voltage.
+  void restart();
 
   const RobotModel& model_;
   Candidate candidate_;
+  SimConfig config_;
   Surface surface_{*findSurfacePreset("lab-carpet")};
   double voltage_v_{kNominalSupplyV};
   std::unique_ptr<Simulation> simulation_;

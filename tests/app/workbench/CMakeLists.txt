@@ -18,3 +18,8 @@ add_test(NAME workbench_rejects_a_bad_gait_file
          COMMAND sh -c "out=$(\"$1\" --gait /nonexistent.yaml --screenshot x.png 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q '/nonexistent.yaml: no such file'"
                  sh $<TARGET_FILE:dyret-workbench>)
 set_tests_properties(workbench_rejects_a_bad_gait_file PROPERTIES TIMEOUT 60)
+# A robot revision that does not exist: exit code 2 and a message that names the option.
+add_test(NAME workbench_rejects_an_unknown_robot
+         COMMAND sh -c "out=$(\"$1\" --robot nope --screenshot x.png 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -- \"--robot: 'nope'\""
+                 sh $<TARGET_FILE:dyret-workbench>)
+set_tests_properties(workbench_rejects_an_unknown_robot PROPERTIES TIMEOUT 60)

@@ -1,6 +1,7 @@
 // The main window on the bundled robot: it shows the robot's name, the live simulation draws
 // into the 3D view, the editor steers it, and it closes cleanly.
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -33,6 +34,7 @@
 #include "app/workbench/panel_operator.h"
 #include "app/workbench/robot_dock.h"
 #include "engine/io/gait_file.h"
+#include "engine/io/robot_revision_file.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_report_builder.h"
 #include "engine/store/run_session.h"
@@ -358,6 +360,35 @@ class MainWindowTest : public QObject {
     const QString text = window.findChild<QMessageBox*>("shortcuts")->text();
     for (const char* key : {"Esc", "Space", "Ctrl+R", "Ctrl+Z", "F1", "Return"})
       QVERIFY2(text.contains(key), key);
+  }
+
+  // The robot revision is shown and chosen in the window: its servos in the feasibility panel,
+  // its leg ranges on the sliders; a gait file that names its robot switches to it.
+  void theRobotRevisionIsShownAndFollowsTheGaitFile() {
+    const dyret::RobotRevision r2019 = dyret::resolveRobotRevision("dyret-2019");
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf", r2019);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.windowTitle().contains("dyret-2019"));
+    auto* choice = window.findChild<QComboBox*>("robot_revision");
+    QVERIFY(choice != nullptr);
+    QCOMPARE(choice->currentText(), QString("dyret-2019"));
+    QCOMPARE(window.morphologyPanel()->slider(0, 0)->maximum(), 500);  // femur 0-50 mm
+    const auto servo_text = [&] {
+      QStringList texts;
+      for (QLabel* l : window.findChildren<QLabel*>())
+        texts << l->text();
+      return texts.join("|");
+    };
+    QVERIFY(servo_text().contains("servo 55"));  // the MX-106 at femur and tibia
+    window.morphologyPanel()->slider(0, 0)->setValue(450);
+    QVERIFY(window.openGaitFile(DYRET_RESOURCE_DIR_FOR_TESTS "/gaits/p2-base.yaml"));
+    QCOMPARE(window.robotRevision().name, std::string("dyret-2018"));
+    QCOMPARE(choice->currentText(), QString("dyret-2018"));
+    QVERIFY(window.windowTitle().contains("dyret-2018"));
+    QCOMPARE(window.morphologyPanel()->slider(0, 0)->maximum(), 250);  // femur 0-25 mm
+    QVERIFY(!servo_text().contains("servo 55"));  // MX-64AT everywhere: 78 rpm
+    QVERIFY(servo_text().contains("servo 78"));
   }
 
   void reportsAnUnreadableRobotInTheWindow() {
