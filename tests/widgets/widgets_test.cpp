@@ -11,6 +11,7 @@
 #include "engine/kinematics/gait_analysis.h"
 #include "widgets/feasibility_panel.h"
 #include "widgets/gait_panel.h"
+#include "widgets/robot_view.h"
 #include "widgets/spline_editor.h"
 #include "widgets/morphology_panel.h"
 #include "widgets/orbit_camera.h"
@@ -94,6 +95,28 @@ class WidgetsTest : public QObject {
       }
     }
     QVERIFY(explained);  // the default gait has warnings, each explained
+  }
+
+  void theReadoutSaysFallenAndPausedStates() {
+    dyret::RobotView view;
+    view.resize(400, 300);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    auto* readout = view.findChild<QLabel*>("readout");
+    QVERIFY(readout != nullptr);
+    dyret::LiveReadout fallen;
+    fallen.fallen = true;
+    fallen.walking = true;
+    view.showScene(dyret::SceneSnapshot{}, fallen);
+    QTRY_VERIFY(readout->text().contains("Ctrl+R resets"));
+    QVERIFY(!readout->text().contains("walking"));
+    dyret::LiveReadout stopped;
+    stopped.walking = true;
+    stopped.status = "EMERGENCY STOPPED: torque off";
+    stopped.alarm = true;
+    view.showScene(dyret::SceneSnapshot{}, stopped);
+    QTRY_VERIFY(readout->text().contains("EMERGENCY STOPPED"));
+    QVERIFY(!readout->text().contains("walking"));
   }
 
   void controllerChoiceRebuildsTheFields() {
