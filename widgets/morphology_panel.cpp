@@ -86,8 +86,26 @@ void MorphologyPanel::setMorphology(const Morphology& morphology) {
   updateTransition();
 }
 
-void MorphologyPanel::setMeasured(const std::array<LegExtension, 4>& measured) {
+void MorphologyPanel::setMeasured(const std::array<LegExtension, 4>& measured,
+                                  std::optional<double> time_s) {
   measured_ = measured;
+  if (time_s) {
+    if (!speed_reference_time_s_ || *time_s < *speed_reference_time_s_) {
+      speed_reference_time_s_ = time_s;  // the first reading, or a new run's clock
+      speed_reference_ = measured;
+    } else if (*time_s - *speed_reference_time_s_ >= 0.5) {
+      double moved = 0.0;
+      for (std::size_t l = 0; l < 4; ++l) {
+        moved = std::max({moved, std::abs(measured[l].femur_mm - speed_reference_[l].femur_mm),
+                          std::abs(measured[l].tibia_mm - speed_reference_[l].tibia_mm)});
+      }
+      if (moved > 0.1) {  // the legs moved: that is how fast they go
+        actuator_speed_mm_per_s_ = moved / (*time_s - *speed_reference_time_s_);
+      }
+      speed_reference_time_s_ = time_s;
+      speed_reference_ = measured;
+    }
+  }
   updateTransition();
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QWidget>
+#include <optional>
 #include <array>
 
 #include "engine/model/morphology.h"
@@ -21,8 +22,11 @@ class MorphologyPanel : public QWidget {
 
   void setMorphology(const Morphology& morphology);
   const Morphology& morphology() const { return morphology_; }
-  /// The leg lengths the robot has now (the transition time is counted from them).
-  void setMeasured(const std::array<LegExtension, 4>& measured);
+  /// The leg lengths the robot has now (the transition time is counted from them). With the
+  /// reading's time, legs seen moving give the actuators' speed as measured (over at least
+  /// 0.5 s), which then replaces setActuatorSpeed's.
+  void setMeasured(const std::array<LegExtension, 4>& measured,
+                   std::optional<double> time_s = std::nullopt);
   /// Slider of leg (0-3) femur (0) or tibia (1); with "all legs", leg 0 moves all.
   QSlider* slider(int leg, int part) const { return sliders_[leg][part]; }
   QCheckBox* perLegBox() const { return per_leg_; }
@@ -50,7 +54,9 @@ class MorphologyPanel : public QWidget {
   std::array<std::array<QLabel*, 2>, 4> values_{};
   std::array<QWidget*, 4> rows_{};
   QLabel* transition_;
-  double actuator_speed_mm_per_s_{25.0};
+  double actuator_speed_mm_per_s_{1.0};
+  std::optional<double> speed_reference_time_s_;  ///< when speed_reference_ was measured
+  std::array<LegExtension, 4> speed_reference_{};
   QString last_edited_;
   bool updating_{false};
 };

@@ -180,6 +180,8 @@ void MainWindow::setRobotRevision(const RobotRevision& revision) {
     return;
   morphology_panel_->setLimits(revision.limits);
   shown_morphology_ = morphology_panel_->morphology();
+  // Earlier edits were made within the other robot's ranges: they do not undo onto this one.
+  undo_->clear();
   const Candidate candidate =
       revision_.candidate(gait_panel_->gait(), morphology_panel_->morphology());
   SimConfig config;
@@ -308,7 +310,7 @@ void MainWindow::buildDocks() {
                   Morphology::perLeg(readout.extensions, MorphologyLimits::fromModel(*robot_)));
             } catch (const Error&) {
             }
-            morphology_panel_->setMeasured(readout.extensions);
+            morphology_panel_->setMeasured(readout.extensions, readout.time_s);
           });
   connect(robot_supervisor_, &RobotDock::runFinished, this, [this] { showing_robot_ = false; });
   feasibility_dock->raise();
@@ -475,7 +477,7 @@ void MainWindow::startSimulation() {
             if (showing_robot_)
               return;  // the robot run's view has the screen
             view_->showScene(scene, readout);
-            morphology_panel_->setMeasured(readout.extensions);
+            morphology_panel_->setMeasured(readout.extensions, readout.time_s);
           });
   connect(worker_, &SimulationWorker::failed, this,
           [this](const QString& message) { statusBar()->showMessage(message); });

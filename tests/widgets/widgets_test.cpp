@@ -119,6 +119,20 @@ class WidgetsTest : public QObject {
     QVERIFY(!readout->text().contains("walking"));
   }
 
+  void theTransitionTimeUsesTheMeasuredActuatorSpeed() {
+    dyret::MorphologyPanel panel;
+    panel.setActuatorSpeed(1.0);
+    panel.slider(0, 1)->setValue(500);  // tibia 50 mm wanted, 0 measured
+    QVERIFY2(panel.transitionText().contains("at 1 mm/s"), qPrintable(panel.transitionText()));
+    std::array<dyret::LegExtension, 4> legs{};
+    panel.setMeasured(legs, 10.0);
+    for (auto& l : legs)
+      l.tibia_mm = 25.0;  // 25 mm in one second: an emulator at 25 mm/s
+    panel.setMeasured(legs, 11.0);
+    QVERIFY2(panel.transitionText().contains("about 1.0 s at 25 mm/s"),
+             qPrintable(panel.transitionText()));
+  }
+
   void controllerChoiceRebuildsTheFields() {
     dyret::GaitPanel panel;
     panel.setGait(dyret::VariableComplexityGait{});

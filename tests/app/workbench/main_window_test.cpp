@@ -382,6 +382,13 @@ class MainWindowTest : public QObject {
     };
     QVERIFY(servo_text().contains("servo 55"));  // the MX-106 at femur and tibia
     window.morphologyPanel()->slider(0, 0)->setValue(450);
+    QVERIFY(window.undoStack()->canUndo());
+    // Switched by hand: the 45 mm femur comes inside dyret-2018's 0-25 mm, and the edit made on
+    // dyret-2019 does not undo onto it.
+    window.setRobotRevision(dyret::resolveRobotRevision("dyret-2018"));
+    QCOMPARE(window.morphologyPanel()->morphology().legs()[0].femur_mm, 25.0);
+    QVERIFY(!window.undoStack()->canUndo());
+    window.setRobotRevision(r2019);
     QVERIFY(window.openGaitFile(DYRET_RESOURCE_DIR_FOR_TESTS "/gaits/p2-base.yaml"));
     QCOMPARE(window.robotRevision().name, std::string("dyret-2018"));
     QCOMPARE(choice->currentText(), QString("dyret-2018"));
