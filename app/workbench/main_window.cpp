@@ -583,10 +583,14 @@ bool MainWindow::openGaitFile(const QString& path) {
   }
 }
 
+bool MainWindow::showsLoadedFileUnedited() const {
+  // An individual of a run (or a file) as loaded: exported with its provenance.
+  return loaded_file_ && loaded_file_->gait == gait_panel_->gait() &&
+         loaded_file_->morphology == morphology_panel_->morphology();
+}
+
 void MainWindow::saveGait() {
-  // What the editor shows is an individual of a run, unedited: its file, provenance and all.
-  const bool unedited = loaded_file_ && loaded_file_->gait == gait_panel_->gait() &&
-                        loaded_file_->morphology == morphology_panel_->morphology();
+  const bool unedited = showsLoadedFileUnedited();
   const QString suggested =
       unedited && loaded_file_->provenance && loaded_file_->provenance->individual
           ? QString::fromStdString(exportFileName(loaded_file_->provenance->run,
@@ -601,10 +605,8 @@ void MainWindow::saveGait() {
 }
 
 bool MainWindow::exportGait(const QString& path) {
-  const bool unedited = loaded_file_ && loaded_file_->gait == gait_panel_->gait() &&
-                        loaded_file_->morphology == morphology_panel_->morphology();
   GaitFile file;
-  if (unedited) {
+  if (showsLoadedFileUnedited()) {
     file = *loaded_file_;
   } else {
     file.robot = revision_.name;

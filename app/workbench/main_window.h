@@ -88,6 +88,7 @@ class MainWindow : public QMainWindow {
   void showGait(const GaitParams& gait);
   void updateRecentRuns();
   void saveGait();
+  bool showsLoadedFileUnedited() const;
   void updateTitle();
 
   std::unique_ptr<RobotModel> robot_;

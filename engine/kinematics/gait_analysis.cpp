@@ -103,17 +103,10 @@ GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometr
 }
 
 std::set<std::string> fieldsAtFault(const GaitParams& gait, const GaitAnalysis& analysis) {
-  const bool high_level = std::holds_alternative<HighLevelGait>(gait);
+  // The fields are the reasons' keys: one mapping from checks to fields, not two.
   std::set<std::string> fields;
-  if (!analysis.within_speed_cap) {
-    fields.insert(high_level ? "step_length_mm" : "ground_front_y_mm");
-    fields.insert("frequency_hz");
-  }
-  if (!analysis.within_servo_limits) {
-    fields.insert("frequency_hz");
-  }
-  if (!analysis.reachable) {
-    fields.insert(high_level ? "step_height_mm" : "air2_mm");
+  for (const auto& [field, reason] : faultReasons(gait, analysis)) {
+    fields.insert(field);
   }
   return fields;
 }
