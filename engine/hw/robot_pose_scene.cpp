@@ -18,11 +18,10 @@ SceneSnapshot sceneOfReading(const RobotModel& model, const RobotReading& readin
   const Morphology morphology = Morphology::perLeg(legs, limits);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   if (!reading.imu.empty()) {
-    // Roll about the forward (y) axis, pitch about the lateral (x) axis.
-    const Attitude& a = reading.imu.back().attitude;
-    base.linear() = (Eigen::AngleAxisd(a.pitch_rad, Eigen::Vector3d::UnitX()) *
-                     Eigen::AngleAxisd(a.roll_rad, Eigen::Vector3d::UnitY()))
-                        .toRotationMatrix();
+    // The IMU's roll and pitch; its yaw drifts and the pose stream has no heading: face +y.
+    Attitude a = reading.imu.back().attitude;
+    a.yaw_rad = 0.0;
+    base.linear() = rotationOf(a);
   }
   base.translation().z() = standingBaseHeightM(model, morphology, reading.joint_angles, 0.002);
   if (reading.position_m) {

@@ -6,13 +6,20 @@
 namespace dyret {
 
 Attitude attitudeOf(const Eigen::Matrix3d& r) {
-  const Eigen::Vector3d right = r.col(0);
-  const Eigen::Vector3d forward = r.col(1);
+  // The Z-Y-X decomposition; the bottom row is the world's up axis in the body frame, which is
+  // what an accelerometer at rest measures.
   Attitude a;
-  a.pitch_rad = std::asin(std::clamp(forward.z(), -1.0, 1.0));
-  a.roll_rad = std::asin(std::clamp(-right.z(), -1.0, 1.0));
-  a.yaw_rad = std::atan2(-forward.x(), forward.y());
+  a.roll_rad = std::atan2(r(2, 1), r(2, 2));
+  a.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  a.yaw_rad = std::atan2(r(1, 0), r(0, 0));
   return a;
+}
+
+Eigen::Matrix3d rotationOf(const Attitude& a) {
+  return (Eigen::AngleAxisd(a.yaw_rad, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(a.pitch_rad, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(a.roll_rad, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
 }
 
 double tiltOf(const Eigen::Matrix3d& rotation) {

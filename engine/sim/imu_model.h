@@ -6,7 +6,12 @@
 
 namespace dyret {
 
-/// Roll about the body's forward (y) axis, pitch about its lateral (x) axis, yaw about z (rad).
+/// An IMU's attitude as the Xsens reports it: Euler angles of the sensor frame in the world
+/// (ENU), Z-Y-X order, R = Rz(yaw) * Ry(pitch) * Rx(roll), in rad. Roll is about the sensor's x
+/// axis and pitch about its y axis. DyRET's IMU sits square on the body, so its sensor frame is
+/// the body frame (x right, y forward, z up): roll tips the nose up or down, pitch leans the body
+/// sideways. At rest the specific force it reads is g * (-sin pitch, sin roll cos pitch,
+/// cos roll cos pitch).
 struct Attitude {
   double roll_rad{0.0};
   double pitch_rad{0.0};
@@ -15,6 +20,8 @@ struct Attitude {
 
 /// Attitude of a body frame (x right, y forward, z up) in the world.
 Attitude attitudeOf(const Eigen::Matrix3d& rotation);
+/// The rotation an attitude stands for: Rz(yaw) * Ry(pitch) * Rx(roll).
+Eigen::Matrix3d rotationOf(const Attitude& attitude);
 /// Angle between the body's up axis and the world's (rad): 0 upright, pi/2 on its side.
 double tiltOf(const Eigen::Matrix3d& rotation);
 /// The same angle from an IMU's roll and pitch (the Xsens' Euler angles): acos(cos r cos p).

@@ -2,7 +2,9 @@
 // walks there and back, the forward-axis protocol, a fall, a low voltage, rough ground with the
 // raw samples kept, and the observer's calls. First taken from the evaluation loop the protocol
 // runner replaced (commit b99c33b, equal through the runner); retaken on purpose when the servo
-// model became the Dynamixel's position loop driving a DC motor (a change of physics).
+// model became the Dynamixel's position loop driving a DC motor (a change of physics), and when
+// the IMU's Euler angles became the Xsens convention (the physics unchanged: the same digests with
+// the old angles; the stability and tilt samples changed).
 #include <gtest/gtest.h>
 
 
@@ -51,11 +53,11 @@ Candidate baseOnBuiltInTallLegs() {
 
 TEST(ProtocolRunner, SimulatedEvaluationsGiveTheSameBitsAsBefore) {
   const std::vector<GoldenCase> cases = {
-      {"p2-base p3", preset("p2-base"), "p3", labCarpet(), 1, 0x94db4c02ef928a55ULL},
-      {"p2-base-tall p4", baseOnBuiltInTallLegs(), "p4", labCarpet(), 3, 0x767b63ee4ce3d4ceULL},
-      {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0xf45fbad10b405a21ULL},
+      {"p2-base p3", preset("p2-base"), "p3", labCarpet(), 1, 0x82302bd0fec9c6ddULL},
+      {"p2-base-tall p4", baseOnBuiltInTallLegs(), "p4", labCarpet(), 3, 0x2eb60901a6629634ULL},
+      {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0xb5da81d5b5d63619ULL},
       {"falling p3", test::unfollowableGait(), "p3", test::weakRobotAt10V(), 1, 0x0e22d4dcb458b4b6ULL},
-      {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5, 0x8fca442fcdc6471dULL},
+      {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5, 0x49c976b86834821cULL},
   };
   for (const GoldenCase& c : cases) {
     int observed = 0;

@@ -4,6 +4,8 @@
 // the runner replaced (commit b99c33b); both were retaken on purpose when the servo model became
 // the Dynamixel's position loop driving a DC motor (a change of physics), and the fall is now an
 // unfollowable gait on dyret-2018's servos at 10 V (the P2 extended gait no longer falls there).
+// Retaken again when the IMU's Euler angles became the Xsens convention (checked: the old angles
+// still gave the old digests, so only the attitude samples changed).
 #include "engine/hw/supervisor.h"
 
 #include <gtest/gtest.h>
@@ -64,7 +66,7 @@ TEST(Supervisor, AScoredWalkThereAndBackGivesTheSameBitsAsBefore) {
   EXPECT_GT(s.result.speed_m_per_min, 1.0);
   EXPECT_EQ(s.events.front(), "attempt: attempt 1 started");
   EXPECT_EQ(s.events.back().rfind("scored: speed ", 0), 0U) << s.events.back();
-  EXPECT_EQ(digest(s), 0xcb0526c5f80085a4ULL) << std::hex << digest(s);
+  EXPECT_EQ(digest(s), 0x3b83e6628220aa3fULL) << std::hex << digest(s);
 }
 
 TEST(Supervisor, AFallIsRetriedThenScoredAsFallenWithTheSameBitsAsBefore) {
@@ -82,7 +84,7 @@ TEST(Supervisor, AFallIsRetriedThenScoredAsFallenWithTheSameBitsAsBefore) {
   EXPECT_EQ(s.transcript[1].rfind("after_fall: retry (tilted ", 0), 0U) << s.transcript[1];
   EXPECT_NE(s.transcript[1].find("while walking forward"), std::string::npos) << s.transcript[1];
   EXPECT_EQ(s.transcript[2].rfind("after_fall: fallen", 0), 0U) << s.transcript[2];
-  EXPECT_EQ(digest(s), 0xdbe956d55cffa074ULL) << std::hex << digest(s);
+  EXPECT_EQ(digest(s), 0x312c04e1f0eaa804ULL) << std::hex << digest(s);
 }
 
 }  // namespace
