@@ -80,11 +80,15 @@ target_sources(dyret_engine PRIVATE
   hw/actuator_board.cpp
   hw/byte_link.cpp
   hw/dynamixel_protocol.cpp
+  hw/emulated_imu.cpp
+  hw/emulated_servo.cpp
+  hw/emulated_servo_bus.cpp
   robot_run/hardware_backend.cpp
   hw/hardware_robot.cpp
   hw/imu_client.cpp
   robot_run/interrupted_attempts.cpp
   hw/mx_control_table.cpp
+  hw/mx_items.cpp
   hw/pose_stream.cpp
   hw/pseudo_terminal.cpp
   hw/robot_emulator.cpp

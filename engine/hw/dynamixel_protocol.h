@@ -21,6 +21,8 @@ enum Instruction : std::uint8_t {
   kStatus = 0x55,
   kSyncRead = 0x82,
   kSyncWrite = 0x83,
+  kBulkRead = 0x92,
+  kBulkWrite = 0x93,
 };
 
 /// ERR byte of a status packet: bit 7 is the hardware alert, bits 0-6 the error number.

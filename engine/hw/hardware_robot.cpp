@@ -8,26 +8,11 @@
 #include "engine/core/format.h"
 #include "engine/eval/fall_rule.h"
 #include "engine/hw/safety_gates.h"
+#include "engine/model/dyret_servo_gains.h"
 
 namespace dyret::hw {
 
 namespace {
-
-ImuSample toImuSample(const xsens::ImuData& d) {
-  ImuSample s;
-  s.time_s = d.sample_time_fine ? *d.sample_time_fine * 1e-4 : 0.0;
-  constexpr double kDeg = std::numbers::pi / 180.0;
-  if (d.euler_deg[0] && d.euler_deg[1] && d.euler_deg[2]) {
-    s.attitude = {*d.euler_deg[0] * kDeg, *d.euler_deg[1] * kDeg, *d.euler_deg[2] * kDeg};
-  }
-  for (int i = 0; i < 3; ++i) {
-    if (d.acceleration[i])
-      s.linear_acceleration_m_per_s2[i] = *d.acceleration[i];
-    if (d.rate_of_turn[i])
-      s.angular_velocity_rad_per_s[i] = *d.rate_of_turn[i];
-  }
-  return s;
-}
 
 /// Servos in leg order (coxa, femur, tibia) as the legs' joint angles.
 std::array<LegAngles, 4> anglesOf(const std::array<mx::ServoState, ServoBus::kServos>& states) {
@@ -70,7 +55,9 @@ void HardwareRobot::openAll() {
                           std::to_string(model_number) + ", not an MX-64 or MX-106 (2.0)");
     }
   }
-  bus_->setStatusReturnLevel(1);  // as DyRET: writes are not answered
+  // As the robot's node at start-up: writes are not answered, then the position gains.
+  bus_->setStatusReturnLevel(1);
+  bus_->writePositionGains();
   board_ = std::make_unique<ActuatorBoard>(*board_link_);
   board_->connect(std::max(1000, options_.device_timeout_ms * 10));
   imu_ = std::make_unique<ImuClient>(*imu_link_);
@@ -130,7 +117,7 @@ void HardwareRobot::drainPeriodData() {
   for (bool more = true; more;) {
     more = false;
     for (const auto& d : imu_->poll(20)) {
-      newest_imu_s_ = std::max(newest_imu_s_, toImuSample(d).time_s);
+      newest_imu_s_ = std::max(newest_imu_s_, imuSampleOf(d).time_s);
       more = true;
     }
     if (pose_link_) {
@@ -148,6 +135,11 @@ void HardwareRobot::setTorque(bool on) {
 }
 
 void HardwareRobot::commandLegLengths(const Morphology& m) {
+  // Every attempt starts here: after a restart's slow profile, walking speed again.
+  if (profile_velocity_ != kWalkingProfileVelocity) {
+    bus_->setProfileVelocity(kWalkingProfileVelocity);
+    profile_velocity_ = kWalkingProfileVelocity;
+  }
   // Morphology keeps lengths within the model's limits; the clamp is the board's own 50/95 mm.
   std::vector<float> lengths;
   for (const LegExtension& leg : m.legs()) {
@@ -193,7 +185,7 @@ void HardwareRobot::waitForPeriodData(RobotReading& reading) {
     }
     if (!period_end) {
       for (const auto& d : imu_->poll(2)) {
-        reading.imu.push_back(toImuSample(d));
+        reading.imu.push_back(imuSampleOf(d));
         const long ticks = long(d.sample_time_fine.value_or(1));
         if (ticks % period_ticks == 0 && ticks * 1e-4 > newest_imu_s_ + 1e-6) {
           period_end = ticks * 1e-4;
@@ -239,7 +231,7 @@ RobotReading HardwareRobot::read() {
     waitForPeriodData(r);
   } else {
     for (const auto& d : imu_->poll(0))
-      r.imu.push_back(toImuSample(d));
+      r.imu.push_back(imuSampleOf(d));
     if (pose_link_) {
       Bytes text;
       pose_link_->read(text, 0);
@@ -282,7 +274,12 @@ void HardwareRobot::rebootServos() {
   if (!options_.lockstep) {
     std::this_thread::sleep_for(std::chrono::seconds(3));  // as the robot's restart sequence
   }
+  // The node's restart sequence: reply level, gains, and a low profile velocity so the servos
+  // creep back to their goals; the next walk lifts it (commandLegLengths).
   bus_->setStatusReturnLevel(1);
+  bus_->writePositionGains();
+  bus_->setProfileVelocity(kRestartProfileVelocity);
+  profile_velocity_ = kRestartProfileVelocity;
   hardware_error_.fill(0);
 }
 

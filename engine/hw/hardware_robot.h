@@ -71,6 +71,7 @@ class HardwareRobot : public RobotBackend {
   bool period_pending_{false};
   long reads_{0};
   std::array<std::uint8_t, 12> hardware_error_{};
+  std::uint32_t profile_velocity_{0};  ///< what the servos were last told (0 at power-up)
   std::chrono::steady_clock::time_point next_period_{};
 };
 

@@ -2,12 +2,34 @@
 
 #include <chrono>
 #include <cstdio>
+#include <numbers>
 
 #include "engine/core/error.h"
 
 namespace dyret::hw {
 
 using namespace xsens;
+
+ImuSample imuSampleOf(const ImuData& d) {
+  ImuSample s;
+  s.time_s = d.sample_time_fine ? *d.sample_time_fine * 1e-4 : 0.0;
+  constexpr double kRad = std::numbers::pi / 180.0;
+  if (d.euler_deg[0] && d.euler_deg[1] && d.euler_deg[2]) {
+    s.attitude = {*d.euler_deg[0] * kRad, *d.euler_deg[1] * kRad, *d.euler_deg[2] * kRad};
+  } else if (d.quaternion[0] && d.quaternion[1] && d.quaternion[2] && d.quaternion[3]) {
+    // q rotates the sensor frame into ENU.
+    const Eigen::Quaterniond q(*d.quaternion[0], *d.quaternion[1], *d.quaternion[2],
+                               *d.quaternion[3]);
+    s.attitude = attitudeOf(q.normalized().toRotationMatrix());
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (d.acceleration[i])
+      s.linear_acceleration_m_per_s2[i] = *d.acceleration[i];
+    if (d.rate_of_turn[i])
+      s.angular_velocity_rad_per_s[i] = *d.rate_of_turn[i];
+  }
+  return s;
+}
 
 void ImuClient::request(std::uint8_t mid, const Bytes& data, std::uint8_t ack, int timeout_ms) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);

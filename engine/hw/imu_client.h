@@ -5,11 +5,17 @@
 
 #include "engine/hw/byte_link.h"
 #include "engine/hw/xsens_protocol.h"
+#include "engine/sim/imu_model.h"
 
 namespace dyret::hw {
 
 /// The host side of the Xsens MTi: configures the outputs it needs (it does not trust what the
 /// device has stored), then reads MTData2.
+/// An MTData2 sample as the engine's ImuSample: Xsens Euler angles as they are (the engine's
+/// Attitude is the Xsens convention), or from the quaternion when no Euler angles came; sample
+/// time fine in seconds.
+ImuSample imuSampleOf(const xsens::ImuData& data);
+
 class ImuClient {
  public:
   explicit ImuClient(ByteLink& link) : link_(link) {}

@@ -11,15 +11,36 @@ namespace dyret::hw::mx {
 
 enum Address : std::uint16_t {
   kModelNumber = 0,
+  kFirmwareVersion = 6,
+  kId = 7,
+  kBaudRate = 8,
+  kReturnDelayTime = 9,
+  kOperatingMode = 11,
   kTemperatureLimit = 31,
+  kMaxVoltageLimit = 32,
+  kMinVoltageLimit = 34,
+  kPwmLimit = 36,
+  kCurrentLimit = 38,
+  kVelocityLimit = 44,
+  kMaxPositionLimit = 48,
+  kMinPositionLimit = 52,
+  kShutdown = 63,
   kTorqueEnable = 64,
+  kLed = 65,
   kStatusReturnLevel = 68,
   kHardwareErrorStatus = 70,
   kPositionDGain = 80,
   kPositionIGain = 82,
   kPositionPGain = 84,
+  kGoalPwm = 100,
+  kGoalCurrent = 102,
+  kGoalVelocity = 104,
+  kProfileAcceleration = 108,
   kProfileVelocity = 112,
   kGoalPosition = 116,
+  kRealtimeTick = 120,
+  kMoving = 122,
+  kMovingStatus = 123,
   kPresentPwm = 124,
   kPresentCurrent = 126,
   kPresentVelocity = 128,
@@ -32,6 +53,8 @@ enum Address : std::uint16_t {
 
 inline constexpr std::uint16_t kModelMx106 = 321;
 inline constexpr std::uint16_t kModelMx64 = 311;
+/// Baud Rate (8) code 3: 1 Mbps, DyRET's bus speed.
+inline constexpr std::uint8_t kBaud1Mbps = 3;
 
 /// The block DyRET sync-reads every loop: addresses 124..146.
 inline constexpr std::uint16_t kStateBlockAddress = kPresentPwm;

@@ -33,8 +33,12 @@ std::unique_ptr<RobotModel> withActuatorSpeed(const RobotModel& model, double mm
                                       model.legs());
 }
 
-double jointValue(const LegAngles& a, int j) {
-  return j == 0 ? a.coxa_rad : j == 1 ? a.femur_rad : a.tibia_rad;
+/// Each servo's control table: the revision's servo of its joint.
+std::vector<const mx::ModelTable*> servoTables() {
+  std::vector<const mx::ModelTable*> tables;
+  for (int i = 0; i < 12; ++i)
+    tables.push_back(servoForJoint(i % 3).name == kMx106.name ? &mx::mx106Table() : &mx::mx64Table());
+  return tables;
 }
 
 Bytes poseLineBytes(double time_s, const Eigen::Vector3d& p) {
@@ -66,10 +70,13 @@ std::string EmulatorStats::toJson() const {
 RobotEmulator::RobotEmulator(const RobotModel& model, EmulatorOptions options)
     : model_(withActuatorSpeed(model, options.actuator_speed_mm_per_s)),
       options_(std::move(options)),
+      bus_(servoTables()),
+      imu_(SimConfig{}.imu_rate_hz),
       fault_fired_(options_.faults.size(), false) {
   robot_ = std::make_unique<SimulatedRobot>(*model_, options_.surface, options_.voltage_v,
                                             options_.noise_seed);
-  robot_->setTorque(false);
+  // The servos' own Torque Enable decides (all off at power-up).
+  robot_->setTorque(true);
   servo_pty_ = std::make_unique<PseudoTerminal>("servo bus");
   board_pty_ = std::make_unique<PseudoTerminal>("actuator board");
   imu_pty_ = std::make_unique<PseudoTerminal>("IMU");
@@ -90,11 +97,16 @@ RobotEmulator::RobotEmulator(const RobotModel& model, EmulatorOptions options)
                                     std::numbers::pi / 60.0 * robot_->controlPeriodS();
   }
   reading_ = robot_->read();
-  for (std::size_t l = 0; l < 4; ++l) {
-    servos_[l * 3 + 0].goal_raw = mx::angleToRaw(reading_.joint_angles[l].coxa_rad);
-    servos_[l * 3 + 1].goal_raw = mx::angleToRaw(reading_.joint_angles[l].femur_rad);
-    servos_[l * 3 + 2].goal_raw = mx::angleToRaw(reading_.joint_angles[l].tibia_rad);
+  measureServos();
+  // At power-up a servo's goal is where it stands.
+  for (std::size_t i = 0; i < 12; ++i) {
+    EmulatedServo& servo = bus_.servo(i);
+    Bytes goal;
+    putLe32(goal, std::uint32_t(servo.valueAt(mx::kPresentPosition, 4)));
+    servo.write(mx::kGoalPosition, goal);
+    previous_goal_raw_[i] = servo.goalPosition();
   }
+  applyServoSettings();
 
   pose_listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
   const int yes = 1;
@@ -123,32 +135,43 @@ RobotEmulator::~RobotEmulator() {
 
 double RobotEmulator::servoTemperature(std::size_t id) const {
   const double simulated = reading_.temperature_c[id];
-  return servos_[id].forced_temperature_c ? std::max(*servos_[id].forced_temperature_c, simulated)
-                                          : simulated;
+  return forced_temperature_c_[id] ? std::max(*forced_temperature_c_[id], simulated) : simulated;
 }
 
-Bytes RobotEmulator::controlTable(std::uint8_t id) const {
-  Bytes table(147, 0);
-  const std::uint16_t model =
-      servoForJoint(id % 3).name == kMx106.name ? mx::kModelMx106 : mx::kModelMx64;
-  table[0] = std::uint8_t(model & 0xFF);
-  table[1] = std::uint8_t(model >> 8);
-  table[mx::kTemperatureLimit] = 80;
-  table[mx::kTorqueEnable] = servos_[id].torque ? 1 : 0;
-  table[mx::kStatusReturnLevel] = servos_[id].return_level;
-  table[mx::kHardwareErrorStatus] = servos_[id].hardware_error;
-  const LegAngles& a = reading_.joint_angles[id / 3];
-  mx::ServoState s;
-  s.voltage_v = reading_.voltage_v[id];
-  s.temperature_c = servoTemperature(id);
-  s.current_a = reading_.power_w / 12.0 / std::max(1.0, s.voltage_v);
-  const Bytes block =
-      mx::encodeStateBlock(s, mx::angleToRaw(jointValue(a, int(id % 3))), servos_[id].goal_raw);
-  std::copy(block.begin(), block.end(), table.begin() + mx::kStateBlockAddress);
-  Bytes goal;
-  putLe32(goal, std::uint32_t(servos_[id].goal_raw));
-  std::copy(goal.begin(), goal.end(), table.begin() + mx::kGoalPosition);
-  return table;
+void RobotEmulator::applyServoSettings() {
+  for (std::size_t i = 0; i < 12; ++i) {
+    const EmulatedServo& servo = bus_.servo(i);
+    ServoSettings settings;
+    settings.torque_on = servo.torqueOn();
+    settings.p_gain = servo.positionPGain();
+    settings.i_gain = servo.positionIGain();
+    settings.d_gain = servo.positionDGain();
+    settings.profile_velocity_rad_per_s = servo.profileVelocity() * mx::kVelocityUnitRadPerS;
+    robot_->setServoSettings(int(i / 3), int(i % 3), settings);
+  }
+}
+
+void RobotEmulator::measureServos() {
+  const PhysicsState& state = robot_->world().state();
+  const auto period_ms = std::uint16_t(std::lround(double(period_index_) *
+                                                   robot_->controlPeriodS() * 1000.0));
+  for (std::size_t i = 0; i < 12; ++i) {
+    const JointReading& joint = state.joints[i / 3][i % 3];
+    const ServoModel model(servoForJoint(int(i % 3)), reading_.voltage_v[i]);
+    ServoMeasurement m;
+    m.position = mx::angleToRaw(joint.position_rad);
+    m.velocity = std::int32_t(std::lround(joint.velocity_rad_per_s / mx::kVelocityUnitRadPerS));
+    // Signed: the current flows the way the servo pushes.
+    const double current_a = std::copysign(model.motorCurrentA(joint.torque_nm), joint.torque_nm);
+    m.current = std::int16_t(std::clamp(std::lround(current_a / mx::kCurrentUnitA), -2047L, 2047L));
+    m.pwm = std::int16_t(std::lround(joint.duty * 885.0));
+    m.position_trajectory = mx::angleToRaw(joint.trajectory_rad);
+    m.input_voltage = std::uint16_t(std::lround(reading_.voltage_v[i] * 10.0));
+    m.temperature = std::uint8_t(std::clamp(std::lround(servoTemperature(i)), 0L, 255L));
+    m.moving = std::abs(m.velocity) > 10;  // the Moving Threshold's default
+    m.realtime_tick_ms = period_ms;
+    bus_.servo(i).measure(m);
+  }
 }
 
 Bytes RobotEmulator::garble(Bytes bytes) {
@@ -171,21 +194,12 @@ void RobotEmulator::send(ByteLink& link, const Bytes& bytes) {
   link.write(garble(bytes));
 }
 
-void RobotEmulator::reply(std::uint8_t id, const Bytes& parameters) {
-  const std::uint8_t error = servos_[id].hardware_error != 0 ? dxl::kAlertBit : 0;
-  try {
-    send(servo_pty_->link(), dxl::encodeStatus(id, error, parameters));
-  } catch (const HardwareError&) {
-    // No host reading: the reply is lost, as on a real bus.
-  }
-}
-
 std::array<LegAngles, 4> RobotEmulator::goalAngles() const {
   std::array<LegAngles, 4> angles{};
   for (std::size_t l = 0; l < 4; ++l) {
-    angles[l] = {mx::rawToAngle(servos_[l * 3].goal_raw),
-                 mx::rawToAngle(servos_[l * 3 + 1].goal_raw),
-                 mx::rawToAngle(servos_[l * 3 + 2].goal_raw)};
+    angles[l] = {mx::rawToAngle(bus_.servo(l * 3).goalPosition()),
+                 mx::rawToAngle(bus_.servo(l * 3 + 1).goalPosition()),
+                 mx::rawToAngle(bus_.servo(l * 3 + 2).goalPosition())};
   }
   return angles;
 }
@@ -206,25 +220,30 @@ void RobotEmulator::place() {
     on_change_();
 }
 
-void RobotEmulator::applyGoals(const std::vector<std::int32_t>& raw) {
-  ++stats_.goal_writes;
-  for (std::size_t i = 0; i < raw.size() && i < 12; ++i) {
-    const double goal = mx::rawToAngle(raw[i]);
-    const double previous = mx::rawToAngle(servos_[i].goal_raw);
+void RobotEmulator::checkGoals() {
+  for (std::size_t i = 0; i < 12; ++i) {
+    const std::int32_t raw = bus_.servo(i).goalPosition();
+    if (raw == previous_goal_raw_[i])
+      continue;
+    ++stats_.goal_writes;
+    const double goal = mx::rawToAngle(raw);
+    const double previous = mx::rawToAngle(previous_goal_raw_[i]);
     const auto [lo, hi] = joint_limits_[i / 3][i % 3];
     constexpr double kCount = 2.0 * std::numbers::pi / 4096.0;
     if (goal < lo - kCount || goal > hi + kCount)
       ++stats_.joint_goals_outside_limits;
-    if (servos_[i].torque && std::abs(goal - previous) > max_step_rad_[i % 3] + 2 * kCount) {
+    if (bus_.servo(i).torqueOn() &&
+        std::abs(goal - previous) > max_step_rad_[i % 3] + 2 * kCount) {
       ++stats_.joint_goals_too_fast;
     }
-    servos_[i].goal_raw = raw[i];
+    previous_goal_raw_[i] = raw;
   }
-  advancePeriod();
 }
 
 void RobotEmulator::advancePeriod() {
   checkFaults();
+  checkGoals();
+  applyServoSettings();
   robot_->commandJoints(goalAngles());
   reading_ = robot_->read();
   ++periods_since_placement_;
@@ -233,26 +252,18 @@ void RobotEmulator::advancePeriod() {
   // the last one and the pose exactly at the period's end, so a lockstep host knows when it has
   // the whole period.
   ++period_index_;
+  measureServos();
   const double period = robot_->controlPeriodS();
-  if (imu_measuring_) {
-    const std::size_t k = reading_.imu.size();
-    for (std::size_t i = 0; i < k; ++i) {
-      const ImuSample& s = reading_.imu[i];
-      const double deg = 180.0 / std::numbers::pi;
-      const double euler[3] = {s.attitude.roll_rad * deg, s.attitude.pitch_rad * deg,
-                               s.attitude.yaw_rad * deg};
-      const double acc[3] = {s.linear_acceleration_m_per_s2.x(), s.linear_acceleration_m_per_s2.y(),
-                             s.linear_acceleration_m_per_s2.z()};
-      const double gyro[3] = {s.angular_velocity_rad_per_s.x(), s.angular_velocity_rad_per_s.y(),
-                              s.angular_velocity_rad_per_s.z()};
-      const double time_s = (double(period_index_ - 1) + double(i + 1) / double(k)) * period;
-      const auto ticks = std::uint32_t(std::lround(time_s * 1e4));
-      try {
-        send(imu_pty_->link(),
-             xsens::encodeMessage(xsens::kMtData2,
-                                  xsens::encodeMtData2(imu_counter_++, ticks, euler, acc, gyro)));
-      } catch (const HardwareError&) {
-      }
+  const std::size_t k = reading_.imu.size();
+  for (std::size_t i = 0; i < k; ++i) {
+    ImuSample s = reading_.imu[i];
+    s.time_s = (double(period_index_ - 1) + double(i + 1) / double(k)) * period;
+    const Bytes message = imu_.sample(s);
+    if (message.empty())
+      continue;
+    try {
+      send(imu_pty_->link(), message);
+    } catch (const HardwareError&) {
     }
   }
   if (reading_.position_m) {
@@ -306,18 +317,16 @@ void RobotEmulator::fire(const EmulatorFault& f) {
                                 std::to_string(stats_.evaluations));
   switch (f.kind) {
     case EmulatorFault::Kind::kOverheat:
-      servos_[std::size_t(f.servo)].forced_temperature_c = f.temperature_c;
+      forced_temperature_c_[std::size_t(f.servo)] = f.temperature_c;
       break;
     case EmulatorFault::Kind::kLinkDrop:
       link_down_until_ =
           std::chrono::steady_clock::now() + std::chrono::milliseconds(long(f.seconds * 1000));
       break;
     case EmulatorFault::Kind::kHardwareError:
-      servos_[std::size_t(f.servo)].hardware_error = f.bits;
-      // Shutdown: the servo drops its torque; the emulated robot goes limp.
-      for (Servo& s : servos_)
-        s.torque = false;
-      robot_->setTorque(false);
+      // That servo's firmware: an armed error (overload is, by default) shuts it down alone.
+      bus_.servo(std::size_t(f.servo)).raiseHardwareError(f.bits);
+      applyServoSettings();
       break;
     case EmulatorFault::Kind::kStuckActuator:
       stuck_actuator_ = f.actuator;
@@ -334,110 +343,32 @@ void RobotEmulator::fire(const EmulatorFault& f) {
 }
 
 void RobotEmulator::handleServoPacket(const dxl::Packet& p) {
-  const auto replies = [&](std::uint8_t id) { return servos_[id].return_level >= 2; };
-  const bool broadcast = p.id == dxl::kBroadcastId;
-  if (!broadcast && p.id >= 12)
-    return;  // nobody with that ID on this bus
-  switch (p.instruction) {
-    case dxl::kPing:
-      for (std::uint8_t id = 0; id < 12; ++id) {
-        if (broadcast || id == p.id) {
-          const Bytes table = controlTable(id);
-          reply(id, {table[0], table[1], 44});
-        }
+  if (p.instruction == dxl::kSyncRead) {
+    // Resting limp, an overheated servo cools (2 C per reading: fast, for rehearsals).
+    for (std::size_t i = 0; i < 12; ++i) {
+      std::optional<double>& forced = forced_temperature_c_[i];
+      if (forced && !bus_.servo(i).torqueOn()) {
+        *forced -= 2.0;
+        if (*forced <= reading_.temperature_c[i])
+          forced.reset();
       }
-      return;
-    case dxl::kRead: {
-      if (broadcast || p.parameters.size() != 4)
-        return;
-      const std::uint16_t address = le16(&p.parameters[0]);
-      const std::uint16_t length = le16(&p.parameters[2]);
-      const Bytes table = controlTable(p.id);
-      if (std::size_t(address) + length > table.size() || length == 0) {
-        send(servo_pty_->link(), dxl::encodeStatus(p.id, 7, {}));  // access error
-        return;
-      }
-      reply(p.id, Bytes(table.begin() + address, table.begin() + address + length));
-      return;
     }
-    case dxl::kWrite: {
-      if (p.parameters.size() < 3)
-        return;
-      const std::uint16_t address = le16(&p.parameters[0]);
-      const Bytes data(p.parameters.begin() + 2, p.parameters.end());
-      for (std::uint8_t id = 0; id < 12; ++id) {
-        if (!(broadcast || id == p.id))
-          continue;
-        Servo& s = servos_[id];
-        if (address == mx::kTorqueEnable && data.size() == 1) {
-          const bool on = data[0] != 0 && s.hardware_error == 0;
-          s.torque = on;
-          if (!on) {
-            robot_->setTorque(false);
-          } else if (id == 11) {
-            place();  // torque on for all: the robot stands at the start line
-          }
-        } else if (address == mx::kStatusReturnLevel && data.size() == 1) {
-          s.return_level = std::min<std::uint8_t>(data[0], 2);
-        } else if (address == mx::kGoalPosition && data.size() == 4) {
-          s.goal_raw = std::int32_t(le32(data.data()));
-        }
-        if (!broadcast && replies(id))
-          reply(id, {});
-      }
-      return;
-    }
-    case dxl::kReboot:
-      for (std::uint8_t id = 0; id < 12; ++id) {
-        if (broadcast || id == p.id) {
-          servos_[id] = Servo{false, 2, servos_[id].goal_raw, 0, std::nullopt};
-        }
-      }
-      robot_->setTorque(false);
-      return;
-    case dxl::kSyncWrite: {
-      if (!broadcast || p.parameters.size() < 4)
-        return;
-      const std::uint16_t address = le16(&p.parameters[0]);
-      const std::uint16_t length = le16(&p.parameters[2]);
-      if (address != mx::kGoalPosition || length != 4)
-        return;
-      std::vector<std::int32_t> raw;
-      for (std::size_t o = 4; o + 5 <= p.parameters.size(); o += 5) {
-        if (p.parameters[o] == raw.size())
-          raw.push_back(std::int32_t(le32(&p.parameters[o + 1])));
-      }
-      if (raw.size() == 12)
-        applyGoals(raw);
-      return;
-    }
-    case dxl::kSyncRead: {
-      if (!broadcast || p.parameters.size() < 4)
-        return;
-      const std::uint16_t address = le16(&p.parameters[0]);
-      const std::uint16_t length = le16(&p.parameters[2]);
-      for (std::size_t o = 4; o < p.parameters.size(); ++o) {
-        const std::uint8_t id = p.parameters[o];
-        if (id >= 12)
-          continue;
-        Servo& s = servos_[id];
-        if (s.forced_temperature_c && !s.torque) {
-          // Resting limp, an overheated servo cools (2 C per reading: fast, for rehearsals).
-          *s.forced_temperature_c -= 2.0;
-          if (*s.forced_temperature_c <= reading_.temperature_c[id])
-            s.forced_temperature_c.reset();
-        }
-        const Bytes table = controlTable(id);
-        if (std::size_t(address) + length <= table.size()) {
-          reply(id, Bytes(table.begin() + address, table.begin() + address + length));
-        }
-      }
-      return;
-    }
-    default:
-      if (!broadcast)
-        send(servo_pty_->link(), dxl::encodeStatus(p.id, 2, {}));
+    measureServos();
   }
+  const EmulatedServoBus::Outcome outcome = bus_.handle(p);
+  if (!outcome.replies.empty()) {
+    try {
+      send(servo_pty_->link(), outcome.replies);
+    } catch (const HardwareError&) {
+      // No host reading: the replies are lost, as on a real bus.
+    }
+  }
+  if (outcome.settings_changed)
+    applyServoSettings();
+  if (outcome.torque_on_for_all)
+    place();  // torque on for all: the operator has stood the robot at the start line
+  if (outcome.goal_position_written && !options_.free_running)
+    advancePeriod();  // lockstep: the host's goal write is the clock
 }
 
 void RobotEmulator::serveServoBus() {
@@ -552,31 +483,13 @@ void RobotEmulator::serveBoard() {
 }
 
 void RobotEmulator::serveImu() {
-  using namespace xsens;
   Bytes incoming;
   imu_pty_->link().read(incoming, 0);
   imu_parser_.feed(incoming);
   while (auto m = imu_parser_.next()) {
-    switch (m->mid) {
-      case kGoToConfig:
-        imu_measuring_ = false;
-        send(imu_pty_->link(), encodeMessage(kGoToConfigAck, {}));
-        break;
-      case kGoToMeasurement:
-        imu_measuring_ = true;
-        send(imu_pty_->link(), encodeMessage(kGoToMeasurementAck, {}));
-        break;
-      case kSetOutputConfiguration:
-        send(imu_pty_->link(), encodeMessage(kSetOutputConfigurationAck, m->data));
-        break;
-      case kReqDeviceId:
-        send(imu_pty_->link(), encodeMessage(0x01, {0x03, 0x70, 0x00, 0x01}));
-        break;
-      case kWakeUpAck:
-        break;
-      default:
-        send(imu_pty_->link(), encodeMessage(kError, {0x04}));  // invalid message
-    }
+    const Bytes answer = imu_.handle(*m);
+    if (!answer.empty())
+      send(imu_pty_->link(), answer);
   }
   stats_.corrupt_imu_messages = long(imu_parser_.checksumErrors());
 }
@@ -588,13 +501,22 @@ void RobotEmulator::servePose() {
 }
 
 void RobotEmulator::run(const std::atomic<bool>& stop, const std::function<void()>& on_change) {
+  using Clock = std::chrono::steady_clock;
   on_change_ = on_change;
+  const auto period = std::chrono::microseconds(std::lround(robot_->controlPeriodS() * 1e6));
+  next_period_ = Clock::now() + period;
   while (!stop) {
+    int wait_ms = 20;
+    if (options_.free_running) {
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(next_period_ - Clock::now());
+      wait_ms = int(std::clamp<long>(left.count(), 0, 20));
+    }
     pollfd fds[4] = {{servo_pty_->link().fileDescriptor(), POLLIN, 0},
                      {board_pty_->link().fileDescriptor(), POLLIN, 0},
                      {imu_pty_->link().fileDescriptor(), POLLIN, 0},
                      {pose_listen_fd_, POLLIN, 0}};
-    ::poll(fds, 4, 20);
+    ::poll(fds, 4, wait_ms);
     try {
       if (fds[0].revents & POLLIN)
         serveServoBus();
@@ -603,6 +525,12 @@ void RobotEmulator::run(const std::atomic<bool>& stop, const std::function<void(
         serveImu();
       if (fds[3].revents & POLLIN)
         servePose();
+      // Free-running: the robot moves, the IMU and the pose stream send, on the wall clock,
+      // whether or not the host talks (a late period is caught up, never skipped).
+      while (options_.free_running && Clock::now() >= next_period_) {
+        advancePeriod();
+        next_period_ += period;
+      }
     } catch (const Error&) {
       // A host that stopped reading (its replies are dropped) or a command the robot cannot
       // follow: the emulated robot carries on, as the real one would.

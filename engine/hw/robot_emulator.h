@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "engine/hw/dynamixel_protocol.h"
+#include "engine/hw/emulated_imu.h"
+#include "engine/hw/emulated_servo_bus.h"
 #include "engine/hw/emulator_faults.h"
 #include "engine/hw/pseudo_terminal.h"
 #include "engine/hw/rosserial_protocol.h"
@@ -28,6 +30,9 @@ struct EmulatorOptions {
   std::vector<EmulatorFault> faults;
   int pose_port{0};  ///< TCP port of the pose stream on 127.0.0.1 (0: any free one)
   std::uint64_t noise_seed{1};
+  /// Free-running: the robot moves on the wall clock, each servo after its own goal, and the IMU
+  /// streams by itself. Otherwise lockstep: a Goal Position write advances one control period.
+  bool free_running{false};
 };
 
 /// What the emulator saw: the commands it checked and what it did.
@@ -48,8 +53,10 @@ struct EmulatorStats {
 
 /// An emulated DyRET for rehearsing hardware runs: the Bullet robot behind the same byte
 /// protocols as the real one, on pseudo-terminals (servo bus, actuator board, IMU) and a TCP pose
-/// stream. Lockstep: each goal-position sync write advances the robot by one control period, so
-/// a run against it is deterministic. Every command is checked against the joint limits, the
+/// stream. The servos keep their own control tables (gains, profile, torque, errors) and the
+/// simulated robot follows them servo by servo. Lockstep (the default): each Goal Position write
+/// advances the robot by one control period, so a run against it is deterministic; free-running:
+/// the robot moves on the wall clock. Every command is checked against the joint limits, the
 /// servo speed limit and the leg-length range, and counted.
 class RobotEmulator {
  public:
@@ -65,24 +72,21 @@ class RobotEmulator {
   /// each fault (to save the stats).
   void run(const std::atomic<bool>& stop, const std::function<void()>& on_change = {});
   const EmulatorStats& stats() const { return stats_; }
+  /// The servos' control tables (read them when run() has returned).
+  const EmulatedServoBus& servos() const { return bus_; }
 
  private:
-  struct Servo {
-    bool torque{false};
-    std::uint8_t return_level{2};
-    std::int32_t goal_raw{2048};
-    std::uint8_t hardware_error{0};
-    std::optional<double> forced_temperature_c;  ///< an overheat fault
-  };
-
   void serveServoBus();
   void handleServoPacket(const dxl::Packet& packet);
-  void reply(std::uint8_t id, const Bytes& parameters);
   /// Every byte the emulator sends goes through here: garbled while a noise fault lasts.
   Bytes garble(Bytes bytes);
   void send(ByteLink& link, const Bytes& bytes);
-  Bytes controlTable(std::uint8_t id) const;
-  void applyGoals(const std::vector<std::int32_t>& raw);
+  /// The servos' torque, gains and profile velocity, as their tables hold them, into the robot.
+  void applyServoSettings();
+  /// The robot's measurements into the servos' tables.
+  void measureServos();
+  /// Checks the goals against the limits and the servo speed (counted in the stats).
+  void checkGoals();
   void place();
   /// The servos' goal positions as joint angles (controller convention).
   std::array<LegAngles, 4> goalAngles() const;
@@ -105,13 +109,15 @@ class RobotEmulator {
   dxl::PacketParser servo_parser_;
   rosserial::FrameParser board_parser_;
   xsens::MessageParser imu_parser_;
-  std::array<Servo, 12> servos_{};
+  EmulatedServoBus bus_;
+  std::array<std::optional<double>, 12> forced_temperature_c_{};  ///< an overheat fault
+  std::array<std::int32_t, 12> previous_goal_raw_{};
+  EmulatedImu imu_;
   std::array<std::array<std::pair<double, double>, 3>, 4> joint_limits_{};
   std::array<double, 3> max_step_rad_{};
   RobotReading reading_;
   long period_index_{0};  ///< control periods since the start: the emulator's clock
-  std::uint16_t imu_counter_{0};
-  bool imu_measuring_{false};
+  std::chrono::steady_clock::time_point next_period_{};  ///< free-running
   bool board_configured_{false};
   bool homed_{false};
   std::array<float, 8> leg_goal_mm_{};

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "engine/core/error.h"
+#include "engine/model/dyret_servo_gains.h"
 
 namespace dyret::hw {
 
@@ -80,6 +81,29 @@ void ServoBus::setStatusReturnLevel(std::uint8_t level) {
   for (std::uint8_t id : allIds()) {
     link_.write(dxl::write(id, mx::kStatusReturnLevel, {level}));
   }
+}
+
+void ServoBus::writePositionGains() {
+  for (std::uint8_t id : allIds()) {
+    const PositionGains gains = gainsForJoint(id % 3);
+    for (const auto& [address, value] : {std::pair{mx::kPositionPGain, gains.p},
+                                        std::pair{mx::kPositionIGain, gains.i},
+                                        std::pair{mx::kPositionDGain, gains.d}}) {
+      Bytes data;
+      putLe16(data, value);
+      link_.write(dxl::write(id, address, data));
+    }
+  }
+}
+
+void ServoBus::setProfileVelocity(std::uint32_t value) {
+  std::vector<Bytes> data;
+  for (int i = 0; i < kServos; ++i) {
+    Bytes d;
+    putLe32(d, value);
+    data.push_back(d);
+  }
+  link_.write(dxl::syncWrite(mx::kProfileVelocity, allIds(), data));
 }
 
 void ServoBus::writeGoals(const std::array<std::int32_t, kServos>& raw) {

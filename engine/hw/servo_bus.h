@@ -30,6 +30,11 @@ class ServoBus {
   /// Torque on/off for all servos (one write each), and the reply level DyRET uses.
   void setTorque(bool on);
   void setStatusReturnLevel(std::uint8_t level);
+  /// What the robot's node writes after torque-on and after a restart: each servo's position
+  /// P, I and D gains (one write each, in that order), from model/dyret_servo_gains.h.
+  void writePositionGains();
+  /// Profile Velocity (112, 0.229 rpm; 0: none) of all 12 in one sync write.
+  void setProfileVelocity(std::uint32_t value);
   /// Goal positions of all 12 servos in one sync write (raw units).
   void writeGoals(const std::array<std::int32_t, kServos>& raw);
   /// The 23-byte state block of all 12 servos in one sync read; also the ERR byte of each.

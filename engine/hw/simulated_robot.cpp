@@ -49,6 +49,12 @@ void SimulatedRobot::place(const std::array<LegAngles, 4>& angles) {
   world_ = std::make_unique<PhysicsWorld>(model_, current, surface_, 1, config_, base, angles);
   world_->setExtensionTargets(goal_lengths_);
   world_->setTorqueEnabled(torque_on_);
+  for (int l = 0; l < 4; ++l) {
+    for (int j = 0; j < 3; ++j) {
+      if (const auto& s = servo_settings_[std::size_t(l)][std::size_t(j)])
+        world_->setServoSettings(l, j, *s);
+    }
+  }
   sensors_ = std::make_unique<SensorSuite>(config_, noise_seed_);
   sensors_->setRecording(true);  // cleared at every read()
 }
@@ -61,6 +67,11 @@ void SimulatedRobot::setTorque(bool on) {
 void SimulatedRobot::commandLegLengths(const Morphology& morphology) {
   goal_lengths_ = morphology;
   world_->setExtensionTargets(morphology);
+}
+
+void SimulatedRobot::setServoSettings(int leg, int joint, const ServoSettings& settings) {
+  servo_settings_[std::size_t(leg)][std::size_t(joint)] = settings;
+  world_->setServoSettings(leg, joint, settings);
 }
 
 void SimulatedRobot::push(const Eigen::Vector3d& force_n) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "engine/eval/robot_backend.h"
 #include "engine/model/robot_model.h"
@@ -34,6 +35,8 @@ class SimulatedRobot : public RobotBackend {
   /// Puts the robot upright at the start of the track with its legs at the lengths they have,
   /// the joints at `angles` (what an operator does before a walk). The sensors start afresh.
   void place(const std::array<LegAngles, 4>& angles);
+  /// One servo's torque, gains and profile (servo index in leg order), kept over placements.
+  void setServoSettings(int leg, int joint, const ServoSettings& settings);
   /// A shove on the body (N, world) for the next periods; zero ends it.
   void push(const Eigen::Vector3d& force_n);
   const PhysicsWorld& world() const { return *world_; }
@@ -47,6 +50,7 @@ class SimulatedRobot : public RobotBackend {
   std::unique_ptr<SensorSuite> sensors_;
   Morphology goal_lengths_;
   bool torque_on_{true};
+  std::array<std::array<std::optional<ServoSettings>, 3>, 4> servo_settings_{};
   int steps_per_period_{5};
 };
 

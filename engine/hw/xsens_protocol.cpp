@@ -163,28 +163,4 @@ Bytes outputConfiguration(std::uint16_t rate_hz) {
   return out;
 }
 
-Bytes encodeMtData2(std::uint16_t counter, std::uint32_t sample_time_fine, const double euler[3],
-                    const double acceleration[3], const double rate_of_turn[3]) {
-  Bytes out;
-  putBe16(out, kPacketCounter);
-  out.push_back(2);
-  putBe16(out, counter);
-  putBe16(out, kSampleTimeFine);
-  out.push_back(4);
-  putBe32(out, sample_time_fine);
-  const auto triple = [&out](std::uint16_t id, const double v[3]) {
-    putBe16(out, id);
-    out.push_back(12);
-    for (int i = 0; i < 3; ++i)
-      putBeFloat(out, float(v[i]));
-  };
-  triple(kEulerAngles, euler);
-  triple(kAcceleration, acceleration);
-  triple(kRateOfTurn, rate_of_turn);
-  putBe16(out, kStatusWord);
-  out.push_back(4);
-  putBe32(out, 0x3);  // self test passed, filter valid
-  return out;
-}
-
 }  // namespace dyret::hw::xsens

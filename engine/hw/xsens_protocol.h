@@ -11,8 +11,15 @@ namespace dyret::hw::xsens {
 
 enum MessageId : std::uint8_t {
   kReqDeviceId = 0x00,
+  kDeviceIdMessage = 0x01,
+  kReqConfiguration = 0x0C,
+  kConfiguration = 0x0D,
   kGoToMeasurement = 0x10,
   kGoToMeasurementAck = 0x11,
+  kReqFirmwareRevision = 0x12,
+  kFirmwareRevision = 0x13,
+  kReqProductCode = 0x1C,
+  kProductCodeMessage = 0x1D,
   kGoToConfig = 0x30,
   kGoToConfigAck = 0x31,
   kMtData2 = 0x36,
@@ -27,8 +34,10 @@ enum DataId : std::uint16_t {
   kPacketCounter = 0x1020,
   kSampleTimeFine = 0x1060,
   kQuaternion = 0x2010,
+  kRotationMatrix = 0x2020,
   kEulerAngles = 0x2030,
   kAcceleration = 0x4020,
+  kFreeAcceleration = 0x4030,
   kRateOfTurn = 0x8020,
   kStatusWord = 0xE020,
 };
@@ -72,10 +81,5 @@ std::optional<ImuData> parseMtData2(const Bytes& data);
 /// The output configuration the host asks for (counter, time, Euler, acceleration, rate of turn,
 /// status word at `rate_hz`).
 Bytes outputConfiguration(std::uint16_t rate_hz);
-
-/// An MTData2 payload with float32 values (what the emulated IMU sends).
-Bytes encodeMtData2(std::uint16_t counter, std::uint32_t sample_time_fine,
-                    const double euler_deg[3], const double acceleration[3],
-                    const double rate_of_turn[3]);
 
 }  // namespace dyret::hw::xsens

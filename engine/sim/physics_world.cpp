@@ -162,7 +162,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btCollisionShape> ground_shape;
   std::unique_ptr<btRigidBody> ground;
   std::unique_ptr<btDefaultMotionState> ground_motion;
-  Heightfield heightfield;
+  std::shared_ptr<const Heightfield> heightfield{std::make_shared<const Heightfield>()};
   std::shared_ptr<const std::vector<float>> ground_heights;  ///< the same heights, for snapshots
 
   std::vector<Body> bodies;
@@ -173,6 +173,10 @@ struct PhysicsWorld::Impl {
   std::array<std::array<double, 2>, 4> extension_sign{};
   std::array<int, 4> foot_body{};
   std::array<std::array<double, 3>, 4> targets{};
+  std::array<std::array<double, 3>, 4> trajectory{};  ///< the profiles' setpoints
+  std::array<std::array<double, 3>, 4> integral_pulses_ms{};
+  std::array<std::array<double, 3>, 4> previous_error_pulses{};
+  std::array<std::array<ServoSettings, 3>, 4> servo_settings{};
   std::array<std::array<double, 2>, 4> extension_goal_m{};
   std::array<std::array<double, 2>, 4> extension_setpoint_m{};
   std::array<ServoModel, 3> servos{servoModels(kDyret2019Servos, kNominalSupplyV)};
@@ -192,18 +196,18 @@ void PhysicsWorld::Impl::buildGround() {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   if (rough) {
     const double spacing = std::clamp(surface.roughness_wavelength_m / 4.0, 0.01, 0.05);
-    heightfield = makeHeightfield(kRoughGroundSizeM, spacing, surface.roughness_rms_m,
+    heightfield = sharedHeightfield(kRoughGroundSizeM, spacing, surface.roughness_rms_m,
                                   surface.roughness_wavelength_m, terrain_seed);
-    ground_heights = std::make_shared<const std::vector<float>>(heightfield.heights_m);
+    ground_heights = std::shared_ptr<const std::vector<float>>(heightfield, &heightfield->heights_m);
     auto field = std::make_unique<btHeightfieldTerrainShape>(
-        heightfield.samples_per_side, heightfield.samples_per_side, heightfield.heights_m.data(),
-        heightfield.min_height_m, heightfield.max_height_m, 2, false);
+        heightfield->samples_per_side, heightfield->samples_per_side, heightfield->heights_m.data(),
+        heightfield->min_height_m, heightfield->max_height_m, 2, false);
     field->setLocalScaling(btVector3(btScalar(spacing), btScalar(spacing), 1));
     // Bullet centres the field on the middle of its height range.
-    pose.translation().z() = 0.5 * (heightfield.min_height_m + heightfield.max_height_m);
+    pose.translation().z() = 0.5 * (heightfield->min_height_m + heightfield->max_height_m);
     ground_shape = std::move(field);
   } else {
-    heightfield = Heightfield{};
+    heightfield = std::make_shared<const Heightfield>();
     ground_shape = std::make_unique<btBoxShape>(btVector3(50, 50, 0.5));
     pose.translation().z() = -0.5;
   }
@@ -279,6 +283,7 @@ void PhysicsWorld::Impl::buildRobot(const Morphology& morphology,
     for (int j = 0; j < 3; ++j) {
       multibody->setJointPos(joint_link[l][j], btScalar(joint_sign[l][j] * q[j]));
       targets[l][j] = q[j];
+      trajectory[l][j] = q[j];
     }
     const double ext_m[2] = {morphology.leg(leg.leg).femur_mm / 1000.0,
                              morphology.leg(leg.leg).tibia_mm / 1000.0};
@@ -369,6 +374,11 @@ PhysicsWorld::PhysicsWorld(const RobotModel& model, const Morphology& morphology
   d.config = config;
   d.surface = surface;
   d.terrain_seed = terrain_seed;
+  for (auto& leg : d.servo_settings) {
+    for (int j = 0; j < 3; ++j)
+      leg[std::size_t(j)].p_gain =
+          j == 0 ? config.servo_p_gain_coxa : config.servo_p_gain_femur_tibia;
+  }
   d.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
   d.dispatcher = std::make_unique<btCollisionDispatcher>(d.collision_config.get());
   d.broadphase = std::make_unique<btDbvtBroadphase>();
@@ -421,6 +431,10 @@ void PhysicsWorld::setTorqueEnabled(bool enabled) {
   impl_->torque_enabled = enabled;
 }
 
+void PhysicsWorld::setServoSettings(int leg, int joint, const ServoSettings& settings) {
+  impl_->servo_settings[std::size_t(leg)][std::size_t(joint)] = settings;
+}
+
 void PhysicsWorld::setBasePush(const Eigen::Vector3d& force_n) {
   impl_->base_push_n = force_n;
 }
@@ -438,17 +452,33 @@ void PhysicsWorld::step() {
       // with w* = d V / k_e. The joint motor is that: it pushes towards the speed w* with at
       // most the motor's torque at the present speed, so it never pushes the wrong way and
       // cannot overshoot w* within a step (an implicit damper, stable at 250 Hz).
-      const double target = d.joint_sign[l][j] * d.targets[l][j];
+      const ServoSettings& settings = d.servo_settings[l][j];
+      // With a Profile Velocity the goal is reached along a setpoint that moves no faster.
+      double& setpoint = d.trajectory[l][j];
+      if (settings.profile_velocity_rad_per_s > 0.0) {
+        const double most = settings.profile_velocity_rad_per_s * dt;
+        setpoint += std::clamp(d.targets[l][j] - setpoint, -most, most);
+      } else {
+        setpoint = d.targets[l][j];
+      }
+      const double target = d.joint_sign[l][j] * setpoint;
       const double error = target - d.multibody->getJointPos(link);
       const double half_backlash = 0.5 * d.config.servo_backlash_rad;
       const double engaged = std::copysign(std::max(std::abs(error) - half_backlash, 0.0), error);
-      const double p_gain =
-          j == 0 ? d.config.servo_p_gain_coxa : d.config.servo_p_gain_femur_tibia;
-      const double duty = d.torque_enabled ? positionLoopDuty(engaged, p_gain) : 0.0;
+      const bool driven = d.torque_enabled && settings.torque_on;
+      double duty = driven ? positionLoopDuty(engaged, settings.p_gain) : 0.0;
+      if (driven && (settings.i_gain != 0.0 || settings.d_gain != 0.0)) {
+        duty = std::clamp(duty + integralDerivativeDuty(engaged, dt, settings.i_gain,
+                                                        settings.d_gain,
+                                                        d.integral_pulses_ms[l][j],
+                                                        d.previous_error_pulses[l][j]),
+                          -1.0, 1.0);
+      }
       const ServoModel& servo = d.servos[j];
       // Torque off: the bridge is open, no drive and no back-EMF braking.
-      const double max_torque = d.torque_enabled ? std::abs(servo.torqueNm(duty, speed)) : 0.0;
+      const double max_torque = driven ? std::abs(servo.torqueNm(duty, speed)) : 0.0;
       d.state.joints[l][j].duty = duty;
+      d.state.joints[l][j].trajectory_rad = setpoint;
       motor.setMaxAppliedImpulse(btScalar(max_torque * dt));
       motor.setPositionTarget(btScalar(target), 0);
       motor.setVelocityTarget(btScalar(duty * servo.noLoadSpeedRadPerS()), 1);
@@ -581,7 +611,7 @@ std::array<Eigen::Vector3d, 4> PhysicsWorld::footPositions() const {
 }
 
 double PhysicsWorld::groundHeightAt(double x_m, double y_m) const {
-  const Heightfield& field = impl_->heightfield;
+  const Heightfield& field = *impl_->heightfield;
   if (field.samples_per_side == 0) {
     return 0.0;
   }
@@ -607,8 +637,8 @@ SceneSnapshot PhysicsWorld::snapshot() const {
   scene.time_s = d.state.time_s;
   scene.base_pose = d.state.base_pose;
   scene.surface = d.surface;
-  scene.ground_samples_per_side = d.heightfield.samples_per_side;
-  scene.ground_spacing_m = d.heightfield.spacing_m;
+  scene.ground_samples_per_side = d.heightfield->samples_per_side;
+  scene.ground_spacing_m = d.heightfield->spacing_m;
   scene.ground_heights_m = d.ground_heights;
 
   btAlignedObjectArray<btQuaternion> world_to_local;

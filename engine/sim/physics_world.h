@@ -21,6 +21,18 @@ struct JointReading {
   double torque_nm{0.0};      ///< what the servo applied during the step
   double max_torque_nm{0.0};  ///< its limit for that step: its motor at the loop's duty and speed
   double duty{0.0};           ///< the position loop's PWM duty cycle for that step (-1..1)
+  double trajectory_rad{0.0};  ///< the goal the loop followed: the profile's setpoint
+};
+
+/// One servo's own settings as its control table holds them (the emulator's servos, which the
+/// host configures one by one); by default every servo runs on SimConfig's gains.
+struct ServoSettings {
+  bool torque_on{true};
+  double p_gain{850.0};  ///< Position P/I/D Gain (84/82/80), control-table units
+  double i_gain{0.0};
+  double d_gain{0.0};
+  /// Profile Velocity (112) in rad/s: the setpoint moves to the goal no faster; 0: a step.
+  double profile_velocity_rad_per_s{0.0};
 };
 
 struct FootReading {
@@ -64,6 +76,9 @@ class PhysicsWorld {
   void setVoltage(double voltage_v);
   /// Turns every servo off (limp) or on again.
   void setTorqueEnabled(bool enabled);
+  /// One servo's torque, gains and profile (a servo drives only when both it and
+  /// setTorqueEnabled are on).
+  void setServoSettings(int leg, int joint, const ServoSettings& settings);
   /// An external force on the body (world frame, N), applied every step until changed: a shove
   /// (the emulator's scripted falls).
   void setBasePush(const Eigen::Vector3d& force_n);

@@ -31,6 +31,17 @@ double positionLoopDuty(double error_rad, double p_gain) {
   return std::clamp(pwm / kPwmLimit, -1.0, 1.0);
 }
 
+double integralDerivativeDuty(double error_rad, double dt_s, double i_gain, double d_gain,
+                              double& integral_pulses_ms, double& previous_error_pulses) {
+  const double pulses = error_rad * kPulsesPerRad;
+  const double ms = dt_s * 1000.0;
+  integral_pulses_ms += pulses * ms;
+  const double derivative = ms > 0.0 ? (pulses - previous_error_pulses) / ms : 0.0;
+  previous_error_pulses = pulses;
+  const double pwm = (i_gain / 65536.0) * integral_pulses_ms + (d_gain / 16.0) * derivative;
+  return pwm / kPwmLimit;
+}
+
 ServoModel::ServoModel(const ServoSpec& spec, double voltage_v)
     : spec_(&spec), voltage_v_(voltage_v), motor_(fitDcMotor(spec)) {}
 

@@ -26,6 +26,11 @@ DcMotor fitDcMotor(const ServoSpec& spec);
 /// (control table 84) / 128 per pulse of error (4096 pulses a turn), PWM limit 885 = 100 %.
 /// Returns the duty cycle in [-1, 1].
 double positionLoopDuty(double error_rad, double p_gain);
+/// The loop's I and D terms, K_I = I gain / 65536 and K_D = D gain / 16 per pulse, summed and
+/// differenced per millisecond (the firmware's loop period is not documented; 1 ms is assumed).
+/// `integral` and `previous_error` are the loop's memory (pulses); returns a duty cycle share.
+double integralDerivativeDuty(double error_rad, double dt_s, double i_gain, double d_gain,
+                              double& integral_pulses_ms, double& previous_error_pulses);
 
 /// A Dynamixel servo at a supply voltage: its DC motor driven by a PWM duty cycle, so the
 /// torque for a given duty, the torque-speed line and the stall torque all follow the supply.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "engine/model/dyret_servo_gains.h"
 #include "engine/model/servo_spec.h"
 #include "engine/model/supply_voltage.h"
 
@@ -14,11 +15,11 @@ struct SimConfig {
   /// Rate of new foot targets from the gait controller, as on the robot (Hz).
   double control_rate_hz{50.0};
   /// The Dynamixel's position P gain (control table 84) as the robot's hardware node writes it:
-  /// 1024 at the coxa, 844 at femur and tibia. The torque a servo gives is its DC motor's at the
+  /// 1024 at the coxa, 844 at femur and tibia (model/dyret_servo_gains.h). The torque a servo gives is its DC motor's at the
   /// duty P / 128 x error (pulses) / 885 and its speed (ServoModel), so stiffness and strength
   /// both follow the supply voltage.
-  double servo_p_gain_coxa{1024.0};
-  double servo_p_gain_femur_tibia{844.0};
+  double servo_p_gain_coxa{double(kCoxaGains.p)};
+  double servo_p_gain_femur_tibia{double(kFemurTibiaGains.p)};
   /// Gear backlash (rad): a dead band of this width around the goal in which the motor gives no
   /// torque. A calibration parameter (the datasheets give none).
   double servo_backlash_rad{0.0};

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <random>
+#include <tuple>
 
 #include "engine/core/angles.h"
 
@@ -55,6 +57,30 @@ Heightfield makeHeightfield(double size_m, double spacing_m, double rms_m, doubl
   const auto [lo, hi] = std::minmax_element(field.heights_m.begin(), field.heights_m.end());
   field.min_height_m = *lo;
   field.max_height_m = *hi;
+  return field;
+}
+
+std::shared_ptr<const Heightfield> sharedHeightfield(double size_m, double spacing_m, double rms_m,
+                                                     double wavelength_m, std::uint64_t seed) {
+  using Key = std::tuple<double, double, double, double, std::uint64_t>;
+  static std::mutex mutex;
+  static std::vector<std::pair<Key, std::shared_ptr<const Heightfield>>> recent;  // newest last
+  constexpr std::size_t kKept = 4;
+  const Key key{size_m, spacing_m, rms_m, wavelength_m, seed};
+  std::lock_guard<std::mutex> lock(mutex);
+  for (auto it = recent.begin(); it != recent.end(); ++it) {
+    if (it->first == key) {
+      auto found = *it;
+      recent.erase(it);
+      recent.push_back(found);
+      return found.second;
+    }
+  }
+  auto field = std::make_shared<const Heightfield>(
+      makeHeightfield(size_m, spacing_m, rms_m, wavelength_m, seed));
+  recent.emplace_back(key, field);
+  if (recent.size() > kKept)
+    recent.erase(recent.begin());
   return field;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace dyret {
@@ -17,5 +18,11 @@ struct Heightfield {
 
 Heightfield makeHeightfield(double size_m, double spacing_m, double rms_m, double wavelength_m,
                             std::uint64_t seed);
+
+/// makeHeightfield's field for these arguments, made once and shared: every world on the same
+/// ground (each evaluation, each time the emulator stands the robot up) reuses it instead of
+/// spending tens of milliseconds on it again. The last few grounds are kept; thread-safe.
+std::shared_ptr<const Heightfield> sharedHeightfield(double size_m, double spacing_m, double rms_m,
+                                                     double wavelength_m, std::uint64_t seed);
 
 }  // namespace dyret

@@ -83,6 +83,8 @@ dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
 
 dyret_add_gtest(engine_hw_protocol_tests SOURCES
   hw/dynamixel_protocol_test.cpp
+  hw/emulated_imu_test.cpp
+  hw/emulated_servo_bus_test.cpp
   io/operator_script_test.cpp
   hw/pose_stream_test.cpp
   hw/protocol_fuzz_test.cpp
@@ -90,6 +92,7 @@ dyret_add_gtest(engine_hw_protocol_tests SOURCES
   hw/xsens_protocol_test.cpp)
 
 dyret_add_gtest(engine_hw_robot_tests SOURCES
+  hw/emulated_devices_test.cpp
   hw/emulated_robot_test.cpp
   hw/supervisor_test.cpp)
 

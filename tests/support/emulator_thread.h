@@ -14,12 +14,17 @@ namespace dyret::test {
 
 class EmulatorThread {
  public:
-  explicit EmulatorThread(const RobotModel& model, std::vector<hw::EmulatorFault> faults = {}) {
+  explicit EmulatorThread(const RobotModel& model, std::vector<hw::EmulatorFault> faults = {})
+      : EmulatorThread(model, quickRehearsal(std::move(faults))) {}
+  EmulatorThread(const RobotModel& model, hw::EmulatorOptions options) {
+    emulator_ = std::make_unique<hw::RobotEmulator>(model, options);
+    thread_ = std::thread([this] { emulator_->run(stop_); });
+  }
+  static hw::EmulatorOptions quickRehearsal(std::vector<hw::EmulatorFault> faults = {}) {
     hw::EmulatorOptions options;
     options.actuator_speed_mm_per_s = 25.0;  // a quick rehearsal (the robot's is about 1)
     options.faults = std::move(faults);
-    emulator_ = std::make_unique<hw::RobotEmulator>(model, options);
-    thread_ = std::thread([this] { emulator_->run(stop_); });
+    return options;
   }
   ~EmulatorThread() { stop(); }
   EmulatorThread(const EmulatorThread&) = delete;
@@ -32,6 +37,11 @@ class EmulatorThread {
     p.imu = emulator_->imuPort();
     p.pose = "tcp://127.0.0.1:" + std::to_string(emulator_->posePort());
     return p;
+  }
+  /// The emulated servos' control tables, once stopped.
+  const hw::EmulatedServoBus& stoppedServos() {
+    stop();
+    return emulator_->servos();
   }
   /// Stops serving (the emulator's thread writes the stats), then they can be read.
   const hw::EmulatorStats& stopAndStats() {

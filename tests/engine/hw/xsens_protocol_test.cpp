@@ -59,16 +59,8 @@ TEST(Xsens, EulerInFloat32AndFloat64) {
   EXPECT_DOUBLE_EQ(*db->euler_deg[2], 90.0);
 }
 
-TEST(Xsens, OutputConfigurationAndEmulatorMessagesRoundTrip) {
+TEST(Xsens, TheHostsOutputConfiguration) {
   EXPECT_EQ(encodeMessage(kSetOutputConfiguration, outputConfiguration(100)).size(), 5U + 24U);
-  const double euler[3] = {1.5, -2.25, 90.0};
-  const double acc[3] = {0.5, -0.25, 9.8125};
-  const double gyro[3] = {0.01, 0.02, -0.03};
-  const auto d = parseMtData2(encodeMtData2(7, 100, euler, acc, gyro));
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(*d->packet_counter, 7);
-  EXPECT_DOUBLE_EQ(*d->euler_deg[1], -2.25);
-  EXPECT_NEAR(*d->rate_of_turn[2], -0.03, 1e-7);
 }
 
 TEST(Xsens, TruncatedAndCorruptInputIsRefused) {
