@@ -46,6 +46,7 @@ void registerRobotEmulatorCommand(CLI::App& app) {
     std::string faults;
     std::string urdf;
     std::string surface = "lab-carpet";
+    bool free_running = false;
     double voltage_v = kNominalSupplyV;
     double actuator_speed = 1.0;
     int pose_port = 0;
@@ -66,6 +67,9 @@ void registerRobotEmulatorCommand(CLI::App& app) {
   cmd->add_option("--actuator-speed", o->actuator_speed,
                   "leg-length actuator speed (mm/s, 0.1..100; the robot's is about 1)");
   cmd->add_option("--pose-port", o->pose_port, "TCP port of the pose stream (0: any free one)");
+  cmd->add_flag("--free-running", o->free_running,
+               "move on the wall clock, each servo after its own goal, the IMU streaming by "
+               "itself (default: lockstep, one control period per Goal Position write)");
   cmd->add_option("--report", o->report,
                   "keep a JSON file of the checked commands and fired faults up to date");
   cmd->callback([o] {
@@ -77,6 +81,7 @@ void registerRobotEmulatorCommand(CLI::App& app) {
     options.voltage_v = o->voltage_v;
     options.actuator_speed_mm_per_s = o->actuator_speed;
     options.pose_port = o->pose_port;
+    options.free_running = o->free_running;
     if (!o->faults.empty()) {
       options.faults = hw::loadEmulatorFaults(o->faults);
     }
@@ -91,9 +96,9 @@ void registerRobotEmulatorCommand(CLI::App& app) {
     std::fflush(stdout);
     std::fprintf(stderr,
                  "robot-emulator: serving; evolve against it with\n  dyret-cli evolve CONFIG --out "
-                 "RUN.db --backend hardware --lockstep --servo-port %s --board-port %s "
+                 "RUN.db --backend hardware %s--servo-port %s --board-port %s "
                  "--imu-port %s --pose tcp://127.0.0.1:%d\n",
-                 emulator.servoPort().c_str(), emulator.boardPort().c_str(),
+                 o->free_running ? "" : "--lockstep ", emulator.servoPort().c_str(), emulator.boardPort().c_str(),
                  emulator.imuPort().c_str(), emulator.posePort());
     g_emulator_stop = false;
     std::signal(SIGINT, onEmulatorSignal);

@@ -60,7 +60,9 @@ inline constexpr std::uint8_t kBaud1Mbps = 3;
 inline constexpr std::uint16_t kStateBlockAddress = kPresentPwm;
 inline constexpr std::uint16_t kStateBlockLength = 23;
 
-/// Hardware Error Status (70) bits.
+/// Hardware Error Status (70) bits, by the e-Manual's masks. (The robot's own node declares its
+/// HwError bitfield most-significant bit first and so names an overload "overheating"; these
+/// masks are the manual's and stay.)
 enum HardwareError : std::uint8_t {
   kInputVoltageError = 0x01,
   kOverheatingError = 0x04,

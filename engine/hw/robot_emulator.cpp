@@ -64,6 +64,7 @@ std::string EmulatorStats::toJson() const {
          ", \"corrupt_servo_packets\": " + std::to_string(corrupt_servo_packets) +
          ", \"corrupt_board_frames\": " + std::to_string(corrupt_board_frames) +
          ", \"corrupt_imu_messages\": " + std::to_string(corrupt_imu_messages) +
+         ", \"messages_dropped_unread\": " + std::to_string(messages_dropped_unread) +
          ", \"faults_fired\": " + faults + "}";
 }
 
@@ -75,8 +76,10 @@ RobotEmulator::RobotEmulator(const RobotModel& model, EmulatorOptions options)
       fault_fired_(options_.faults.size(), false) {
   robot_ = std::make_unique<SimulatedRobot>(*model_, options_.surface, options_.voltage_v,
                                             options_.noise_seed);
-  // The servos' own Torque Enable decides (all off at power-up).
+  // The servos' own Torque Enable decides (all off at power-up). Free-running, the limp robot
+  // sits on its stand until the operator stands it up (the first torque-on for all).
   robot_->setTorque(true);
+  robot_->holdOnStand(options_.free_running);
   servo_pty_ = std::make_unique<PseudoTerminal>("servo bus");
   board_pty_ = std::make_unique<PseudoTerminal>("actuator board");
   imu_pty_ = std::make_unique<PseudoTerminal>("IMU");
@@ -191,6 +194,13 @@ Bytes RobotEmulator::garble(Bytes bytes) {
 }
 
 void RobotEmulator::send(ByteLink& link, const Bytes& bytes) {
+  // A device's UART sends whether anyone listens: while the host does not read and the
+  // terminal's buffer is full, the bytes are lost, never waited for (the emulator would stall).
+  pollfd room{link.fileDescriptor(), POLLOUT, 0};
+  if (::poll(&room, 1, 0) <= 0 || !(room.revents & POLLOUT)) {
+    ++stats_.messages_dropped_unread;
+    return;
+  }
   link.write(garble(bytes));
 }
 
@@ -526,8 +536,9 @@ void RobotEmulator::run(const std::atomic<bool>& stop, const std::function<void(
       if (fds[3].revents & POLLIN)
         servePose();
       // Free-running: the robot moves, the IMU and the pose stream send, on the wall clock,
-      // whether or not the host talks (a late period is caught up, never skipped).
-      while (options_.free_running && Clock::now() >= next_period_) {
+      // whether or not the host talks. A late period is caught up, never skipped, but one at a
+      // time with the bus served in between, so a reply never waits for more than one period.
+      if (options_.free_running && Clock::now() >= next_period_) {
         advancePeriod();
         next_period_ += period;
       }

@@ -47,6 +47,7 @@ struct EmulatorStats {
   long corrupt_servo_packets{0};
   long corrupt_board_frames{0};
   long corrupt_imu_messages{0};
+  long messages_dropped_unread{0};  ///< messages lost because the host did not read its link
   std::vector<std::string> faults_fired;
   std::string toJson() const;
 };

@@ -37,6 +37,8 @@ class SimulatedRobot : public RobotBackend {
   void place(const std::array<LegAngles, 4>& angles);
   /// One servo's torque, gains and profile (servo index in leg order), kept over placements.
   void setServoSettings(int leg, int joint, const ServoSettings& settings);
+  /// Keeps the body on its stand (until the next placement) or lets it go.
+  void holdOnStand(bool held) { world_->setBaseHeld(held); }
   /// A shove on the body (N, world) for the next periods; zero ends it.
   void push(const Eigen::Vector3d& force_n);
   const PhysicsWorld& world() const { return *world_; }

@@ -435,6 +435,12 @@ void PhysicsWorld::setServoSettings(int leg, int joint, const ServoSettings& set
   impl_->servo_settings[std::size_t(leg)][std::size_t(joint)] = settings;
 }
 
+void PhysicsWorld::setBaseHeld(bool held) {
+  impl_->multibody->setFixedBase(held);
+  impl_->multibody->setBaseVel(btVector3(0, 0, 0));
+  impl_->multibody->setBaseOmega(btVector3(0, 0, 0));
+}
+
 void PhysicsWorld::setBasePush(const Eigen::Vector3d& force_n) {
   impl_->base_push_n = force_n;
 }

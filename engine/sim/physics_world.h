@@ -79,6 +79,8 @@ class PhysicsWorld {
   /// One servo's torque, gains and profile (a servo drives only when both it and
   /// setTorqueEnabled are on).
   void setServoSettings(int leg, int joint, const ServoSettings& settings);
+  /// Holds the body where it is (a stand, or the operator's hands) or lets it go.
+  void setBaseHeld(bool held);
   /// An external force on the body (world frame, N), applied every step until changed: a shove
   /// (the emulator's scripted falls).
   void setBasePush(const Eigen::Vector3d& force_n);

@@ -14,6 +14,8 @@ dyret_add_cli_test(cli_run_tests SOURCES run_commands_test.cpp)
 # Run files: one writer, read-only storage, bad values.
 dyret_add_cli_test(cli_run_integrity_tests SOURCES run_integrity_test.cpp LIBS SQLite::SQLite3)
 
+# Slow: a whole benchmark run (about 80 s).
+dyret_add_cli_test(cli_bench_tests SOURCES bench_command_test.cpp LABELS slow)
 # Slow: whole dyret runs, killed and resumed, and the P3 preset end to end.
 dyret_add_cli_test(cli_run_slow_tests SOURCES run_commands_slow_test.cpp LABELS slow)
 # Slow: supervised evolution against the emulated robot (robot-emulator + evolve --backend

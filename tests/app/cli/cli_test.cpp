@@ -254,19 +254,5 @@ TEST(CliEvaluate, TheGaitFilesRobotIsWalkedUnlessTold) {
   EXPECT_NE(own.out.substr(own.out.find("speed")), told.out.substr(told.out.find("speed")));
 }
 
-TEST(CliBench, ReportsEveryFigure) {
-  const CliRun run = cli("bench --json --repeats 1 --batch 2 --memory-evaluations 10");
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto json = nlohmann::json::parse(run.out);
-  for (const char* key :
-       {"real_time_factor_median", "real_time_factor_min", "steps_per_s_median",
-        "evaluations_per_s_1_thread", "evaluations_per_s_2_threads", "fidelity_speed_rel_err",
-        "fidelity_stability_rel_err", "physics_step_s", "rss_growth_rel"}) {
-    ASSERT_TRUE(json.contains(key)) << key;
-    EXPECT_TRUE(json[key].is_number()) << key;
-  }
-  EXPECT_GT(json["real_time_factor_median"].get<double>(), 1.0);
-}
-
 }  // namespace
 }  // namespace dyret

@@ -129,6 +129,26 @@ TEST(EmulatedDevices, TheBusAnswersAtOnceAfterTheRobotIsStoodUp) {
   EXPECT_LT(slowest_ms, 30.0);
 }
 
+TEST(EmulatedDevices, AnUnreadImuNeverStallsTheServoBus) {
+  // Free-running, the IMU streams from power-up; a host that never opens the IMU lets its
+  // terminal fill up. The bytes are lost (as on a wire), the servos still answer at once.
+  const RobotModel model = loadRobotModel(test::bundledUrdf());
+  hw::EmulatorOptions options = EmulatorThread::quickRehearsal();
+  options.free_running = true;
+  EmulatorThread emulator(model, options);
+  RawBus bus(emulator.ports().servo);
+  double slowest_ms = 0.0;
+  const auto until = Clock::now() + std::chrono::seconds(6);
+  while (Clock::now() < until) {
+    double took_ms = 0.0;
+    EXPECT_EQ(bus.exchange(dxl::read(3, 132, 4), 1, 200, &took_ms).size(), 1U);
+    slowest_ms = std::max(slowest_ms, took_ms);
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
+  EXPECT_LT(slowest_ms, 30.0);
+  EXPECT_GT(emulator.stopAndStats().messages_dropped_unread, 0);
+}
+
 TEST(EmulatedDevices, TheImuStreamsWhileTheBusIsIdle) {
   const RobotModel model = loadRobotModel(test::bundledUrdf());
   hw::EmulatorOptions options = EmulatorThread::quickRehearsal();

@@ -234,6 +234,7 @@ TEST(EmulatedServoBus, ARebootAnswersRestoresTheRamAndLeavesTheOthersAlone) {
   EXPECT_EQ(bus.handle(packetOf("FF FF FD 00 00 03 00 08 2C DA")).replies,
             fromHex("FF FF FD 00 00 04 00 55 00 DA 8C"));
   EXPECT_FALSE(bus.servo(0).torqueOn());
+  EXPECT_EQ(readItem(bus, 0, 64, 1), 0);
   EXPECT_EQ(readItem(bus, 0, 84, 2), 850);  // factory gain again
   EXPECT_EQ(readItem(bus, 0, 112, 4), 0);
   EXPECT_EQ(readItem(bus, 0, 68, 1), 2);

@@ -92,6 +92,38 @@ TEST(PhysicsWorld, ServoTorquesStayWithinTheTorqueSpeedLineAtEveryStep) {
   }
 }
 
+// A servo's own settings (what the emulator's control tables hold) change how it moves: a
+// Profile Velocity makes the setpoint creep, a lower P gain gives a softer servo, torque off none.
+TEST(PhysicsWorld, EachServosGainsProfileAndTorqueChangeItsMotion) {
+  const auto coxaAfter = [](const ServoSettings& fl_coxa, double seconds) {
+    auto world = standingWorld(Morphology{});
+    world->setServoSettings(0, 0, fl_coxa);
+    std::array<LegAngles, 4> targets = restAngles(Morphology{});
+    const double start = world->state().joints[0][0].position_rad;
+    targets[0].coxa_rad += 0.2;
+    world->setJointTargets(targets);
+    for (int i = 0; i < int(seconds / world->config().time_step_s); ++i)
+      world->step();
+    return std::pair{world->state().joints[0][0].position_rad - start,
+                     world->state().joints[0][0].trajectory_rad - targets[0].coxa_rad + 0.2};
+  };
+  ServoSettings factory;
+  factory.p_gain = 850.0;
+  const auto [moved, setpoint] = coxaAfter(factory, 0.5);
+  EXPECT_NEAR(moved, 0.2, 0.03);
+  ServoSettings slow = factory;
+  slow.profile_velocity_rad_per_s = 10 * 0.229 * 2.0 * 3.14159265358979 / 60.0;  // 10 units
+  const auto [crept, slow_setpoint] = coxaAfter(slow, 0.5);
+  EXPECT_NEAR(slow_setpoint, 0.5 * slow.profile_velocity_rad_per_s, 0.01);
+  EXPECT_LT(crept, 0.5 * moved);
+  ServoSettings limp = factory;
+  limp.torque_on = false;
+  EXPECT_LT(std::abs(coxaAfter(limp, 0.5).first), 0.05);
+  ServoSettings soft = factory;
+  soft.p_gain = 40.0;
+  EXPECT_LT(coxaAfter(soft, 0.5).first, moved - 0.02);
+}
+
 TEST(PhysicsWorld, TheSameInputsGiveTheSameTrajectoryBitForBit) {
   auto a = standingWorld(Morphology{});
   auto b = standingWorld(Morphology{});
