@@ -231,11 +231,12 @@ void RobotEmulator::place() {
 }
 
 void RobotEmulator::checkGoals() {
+  bool changed = false;
   for (std::size_t i = 0; i < 12; ++i) {
     const std::int32_t raw = bus_.servo(i).goalPosition();
     if (raw == previous_goal_raw_[i])
       continue;
-    ++stats_.goal_writes;
+    changed = true;
     const double goal = mx::rawToAngle(raw);
     const double previous = mx::rawToAngle(previous_goal_raw_[i]);
     const auto [lo, hi] = joint_limits_[i / 3][i % 3];
@@ -248,6 +249,7 @@ void RobotEmulator::checkGoals() {
     }
     previous_goal_raw_[i] = raw;
   }
+  stats_.goal_writes += changed ? 1 : 0;  // periods that brought new goals
 }
 
 void RobotEmulator::advancePeriod() {
