@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "engine/hw/imu_client.h"
 
@@ -104,6 +105,40 @@ TEST(EmulatedImu, TheOutputConfigurationIsAppliedEchoedAndStreamed) {
   EXPECT_NEAR(back.attitude.roll_rad, 0.1, 1e-6);
   EXPECT_NEAR(back.attitude.pitch_rad, -0.2, 1e-6);
   EXPECT_NEAR(back.attitude.yaw_rad, 0.3, 1e-6);
+}
+
+// Over the wire, for random body attitudes: the Euler angles the emulated MTi sends agree with
+// the gravity it sends, by the Xsens convention (roll = atan2(ay, az), pitch = asin(-ax / g)),
+// and rebuild the body's orientation. float32 on the wire: a 1e-5 rad tolerance.
+TEST(EmulatedImu, SentEulerAnglesAgreeWithSentGravityForRandomAttitudes) {
+  EmulatedImu imu(100.0);
+  imu.handle(messageOf("FA FF 30 00 D1"));
+  imu.handle(messageOf("FA FF C0 08 20 30 00 64 40 20 00 64 C1"));  // Euler, acceleration
+  imu.handle(messageOf("FA FF 10 00 F1"));
+  ImuModel model(0.0, 1);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> tilt(-1.2, 1.2), heading(-3.1, 3.1);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Matrix3d body =
+        (Eigen::AngleAxisd(heading(rng), Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d(tilt(rng), tilt(rng), 1.0).normalized()))
+            .toRotationMatrix();
+    const ImuSample at_rest =
+        model.sample(0.01 * i, body, Eigen::Vector3d::Zero(), 0.01, Eigen::Vector3d::Zero());
+    MessageParser parser;
+    parser.feed(imu.sample(at_rest));
+    const auto m = parser.next();
+    ASSERT_TRUE(m.has_value());
+    const auto d = parseMtData2(m->data);
+    ASSERT_TRUE(d.has_value() && d->euler_deg[0] && d->acceleration[0]);
+    constexpr double kRad = std::numbers::pi / 180.0;
+    const double roll = *d->euler_deg[0] * kRad, pitch = *d->euler_deg[1] * kRad;
+    const double ax = *d->acceleration[0], ay = *d->acceleration[1], az = *d->acceleration[2];
+    ASSERT_NEAR(roll, std::atan2(ay, az), 1e-5) << i;
+    ASSERT_NEAR(pitch, std::asin(-ax / std::sqrt(ax * ax + ay * ay + az * az)), 1e-5) << i;
+    const Attitude sent{roll, pitch, *d->euler_deg[2] * kRad};
+    ASSERT_TRUE(rotationOf(sent).isApprox(body, 1e-5)) << i;
+  }
 }
 
 TEST(EmulatedImu, ALowerRateIsRoundedAndHonoured) {
