@@ -30,17 +30,4 @@ bool decodeStateBlock(const Bytes& d, ServoState& out) {
   return true;
 }
 
-Bytes encodeStateBlock(const ServoState& s, std::int32_t position_raw, std::int32_t goal_raw) {
-  Bytes d;
-  putLe16(d, std::uint16_t(std::int16_t(std::lround(s.pwm_fraction * 885.0))));
-  putLe16(d, std::uint16_t(std::int16_t(std::lround(s.current_a / kCurrentUnitA))));
-  putLe32(d, std::uint32_t(std::int32_t(std::lround(s.velocity_rad_per_s / kVelocityUnitRadPerS))));
-  putLe32(d, std::uint32_t(position_raw));
-  putLe32(d, 0);  // velocity trajectory: no profile
-  putLe32(d, std::uint32_t(goal_raw));
-  putLe16(d, std::uint16_t(std::lround(s.voltage_v * 10.0)));
-  d.push_back(std::uint8_t(std::clamp(std::lround(s.temperature_c), 0L, 255L)));
-  return d;
-}
-
 }  // namespace dyret::hw::mx

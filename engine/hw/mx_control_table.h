@@ -89,8 +89,6 @@ double rawToAngle(std::int32_t raw);
 
 /// Decodes the 23-byte block; false when it is not 23 bytes.
 bool decodeStateBlock(const Bytes& data, ServoState& out);
-/// Encodes a block (what the emulated servo sends).
-Bytes encodeStateBlock(const ServoState& state, std::int32_t position_raw, std::int32_t goal_raw);
 
 inline constexpr double kVelocityUnitRadPerS = 0.229 * 2.0 * 3.14159265358979323846 / 60.0;
 inline constexpr double kCurrentUnitA = 0.00336;

@@ -107,8 +107,6 @@ TEST(MxControlTable, StateBlockOfExample17) {
   EXPECT_EQ(s.position_raw, 2100);
   EXPECT_NEAR(s.voltage_v, 12.1, 1e-9);
   EXPECT_EQ(s.temperature_c, 38.0);
-  // And the emulator's encoder gives the same bytes back.
-  EXPECT_EQ(dxl::encodeStatus(3, 0, mx::encodeStateBlock(s, 2100, 2100)), reply);
 }
 
 TEST(MxControlTable, DyretAngleMapping) {

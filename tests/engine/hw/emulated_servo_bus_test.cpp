@@ -258,8 +258,9 @@ TEST(EmulatedServoBus, AnArmedHardwareErrorShutsDownThatServoAlone) {
   bus.servo(4).raiseHardwareError(mx::kOverloadError);  // armed by the default Shutdown, 52
   EXPECT_FALSE(bus.servo(4).torqueOn());
   for (std::size_t i = 0; i < 12; ++i) {
-    if (i != 4)
+    if (i != 4) {
       EXPECT_TRUE(bus.servo(i).torqueOn()) << i;
+    }
   }
   // Its replies carry the alert bit; the torque stays off until a reboot.
   EXPECT_EQ(bus.handle(packetOf("FF FF FD 00 04 06 00 03 40 00 01 8B 63")).replies,

@@ -57,9 +57,10 @@ TEST(ProtocolFuzz, RandomBytesNeverBreakTheParsers) {
 
 TEST(ProtocolFuzz, MutatedValidPacketsAreRejectedOrParsedAndTheNextOneSurvives) {
   std::mt19937_64 rng(7);
-  const Bytes good = dxl::encodeStatus(
-      3, 0,
-      mx::encodeStateBlock(mx::ServoState{0.1, -0.04, -0.1, 0.0, 2100, 12.1, 38.0}, 2100, 2100));
+  // Example 17's state-block reply from ID 3 (hardware-protocols.md §1.9).
+  const Bytes good = fromHex(
+      "FF FF FD 00 03 1B 00 55 00 64 00 F4 FF FB FF FF FF 34 08 00 00 00 00 00 00 34 08 00 00 79 "
+      "00 26 9E 31");
   for (int round = 0; round < 2000; ++round) {
     Bytes bad = good;
     const int flips = 1 + int(rng() % 4);
