@@ -109,7 +109,9 @@ std::uint8_t EmulatedServo::write(std::uint16_t address, const Bytes& data) {
     memory_[resolve(std::uint16_t(address + i))] = data[i];
   if (shut_down_)
     memory_[mx::kTorqueEnable] = 0;  // until a reboot, as after a shutdown
-  if (torqueOn() && valueAt(mx::kOperatingMode, 1) == 3) {
+  const bool wrote_torque =
+      address <= mx::kTorqueEnable && address + data.size() > mx::kTorqueEnable;
+  if (wrote_torque && torqueOn() && valueAt(mx::kOperatingMode, 1) == 3) {
     // Torque on in position mode brings Present Position back into one turn.
     const std::int64_t p = valueAt(mx::kPresentPosition, 4);
     store(mx::kPresentPosition, 4, ((p % 4096) + 4096) % 4096);
