@@ -16,6 +16,7 @@ enum Address : std::uint16_t {
   kBaudRate = 8,
   kReturnDelayTime = 9,
   kOperatingMode = 11,
+  kMovingThreshold = 24,
   kTemperatureLimit = 31,
   kMaxVoltageLimit = 32,
   kMinVoltageLimit = 34,

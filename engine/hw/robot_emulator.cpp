@@ -171,7 +171,7 @@ void RobotEmulator::measureServos() {
     m.position_trajectory = mx::angleToRaw(joint.trajectory_rad);
     m.input_voltage = std::uint16_t(std::lround(reading_.voltage_v[i] * 10.0));
     m.temperature = std::uint8_t(std::clamp(std::lround(servoTemperature(i)), 0L, 255L));
-    m.moving = std::abs(m.velocity) > 10;  // the Moving Threshold's default
+    m.moving = std::abs(m.velocity) > bus_.servo(i).valueAt(mx::kMovingThreshold, 4);
     m.realtime_tick_ms = period_ms;
     bus_.servo(i).measure(m);
   }
@@ -548,6 +548,12 @@ void RobotEmulator::run(const std::atomic<bool>& stop, const std::function<void(
       // A host that stopped reading (its replies are dropped) or a command the robot cannot
       // follow: the emulated robot carries on, as the real one would.
     }
+  }
+  // What the host wrote before the stop is in the terminal already: take it, so the servos'
+  // tables hold every write that was sent.
+  try {
+    serveServoBus();
+  } catch (const Error&) {
   }
 }
 

@@ -62,6 +62,12 @@ Bytes le32Bytes(std::int32_t v) {
   return b;
 }
 
+hw::EmulatorOptions freeRunning() {
+  hw::EmulatorOptions options = EmulatorThread::quickRehearsal();
+  options.free_running = true;
+  return options;
+}
+
 std::vector<std::uint8_t> allIds() {
   std::vector<std::uint8_t> ids;
   for (std::uint8_t i = 0; i < 12; ++i)
@@ -71,9 +77,7 @@ std::vector<std::uint8_t> allIds() {
 
 TEST(EmulatedDevices, FreeRunningServosFollowTheirOwnGoals) {
   const RobotModel model = loadRobotModel(test::bundledUrdf());
-  hw::EmulatorOptions options = EmulatorThread::quickRehearsal();
-  options.free_running = true;
-  EmulatorThread emulator(model, options);
+  EmulatorThread emulator(model, freeRunning());
   RawBus bus(emulator.ports().servo);
   for (std::uint8_t id = 0; id < 12; ++id)
     bus.exchange(dxl::write(id, 64, {1}), 1, 200);  // torque on, one by one, at reply level 2
@@ -133,9 +137,7 @@ TEST(EmulatedDevices, AnUnreadImuNeverStallsTheServoBus) {
   // Free-running, the IMU streams from power-up; a host that never opens the IMU lets its
   // terminal fill up. The bytes are lost (as on a wire), the servos still answer at once.
   const RobotModel model = loadRobotModel(test::bundledUrdf());
-  hw::EmulatorOptions options = EmulatorThread::quickRehearsal();
-  options.free_running = true;
-  EmulatorThread emulator(model, options);
+  EmulatorThread emulator(model, freeRunning());
   RawBus bus(emulator.ports().servo);
   double slowest_ms = 0.0;
   const auto until = Clock::now() + std::chrono::seconds(6);
@@ -151,9 +153,7 @@ TEST(EmulatedDevices, AnUnreadImuNeverStallsTheServoBus) {
 
 TEST(EmulatedDevices, TheImuStreamsWhileTheBusIsIdle) {
   const RobotModel model = loadRobotModel(test::bundledUrdf());
-  hw::EmulatorOptions options = EmulatorThread::quickRehearsal();
-  options.free_running = true;
-  EmulatorThread emulator(model, options);
+  EmulatorThread emulator(model, freeRunning());
   auto imu = openLink(emulator.ports().imu, 115200);
   imu->write(fromHex("FA FF 30 00 D1"));                                // GoToConfig
   imu->write(fromHex("FA FF C0 08 10 20 FF FF 20 30 00 64 57"));        // counter, Euler 100 Hz
