@@ -4,6 +4,7 @@
 
 #include <QLabel>
 #include <QMouseEvent>
+#include <QPaintEvent>
 #include <QPainter>
 #include <QWheelEvent>
 #include <QtMath>
@@ -109,8 +110,10 @@ QColor surfaceColour(const Surface& s) {
 
 }  // namespace
 
-RobotView::RobotView(QWidget* parent) : QOpenGLWidget(parent), readout_label_(new QLabel(this)) {
+RobotView::RobotView(QWidget* parent) : QWidget(parent), readout_label_(new QLabel(this)) {
   setMinimumSize(320, 240);
+  // The picture covers every pixel: Qt need not clear the background first.
+  setAttribute(Qt::WA_OpaquePaintEvent);
   // The readout is a child widget over the GL picture (Qt composites it).
   readout_label_->setObjectName("readout");
   readout_label_->setStyleSheet(
@@ -137,7 +140,29 @@ void RobotView::resetView() {
   update();
 }
 
-void RobotView::initializeGL() {
+RobotView::~RobotView() {
+  if (context_ && context_->makeCurrent(&surface_)) {
+    framebuffer_.reset();
+    glDeleteLists(meshes_, 3);
+    context_->doneCurrent();
+  }
+}
+
+bool RobotView::makeCurrent() {
+  if (context_) {
+    return context_->makeCurrent(&surface_);
+  }
+  if (!gl_failure_.isEmpty()) {
+    return false;
+  }
+  context_ = std::make_unique<QOpenGLContext>();
+  surface_.setFormat(context_->format());
+  surface_.create();
+  if (!context_->create() || !surface_.isValid() || !context_->makeCurrent(&surface_)) {
+    context_.reset();
+    gl_failure_ = tr("No OpenGL here: the 3D view cannot draw (the simulation still runs).");
+    return false;
+  }
   // The three unit meshes go to the GL once, as display lists; a frame only places them.
   meshes_ = glGenLists(3);
   glNewList(meshes_ + 0, GL_COMPILE);
@@ -160,9 +185,8 @@ void RobotView::initializeGL() {
   const GLfloat diffuse[] = {0.8F, 0.8F, 0.78F, 1.0F};
   glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  return true;
 }
-
-void RobotView::resizeGL(int, int) {}
 
 void RobotView::drawGround() {
   const Surface surface = scene_ ? scene_->surface : Surface{};
@@ -245,18 +269,45 @@ void RobotView::drawShape(const SceneShape& shape) {
   glPopMatrix();
 }
 
-void RobotView::paintGL() {
+void RobotView::paintEvent(QPaintEvent*) {
   QPainter painter(this);
-  painter.beginNativePainting();
+  const qreal ratio = devicePixelRatioF();
+  const QSize size_px(std::max(1, int(width() * ratio)), std::max(1, int(height() * ratio)));
+  if (!makeCurrent()) {
+    painter.fillRect(rect(), QColor(40, 46, 56));
+    painter.setPen(QColor(238, 242, 245));
+    painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, gl_failure_);
+    return;
+  }
+  if (!framebuffer_ || framebuffer_->size() != size_px) {
+    framebuffer_ = std::make_unique<QOpenGLFramebufferObject>(
+        size_px, QOpenGLFramebufferObject::CombinedDepthStencil);
+    // Rows of 32-bit pixels in the memory order of QImage::Format_RGB32 (BGRA bytes).
+    picture_ = QImage(size_px, QImage::Format_RGB32);
+    picture_.setDevicePixelRatio(ratio);
+  }
+  framebuffer_->bind();
+  renderScene(size_px.width(), size_px.height());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, size_px.width(), size_px.height(), GL_BGRA, GL_UNSIGNED_BYTE, picture_.bits());
+  framebuffer_->release();
+  context_->doneCurrent();
+  painter.drawImage(0, 0, picture_);
+  ++frames_;
+}
+
+void RobotView::renderScene(int width_px, int height_px) {
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glClearColor(0.16F, 0.18F, 0.22F, 1.0F);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const qreal ratio = devicePixelRatioF();
-  glViewport(0, 0, int(width() * ratio), int(height() * ratio));
+  glViewport(0, 0, width_px, height_px);
   glMatrixMode(GL_PROJECTION);
-  loadMatrix(camera_.projection(float(width()) / std::max(height(), 1)));
+  // Upside down, so that the rows read back start with the picture's top row, as QImage's do.
+  QMatrix4x4 flip;
+  flip.scale(1.0F, -1.0F, 1.0F);
+  loadMatrix(flip * camera_.projection(float(width_px) / float(height_px)));
   glMatrixMode(GL_MODELVIEW);
   loadMatrix(camera_.view());
   const GLfloat light[] = {0.4F, -0.6F, 1.0F, 0.0F};
@@ -290,20 +341,18 @@ void RobotView::paintGL() {
   }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
-  painter.endNativePainting();
-  ++frames_;
 }
 
 void RobotView::updateReadout() {
   const QString cot =
       readout_.cost_of_transport ? QString::number(*readout_.cost_of_transport, 'f', 1) : "-";
   const QString status = QString::fromStdString(readout_.status).toHtmlEscaped();
-  const QString state = !status.isEmpty()
-                            ? (readout_.alarm ? QString("<b style='color:#ff7864'>%1</b>").arg(status)
-                                              : QString("<b style='color:#f5b041'>%1</b>").arg(status))
-                        : readout_.fallen  ? tr("<b style='color:#ff7864'>FALLEN</b> (Ctrl+R resets)")
-                        : readout_.walking ? tr("walking")
-                                           : tr("standing");
+  const QString state =
+      !status.isEmpty()  ? (readout_.alarm ? QString("<b style='color:#ff7864'>%1</b>").arg(status)
+                                           : QString("<b style='color:#f5b041'>%1</b>").arg(status))
+      : readout_.fallen  ? tr("<b style='color:#ff7864'>FALLEN</b> (Ctrl+R resets)")
+      : readout_.walking ? tr("walking")
+                         : tr("standing");
   readout_label_->setText(
       tr("t %1 s &nbsp; %2<br>speed %3 m/min<br>stability %4<br>cost of transport %5<br>power %6 W")
           .arg(readout_.time_s, 0, 'f', 1)

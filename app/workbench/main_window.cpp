@@ -95,7 +95,7 @@ MainWindow::MainWindow(const QString& urdf_path, const RobotRevision& robot, QWi
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save 3D view"), "view.png", tr("PNG (*.png)"));
     if (!path.isEmpty() && view_ != nullptr) {
-      statusBar()->showMessage(view_->grabFramebuffer().save(path)
+      statusBar()->showMessage(view_->grab().save(path)
                                    ? tr("Saved %1").arg(path)
                                    : tr("Cannot write %1").arg(path));
     }

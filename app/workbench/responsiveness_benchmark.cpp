@@ -7,10 +7,10 @@
 #include <QTimer>
 #include <algorithm>
 #include <atomic>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
-#include <iostream>
 
 #include "app/workbench/evolution_dock.h"
 #include "app/workbench/main_window.h"
@@ -19,6 +19,7 @@
 #include "engine/core/resource_paths.h"
 #include "engine/core/text_file.h"
 #include "engine/io/experiment_overrides.h"
+#include "engine/store/run_store.h"
 
 namespace dyret {
 
@@ -47,8 +48,9 @@ int runResponsivenessBenchmark(MainWindow& window, int seconds, int evolution_th
     std::cerr << "dyret-workbench: " << e.what() << "\n";
     return 2;
   }
-  const QString run = QDir::tempPath() + QString("/dyret-responsiveness-%1.db")
-                                             .arg(QCoreApplication::applicationPid());
+  const QString run =
+      QDir::tempPath() +
+      QString("/dyret-responsiveness-%1.db").arg(QCoreApplication::applicationPid());
   QFile::remove(run);
   QTimer::singleShot(1000, &window, [&window, probe, config, run, evolution_threads] {
     if (evolution_threads > 0)
@@ -60,11 +62,20 @@ int runResponsivenessBenchmark(MainWindow& window, int seconds, int evolution_th
     std::sort(fps.begin(), fps.end());
     const double median_fps = fps.empty() ? 0.0 : fps[fps.size() / 2];
     const double min_fps = fps.empty() ? 0.0 : fps.front();
+    // The window's smoothness must not come from a starved evolution: say what it did meanwhile.
+    std::size_t evaluations = 0;
+    if (evolution_threads > 0) {
+      try {
+        evaluations = RunStore::open(run.toStdString(), RunAccess::kRead)->evaluations().size();
+      } catch (const Error&) {
+        // no evaluation written yet
+      }
+    }
     std::cout << "{\"evolution_threads\": " << evolution_threads << ", \"load\": " << load
               << ", \"ui_max_stall_ms\": " << probe->maxStallMs()
               << ", \"ui_median_stall_ms\": " << probe->medianStallMs()
               << ", \"view_fps_median\": " << median_fps << ", \"view_fps_min\": " << min_fps
-              << "}" << std::endl;
+              << ", \"evaluations_stored\": " << evaluations << "}" << std::endl;
     for (const char* suffix : {"", "-wal", "-shm"}) {
       QFile::remove(run + suffix);
     }

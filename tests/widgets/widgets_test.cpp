@@ -119,6 +119,47 @@ class WidgetsTest : public QObject {
     QVERIFY(!readout->text().contains("walking"));
   }
 
+  void theViewDrawsTheSceneUprightWithItsReadout() {
+    dyret::RobotView view;
+    view.resize(400, 300);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    dyret::SceneSnapshot scene;
+    dyret::SceneShape box;
+    box.size = Eigen::Vector3d(0.2, 0.2, 0.2);
+    box.pose.translation() = Eigen::Vector3d(0, 0, 0.3);  // where the camera looks
+    box.rgba = Eigen::Vector4f(1, 0, 0, 1);
+    scene.shapes.push_back(box);
+    view.showScene(scene, dyret::LiveReadout{});
+    const long before = view.framesDrawn();
+    QTRY_VERIFY(view.framesDrawn() > before);
+    const QImage picture = view.grab().toImage();
+    QCOMPARE(picture.size(), QSize(400, 300) * view.devicePixelRatioF());
+    // The red box is in the middle of the picture.
+    double sum_x = 0, sum_y = 0, red = 0;
+    for (int y = 0; y < picture.height(); ++y) {
+      for (int x = 0; x < picture.width(); ++x) {
+        const QColor c = picture.pixelColor(x, y);
+        if (c.red() > 100 && c.green() < 60 && c.blue() < 60) {
+          sum_x += x;
+          sum_y += y;
+          ++red;
+        }
+      }
+    }
+    QVERIFY(red > 500);
+    QVERIFY(std::abs(sum_x / red - picture.width() / 2.0) < picture.width() * 0.1);
+    QVERIFY(std::abs(sum_y / red - picture.height() / 2.0) < picture.height() * 0.15);
+    // Upright: the sky (the clear colour) at the top, the lit ground at the bottom.
+    const QColor top = picture.pixelColor(picture.width() / 2, 2);
+    const QColor bottom = picture.pixelColor(picture.width() / 2, picture.height() - 3);
+    QVERIFY2(top.blue() < 70 && top.red() < 50, qPrintable(top.name()));
+    QVERIFY2(bottom.lightness() > top.lightness() + 30, qPrintable(bottom.name()));
+    // The readout is drawn over the picture, at its top left.
+    const QColor readout = picture.pixelColor(20, 20);
+    QVERIFY2(readout != top, qPrintable(readout.name()));
+  }
+
   void theTransitionTimeUsesTheMeasuredActuatorSpeed() {
     dyret::MorphologyPanel panel;
     panel.setActuatorSpeed(1.0);
