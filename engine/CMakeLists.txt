@@ -64,6 +64,7 @@ target_sources(dyret_engine PRIVATE
   eval/simulation_backend.cpp
   eval/simulation_benchmark.cpp
   eval/step_convergence.cpp
+  eval/physics_settings_comparison.cpp
   evo/dyret_genome.cpp
   evo/evaluation_backend.cpp
   evo/evaluation_order.cpp

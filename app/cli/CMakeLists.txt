@@ -8,6 +8,7 @@ add_executable(dyret-cli
   fidelity_command.cpp
   calibrate_command.cpp
   bench_command.cpp
+  physics_settings_report.cpp
   hardware_options.cpp
   robot_emulator_command.cpp
   run_commands.cpp

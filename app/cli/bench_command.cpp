@@ -5,6 +5,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/physics_settings_report.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
 #include "engine/eval/evaluation.h"
@@ -99,6 +100,8 @@ void registerBenchCommand(CLI::App& app) {
     bool json = false;
     SimulationBenchmarkOptions bench;
     int convergence_seeds = 3;
+    bool physics_settings = false;
+    int settings_seeds = 2;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -114,8 +117,32 @@ void registerBenchCommand(CLI::App& app) {
                   "evaluations of the memory run (10..100000)");
   cmd->add_option("--convergence-seeds", o->convergence_seeds,
                   "noise seeds per cell of the time-step convergence table (0..20; 0: skip it)");
+  cmd->add_flag("--physics-settings", o->physics_settings,
+                "instead: each candidate physics setting's speed and its speed and stability "
+                "errors against a 1/1000 s, 50-iteration reference on the P2 cells (--repeats "
+                "rounds)");
+  cmd->add_option("--settings-seeds", o->settings_seeds,
+                  "noise seeds per cell with --physics-settings (1..20)");
   cmd->callback([o] {
     checkRange(o->bench.repeats, 1, 100, "--repeats", "");
+    checkRange(o->settings_seeds, 1, 20, "--settings-seeds", "");
+    if (o->physics_settings) {
+      const RobotModel model = loadRobotModel(bundledRobotUrdf());
+      const RobotRevision p2_robot = resolveRobotRevision("dyret-2018");
+      EvaluationEnvironment noisy;
+      noisy.noise.enabled = true;
+      p2_robot.applyTo(noisy.sim);
+      const PhysicsSettingsComparison table = comparePhysicsSettings(
+          model, p2Cells(p2_robot), *findProtocol("p3"), noisy, candidatePhysicsSettings(),
+          referencePhysicsSetting(), o->settings_seeds, o->bench.repeats,
+          [](const std::string& line) { std::cerr << "bench: settings: " << line << "\n"; });
+      if (o->json) {
+        std::cout << physicsSettingsJson(table).dump(2) << "\n";
+      } else {
+        printPhysicsSettings(table);
+      }
+      return;
+    }
     checkRange(o->convergence_seeds, 0, 20, "--convergence-seeds", "");
     checkRange(o->bench.batch_evaluations, 2, 200, "--batch", "");
     checkRange(o->bench.memory_evaluations, 10, 100000, "--memory-evaluations", "");
@@ -182,13 +209,15 @@ void registerBenchCommand(CLI::App& app) {
           "\ntime-step convergence (p3, %s s against %s s, mean of %d noise seeds; target <= 5 %%)\n",
                   formatNumber(convergence->step_s).c_str(),
                   formatNumber(convergence->fine_step_s).c_str(), convergence->seeds);
-      std::printf("  %-16s %6s %12s %12s %8s %7s\n", "cell", "volts", "speed m/min", "finer",
-                  "error", "falls");
+      std::printf("  %-16s %6s %12s %12s %8s %10s %10s %10s %7s\n", "cell", "volts",
+                  "speed m/min", "finer", "error", "stability", "finer", "error", "falls");
       for (const ConvergenceRow& r : convergence->rows) {
-        std::printf("  %-16s %6s %12s %12s %7s%% %3d/%-3d\n", r.name.c_str(),
+        std::printf("  %-16s %6s %12s %12s %7s%% %10s %10s %9s%% %3d/%-3d\n", r.name.c_str(),
                     formatFixed(r.voltage_v, 1).c_str(), formatFixed(r.speed_m_per_min, 3).c_str(),
                     formatFixed(r.fine_speed_m_per_min, 3).c_str(),
-                    formatFixed(100 * r.speed_rel_err, 1).c_str(), r.falls, r.fine_falls);
+                    formatFixed(100 * r.speed_rel_err, 1).c_str(),
+                    formatFixed(r.stability, 4).c_str(), formatFixed(r.fine_stability, 4).c_str(),
+                    formatFixed(100 * r.stability_rel_err, 1).c_str(), r.falls, r.fine_falls);
       }
       std::printf("  worst cell: %s %% (target <= 5 %%)\n",
                   formatFixed(100 * convergence->worst_speed_rel_err, 1).c_str());

@@ -86,6 +86,7 @@ EvaluationResult evaluateInSimulation(const RobotModel& model, const Candidate& 
   runner.setJointAngles(robot.startAngles());
   EvaluationResult result = runner.run(candidate).result;
   result.sim_steps = robot.physicsSteps();
+  result.solver_iterations = robot.solverIterations();
   result.wall_s = elapsed();
   return result;
 }

@@ -91,6 +91,7 @@ struct EvaluationResult {
   double energy_j{0.0};
   double max_tilt_rad{0.0};
   std::int64_t sim_steps{0};
+  std::int64_t solver_iterations{0};  ///< over all steps (a measure of the physics' work)
   /// Control periods whose pose was not sent: a foot target out of reach (the robot's
   /// controller skips such a period and walks on).
   int skipped_periods{0};

@@ -81,6 +81,7 @@ void SimulationBackend::commandJoints(const std::array<LegAngles, 4>& goals) {
     world_->step();
     ++steps_;
     const PhysicsState& state = world_->state();
+    solver_iterations_ += state.solver_iterations;
     sensors_.update(state);
     TiltSample sample{state.time_s, tiltOf(state.base_pose.linear()), state.body_on_ground};
     if (!state.base_pose.matrix().allFinite()) {

@@ -29,6 +29,8 @@ class SimulationBackend : public RobotBackend {
   /// The joint angles it stands with at the start (the rest pose's inverse kinematics).
   const std::array<LegAngles, 4>& startAngles() const { return start_angles_; }
   std::int64_t physicsSteps() const { return steps_; }
+  /// Constraint-solver iterations over all steps so far.
+  std::int64_t solverIterations() const { return solver_iterations_; }
 
   std::string name() const override { return "simulation"; }
   double controlPeriodS() const override;
@@ -54,6 +56,7 @@ class SimulationBackend : public RobotBackend {
   std::mt19937_64 noise_rng_;  ///< the evaluation noise's own stream
   int steps_per_period_{1};
   std::int64_t steps_{0};
+  std::int64_t solver_iterations_{0};
   bool fallen_{false};
 };
 

@@ -29,14 +29,12 @@ Means meansOf(const std::vector<EvaluationResult>& results) {
   return m;
 }
 
-/// |a - b| relative to the larger of the two: 0 when equal (both fell: 0 and 0), 100 % when one
-/// walked and the other fell, so a cell's error stays readable.
-double relativeError(double a, double b) {
+}  // namespace
+
+double relativeDifference(double a, double b) {
   const double scale = std::max(std::abs(a), std::abs(b));
   return scale > 0.0 ? std::abs(a - b) / scale : 0.0;
 }
-
-}  // namespace
 
 StepConvergence measureStepConvergence(const RobotModel& model,
                                        const std::vector<ConvergenceCell>& cells,
@@ -68,8 +66,8 @@ StepConvergence measureStepConvergence(const RobotModel& model,
     row.fine_stability = b.stability;
     row.falls = a.falls;
     row.fine_falls = b.falls;
-    row.speed_rel_err = relativeError(a.speed, b.speed);
-    row.stability_rel_err = relativeError(a.stability, b.stability);
+    row.speed_rel_err = relativeDifference(a.speed, b.speed);
+    row.stability_rel_err = relativeDifference(a.stability, b.stability);
     table.worst_speed_rel_err = std::max(table.worst_speed_rel_err, row.speed_rel_err);
     table.rows.push_back(row);
     if (progress) {

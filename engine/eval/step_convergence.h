@@ -40,6 +40,10 @@ struct StepConvergence {
   double worst_speed_rel_err{0.0};  ///< over the rows
 };
 
+/// |a - b| relative to the larger of the two: 0 when equal (both fell: 0 and 0), 100 % when one
+/// walked and the other fell, so a cell's error stays readable.
+double relativeDifference(double a, double b);
+
 /// Measures how far each cell's result at `environment`'s physics step is from the result at a
 /// step `fine_factor` times finer (speed and stability means over `seeds` noise seeds, falls
 /// counted). The evaluations of a cell run on `threads` threads; the figures do not depend on it.

@@ -148,6 +148,7 @@ std::string evaluationResultJson(const EvaluationResult& r) {
   json["energy_j"] = r.energy_j;
   json["max_tilt_rad"] = r.max_tilt_rad;
   json["sim_steps"] = r.sim_steps;
+  json["solver_iterations"] = r.solver_iterations;
   json["skipped_periods"] = r.skipped_periods;
   json["wall_s"] = r.wall_s;
   json["reason"] = r.reason;

@@ -25,7 +25,7 @@ std::string gaitAnalysisJson(const GaitAnalysis& analysis);
 
 /// {"status", "ended_by", "speed_m_per_min", "stability", "cost_of_transport" (null when the robot
 /// did not move or fell), "distance_m", "duration_s", "energy_j", "max_tilt_rad", "sim_steps",
-/// "wall_s", "reason", "walks": [...]}.
+/// "solver_iterations", "wall_s", "reason", "walks": [...]}.
 std::string evaluationResultJson(const EvaluationResult& result);
 /// Where an evaluation walked, every described field of it (environmentFields(), simFields()
 /// under "sim"), with its surface's name and the protocol.

@@ -386,7 +386,13 @@ PhysicsWorld::PhysicsWorld(const RobotModel& model, const Morphology& morphology
   d.world = std::make_unique<btMultiBodyDynamicsWorld>(d.dispatcher.get(), d.broadphase.get(),
                                                        d.solver.get(), d.collision_config.get());
   d.world->setGravity(btVector3(0, 0, btScalar(-9.81)));
-  d.world->getSolverInfo().m_numIterations = config.solver_iterations;
+  btContactSolverInfo& solver_info = d.world->getSolverInfo();
+  solver_info.m_numIterations = config.solver_iterations;
+  solver_info.m_leastSquaresResidualThreshold = btScalar(config.solver_residual_threshold);
+  solver_info.m_reportSolverAnalytics = 1;  // iterations used, for the benchmark
+  if (config.solver_warm_start) {
+    solver_info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+  }
   d.buildGround();
   d.buildRobot(morphology, base_pose, initial_angles);
   setVoltage(config.voltage_v);
@@ -515,6 +521,12 @@ void PhysicsWorld::step() {
                                         btScalar(d.base_push_n.z())));
   }
   d.world->stepSimulation(btScalar(dt), 0, btScalar(dt));
+  btAlignedObjectArray<btSolverAnalyticsData> analytics;
+  d.world->getAnalyticsData(analytics);
+  d.state.solver_iterations = 0;
+  for (int i = 0; i < analytics.size(); ++i) {
+    d.state.solver_iterations = std::max(d.state.solver_iterations, analytics[i].m_numIterationsUsed);
+  }
   d.stepped = true;
   d.state.time_s += dt;
   d.readState();

@@ -52,6 +52,9 @@ struct PhysicsState {
   std::array<LegExtension, 4> extensions{};  ///< current femur/tibia extension (mm)
   bool body_on_ground{false};
   int contact_points{0};
+  /// Iterations the constraint solver used in the last step (at most SimConfig's, fewer when it
+  /// stopped early on its residual threshold).
+  int solver_iterations{0};
 };
 
 /// A Bullet Featherstone world with one robot built from a RobotModel and a Morphology and a

@@ -11,7 +11,14 @@ struct SimConfig {
   /// Fixed physics step (s): 250 Hz, the measured choice (speed and stability within 0.5 % of a
   /// 4x finer step, see the README), five steps per 50 Hz control tick.
   double time_step_s{1.0 / 250.0};
+  /// Most iterations of the constraint solver per step.
   int solver_iterations{10};
+  /// The solver stops iterating once the squared residual of an iteration is at most this
+  /// (0: always `solver_iterations`).
+  double solver_residual_threshold{0.0};
+  /// Start each step's contact and motor impulses from the last step's (Bullet's articulated
+  /// warm starting, scaled by its default factor 0.85).
+  bool solver_warm_start{false};
   /// Rate of new foot targets from the gait controller, as on the robot (Hz).
   double control_rate_hz{50.0};
   /// The Dynamixel's position P gain (control table 84) as the robot's hardware node writes it:

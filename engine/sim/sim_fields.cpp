@@ -7,6 +7,9 @@ const ConfigFields<SimConfig>& simFields() {
   static const ConfigFields<SimConfig> fields = {
       numberField("time_step_s", "Physics time step", "s", 1e-4, 0.01, 5, &S::time_step_s),
       integerField("solver_iterations", "Solver iterations", 1, 1000, &S::solver_iterations),
+      numberField("solver_residual_threshold", "Solver residual for an early stop", "", 0.0, 1.0,
+                  9, &S::solver_residual_threshold),
+      flagField("solver_warm_start", "Solver warm start", &S::solver_warm_start),
       numberField("control_rate_hz", "Control rate", "Hz", 10.0, 1000.0, 1, &S::control_rate_hz),
       numberField("servo_p_gain_coxa", "Coxa servo P gain", "", 0.0, 16383.0, 0,
                   &S::servo_p_gain_coxa),

@@ -48,6 +48,7 @@ dyret_add_gtest(engine_eval_tests SOURCES
   eval/objectives_test.cpp
   eval/protocol_runner_test.cpp
   eval/step_convergence_test.cpp
+  eval/physics_settings_comparison_test.cpp
   eval/fidelity_test.cpp
   eval/calibration_fit_test.cpp
   eval/protocol_test.cpp)

@@ -25,5 +25,11 @@ TEST(CliBench, ReportsEveryFigure) {
   EXPECT_GT(json["real_time_factor_median"].get<double>(), 1.0);
 }
 
+TEST(CliBench, RefusesABadSeedCountForThePhysicsSettings) {
+  const CliRun run = cli("bench --physics-settings --settings-seeds 0");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--settings-seeds"), std::string::npos) << run.err;
+}
+
 }  // namespace
 }  // namespace dyret

@@ -1,0 +1,86 @@
+#include "app/cli/physics_settings_report.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "engine/core/format.h"
+#include "engine/eval/simulation_benchmark.h"
+
+namespace dyret::cli {
+
+namespace {
+
+double smallest(const std::vector<double>& values) {
+  return values.empty() ? 0.0 : *std::min_element(values.begin(), values.end());
+}
+
+}  // namespace
+
+void printPhysicsSettings(const PhysicsSettingsComparison& table) {
+  std::printf(
+      "physics settings (p3 on the P2 cells, %d noise seeds each, one core; %d rounds, min / "
+      "median)\nagainst the reference %s s, %d iterations; error = |a - b| / max(a, b) of the "
+      "cell means, worst cell (target: speed-up >= 2.5, errors <= 1 %%)\n",
+      table.seeds, table.repeats, formatNumber(table.reference.time_step_s).c_str(),
+      table.reference.solver_iterations);
+  std::printf("  %-30s %15s %13s %8s %10s %11s %6s\n", "setting", "steps/s", "real-time",
+              "speed-up", "iter/step", "speed/stab.", "falls");
+  for (const PhysicsSettingRow& row : table.rows) {
+    const std::string steps =
+        formatFixed(smallest(row.steps_per_s), 0) + " / " + formatFixed(median(row.steps_per_s), 0);
+    const std::string rtf = formatFixed(smallest(row.real_time_factors), 0) + " / " +
+                            formatFixed(median(row.real_time_factors), 0);
+    const std::string errors = formatFixed(100 * row.worst_speed_rel_err, 1) + "/" +
+                               formatFixed(100 * row.worst_stability_rel_err, 1) + "%";
+    std::printf("  %-30s %15s %13s %7sx %10s %11s %6d\n", row.setting.name.c_str(), steps.c_str(),
+                rtf.c_str(), formatFixed(row.speedup_median, 2).c_str(),
+                formatFixed(row.iterations_per_step, 2).c_str(), errors.c_str(), row.falls);
+  }
+  std::printf("  per cell, speed / stability error of the default:\n");
+  if (!table.rows.empty()) {
+    const PhysicsSettingRow& today = table.rows.front();
+    for (std::size_t c = 0; c < table.cell_names.size(); ++c) {
+      std::printf("    %-22s %5s %% / %5s %%  (reference %s m/min, stability %s)\n",
+                  table.cell_names[c].c_str(),
+                  formatFixed(100 * today.cell_speed_rel_err[c], 1).c_str(),
+                  formatFixed(100 * today.cell_stability_rel_err[c], 1).c_str(),
+                  formatFixed(table.reference_speed[c], 3).c_str(),
+                  formatFixed(table.reference_stability[c], 4).c_str());
+    }
+  }
+}
+
+nlohmann::ordered_json physicsSettingsJson(const PhysicsSettingsComparison& table) {
+  nlohmann::ordered_json json;
+  json["seeds"] = table.seeds;
+  json["rounds"] = table.repeats;
+  json["reference"] = {{"time_step_s", table.reference.time_step_s},
+                       {"solver_iterations", table.reference.solver_iterations}};
+  json["cells"] = nlohmann::ordered_json::array();
+  for (std::size_t c = 0; c < table.cell_names.size(); ++c) {
+    json["cells"].push_back({{"cell", table.cell_names[c]},
+                             {"reference_speed_m_per_min", table.reference_speed[c]},
+                             {"reference_stability", table.reference_stability[c]}});
+  }
+  json["settings"] = nlohmann::ordered_json::array();
+  for (const PhysicsSettingRow& row : table.rows) {
+    json["settings"].push_back(
+        {{"name", row.setting.name},
+         {"time_step_s", row.setting.time_step_s},
+         {"solver_iterations", row.setting.solver_iterations},
+         {"solver_residual_threshold", row.setting.solver_residual_threshold},
+         {"solver_warm_start", row.setting.solver_warm_start},
+         {"steps_per_s", row.steps_per_s},
+         {"real_time_factors", row.real_time_factors},
+         {"speedup_median", row.speedup_median},
+         {"iterations_per_step", row.iterations_per_step},
+         {"worst_speed_rel_err", row.worst_speed_rel_err},
+         {"worst_stability_rel_err", row.worst_stability_rel_err},
+         {"cell_speed_rel_err", row.cell_speed_rel_err},
+         {"cell_stability_rel_err", row.cell_stability_rel_err},
+         {"falls", row.falls}});
+  }
+  return json;
+}
+
+}  // namespace dyret::cli
