@@ -95,7 +95,9 @@ void registerEvaluateCommand(CLI::App& app) {
     environment.strict_reachability = o->strict_reach;
     environment.noise.enabled = !o->deterministic;
     if (!o->calibration.empty()) {
-      applyCalibration(loadCalibration(o->calibration), environment);
+      const Calibration calibration = loadCalibration(o->calibration);
+      checkCalibrationRobot(calibration, robot.name, o->calibration);
+      applyCalibration(calibration, environment);
     }
     const EvaluationResult result = evaluateInSimulation(model, candidate, *protocol, environment,
                                                          static_cast<std::uint64_t>(o->seed));

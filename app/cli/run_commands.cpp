@@ -13,6 +13,7 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
+#include "engine/io/calibration_file.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
@@ -152,6 +153,7 @@ void registerRunCommands(CLI::App& app) {
     std::int64_t seed = 0;
     bool overwrite = false;
     double stale_after_s = WriterPolicy{}.stale_after_s;
+    std::string calibration;
     HardwareCliOptions hardware;
   };
   auto e = std::make_shared<EvolveOptions>();
@@ -166,6 +168,9 @@ void registerRunCommands(CLI::App& app) {
       "--threads", e->threads, "evaluation threads (1..256; results do not depend on it)");
   CLI::Option* evolve_seed =
       evolve->add_option("--seed", e->seed, "override the config's seed (0..2147483647)");
+  evolve->add_option("--calibration", e->calibration,
+                     "calibration file (from calibrate) for every evaluation; the run keeps it")
+      ->check(nonEmpty());
   evolve->add_flag("--overwrite", e->overwrite,
                    "replace an existing run file (never one another process writes)");
   addStaleWriterOption(*evolve, e->stale_after_s);
@@ -187,6 +192,13 @@ void registerRunCommands(CLI::App& app) {
     if (evolve_seed->count() > 0) {
       checkRange(double(e->seed), 0, 2147483647, "--seed", "");
       config.seed = static_cast<std::uint64_t>(e->seed);
+    }
+    if (!e->calibration.empty()) {
+      if (e->hardware.hardware()) {
+        throw ConfigError("--calibration: the robot itself needs no calibration of a simulation");
+      }
+      config.calibration = loadCalibration(e->calibration);
+      checkCalibrationRobot(*config.calibration, config.robot.name, e->calibration);
     }
     if (e->hardware.hardware()) {
       config.threads = 1;  // one robot

@@ -13,6 +13,7 @@
 #include "engine/eval/evaluation.h"
 #include "engine/evo/evaluation_backend.h"
 #include "engine/gait/gait_fields.h"
+#include "engine/io/calibration_file.h"
 #include "engine/io/surface_file.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/stats/nonparametric.h"
@@ -51,6 +52,7 @@ void registerStatisticsCommands(CLI::App& app) {
     std::string surface;
     std::string protocol;
     bool deterministic = false;
+    std::string calibration;
   };
   auto o = std::make_shared<ReevaluateOptions>();
   CLI::App* reevaluate = app.add_subcommand(
@@ -66,6 +68,10 @@ void registerStatisticsCommands(CLI::App& app) {
   reevaluate->add_flag("--deterministic", o->deterministic,
                        "no evaluation noise (friction, start pose, servo position): every walk "
                        "alike");
+  reevaluate
+      ->add_option("--calibration", o->calibration,
+                   "calibration file to walk with instead of the run's own (if it has one)")
+      ->check(nonEmpty());
   reevaluate->callback([o] {
     checkRange(o->times, 1, 1000, "--times", "");
     const auto store = RunStore::open(o->run, RunAccess::kAnnotate);
@@ -80,14 +86,23 @@ void registerStatisticsCommands(CLI::App& app) {
       request.voltage_v = o->voltage_v;
     }
     request.protocol = o->protocol;
+    if (!o->calibration.empty()) {
+      request.calibration = loadCalibration(o->calibration);
+    }
     const Reevaluation result = dyret::reevaluate(*store, request);
     const auto& environment = result.environment;
     const std::string& protocol_name = result.protocol;
     const auto& specs = result.objectives;
     const auto samples = result.samples();
-    std::printf("individual %lld, %d re-evaluations (%s, %s V, %s)\n",
+    const std::string calibrated =
+        result.calibration ? ", calibrated" + (result.calibration->fitted_on.empty()
+                                                   ? std::string()
+                                                   : " on " + result.calibration->fitted_on)
+                           : std::string();
+    std::printf("individual %lld, %d re-evaluations (%s, %s V, %s%s)\n",
                 static_cast<long long>(o->individual), o->times, environment.surface.name.c_str(),
-                formatNumber(environment.voltage_v).c_str(), protocol_name.c_str());
+                formatNumber(environment.voltage_v).c_str(), protocol_name.c_str(),
+                calibrated.c_str());
     for (std::size_t k = 0; k < specs.size(); ++k) {
       const SampleSummary s = summarize(samples[k]);
       std::printf("  %-18s mean %s  sd %s  min %s  median %s  max %s\n", specs[k].name.c_str(),

@@ -177,8 +177,8 @@ void EvolutionDock::startRunFromText(const QString& config_text, const QString& 
   worker_->prepareRun();
   QMetaObject::invokeMethod(
       worker_,
-      [worker = worker_, config_text, source, run_path] {
-        worker->start(config_text, source, run_path);
+      [worker = worker_, config_text, source, run_path, calibration = calibration_] {
+        worker->start(config_text, source, run_path, calibration);
       },
       Qt::QueuedConnection);
   refresh_timer_.start();

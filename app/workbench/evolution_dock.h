@@ -6,6 +6,7 @@
 #include <QWidget>
 #include <optional>
 
+#include "engine/eval/calibration.h"
 #include "engine/gait/gait_params.h"
 #include "engine/io/gait_file.h"
 #include "engine/model/morphology.h"
@@ -49,6 +50,10 @@ class EvolutionDock : public QWidget {
   bool running() const { return running_; }
   /// A robot run is writing its file: New run and Resume wait for it (one writer at a time).
   void setRobotRunActive(bool active);
+  /// Fitted parameters for the runs started here from now on (none: uncalibrated).
+  void setCalibration(const std::optional<dyret::Calibration>& calibration) {
+    calibration_ = calibration;
+  }
   /// Asks the reader thread to re-read the run file; the plots update when it is read.
   void refresh();
   /// How many reads of the run file have reached the plots (tests wait on it).
@@ -85,6 +90,7 @@ class EvolutionDock : public QWidget {
   QString run_path_;
   bool running_{false};
   bool robot_run_active_{false};
+  std::optional<Calibration> calibration_;
   bool shown_finished_{false};  ///< of the run file as last read
   QString shown_writer_;        ///< another process writing it, as last read
   bool stopped_for_good_{false};

@@ -2,6 +2,7 @@
 
 #include "app/workbench/thread_priority.h"
 #include "engine/core/error.h"
+#include "engine/io/calibration_file.h"
 #include "engine/io/experiment_config.h"
 #include "engine/store/run_session.h"
 
@@ -23,7 +24,8 @@ bool runSession(RunSession& session, std::atomic<bool>& stop, EvolutionWorker& w
 }  // namespace
 
 void EvolutionWorker::start(const QString& config_text, const QString& source,
-                            const QString& run_path) {
+                            const QString& run_path,
+                            const std::optional<Calibration>& calibration) {
   lowerCurrentThreadPriority();  // and the evaluation threads it starts
   // No exception may leave a slot.
   try {
@@ -31,8 +33,12 @@ void EvolutionWorker::start(const QString& config_text, const QString& source,
     bool finished = false;
     {
       // Closed before saying so: the file has no writer once "stopped" arrives.
-      auto session = startRun(run_path.toStdString(),
-                              parseExperimentConfig(text, source.toStdString()), text, false);
+      ExperimentConfig config = parseExperimentConfig(text, source.toStdString());
+      if (calibration) {
+        checkCalibrationRobot(*calibration, config.robot.name, "calibration");
+        config.calibration = calibration;
+      }
+      auto session = startRun(run_path.toStdString(), config, text, false);
       finished = runSession(*session, stop_, *this);
     }
     emit stopped(run_path, finished);

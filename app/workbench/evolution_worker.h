@@ -3,6 +3,9 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <optional>
+
+#include "engine/eval/calibration.h"
 
 namespace dyret {
 
@@ -21,7 +24,10 @@ class EvolutionWorker : public QObject {
  public slots:
   /// Creates a run from a config text (`source`: the file it came from, for messages) and
   /// evolves it.
-  void start(const QString& config_text, const QString& source, const QString& run_path);
+  /// @param calibration fitted parameters for every evaluation (the run keeps them); refused
+  ///        (failed) when fitted on another robot than the experiment's
+  void start(const QString& config_text, const QString& source, const QString& run_path,
+             const std::optional<dyret::Calibration>& calibration = {});
   /// Continues a run where it stopped.
   void resume(const QString& run_path);
 

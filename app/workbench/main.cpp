@@ -1,15 +1,18 @@
 // dyret-workbench: the desktop application.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QIcon>
 #include <QStatusBar>
 #include <QTimer>
 #include <iostream>
+#include <optional>
 
 #include "app/workbench/main_window.h"
 #include "app/workbench/responsiveness_benchmark.h"
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
+#include "engine/io/calibration_file.h"
 #include "engine/io/robot_revision_file.h"
 
 int main(int argc, char** argv) {
@@ -59,6 +62,11 @@ int main(int argc, char** argv) {
       "N");
   parser.addOption(load_option);
   QCommandLineOption gait_option("gait", "Open a gait file in the editor.", "FILE");
+  QCommandLineOption calibration_option(
+      "calibration",
+      "Simulate with a calibration file (from dyret-cli calibrate); runs started here keep it.",
+      "FILE");
+  parser.addOption(calibration_option);
   QCommandLineOption screenshot_option("screenshot",
                                        "Save a picture of the whole window, then exit.", "PNG");
   QCommandLineOption after_option("after-ms", "Wait this long before --screenshot (default 2000).",
@@ -83,6 +91,17 @@ int main(int argc, char** argv) {
     std::cerr << "dyret-workbench: " << e.what() << "\n";
     return 2;
   }
+  std::optional<dyret::Calibration> calibration;
+  if (parser.isSet(calibration_option)) {
+    const std::string path = parser.value(calibration_option).toStdString();
+    try {
+      calibration = dyret::loadCalibration(path);
+      dyret::checkCalibrationRobot(*calibration, robot.name, path);
+    } catch (const dyret::Error& e) {
+      std::cerr << "dyret-workbench: " << e.what() << "\n";
+      return 2;
+    }
+  }
   bool ok = true;
   const int quit_after_ms = parser.isSet(quit_option) ? parser.value(quit_option).toInt(&ok) : -1;
   if (!ok || (parser.isSet(quit_option) && quit_after_ms < 0)) {
@@ -104,6 +123,9 @@ int main(int argc, char** argv) {
   } catch (const dyret::Error&) {
   }
   dyret::MainWindow window(urdf, robot);
+  if (calibration) {
+    window.setCalibration(calibration, QFileInfo(parser.value(calibration_option)).fileName());
+  }
   if (parser.isSet(gait_option) && !window.openGaitFile(parser.value(gait_option))) {
     std::cerr << "dyret-workbench: " << window.statusBar()->currentMessage().toStdString() << "\n";
     return 2;

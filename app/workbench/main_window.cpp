@@ -163,9 +163,33 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::updateTitle() {
-  setWindowTitle(tr("DyRET Workbench — %1 (%2)")
+  QString calibrated;
+  if (calibration_) {
+    calibrated = calibration_->robot == revision_.name
+                     ? tr(", calibrated: %1").arg(calibration_source_)
+                     : tr(", calibration for %1 not used")
+                           .arg(QString::fromStdString(calibration_->robot));
+  }
+  setWindowTitle(tr("DyRET Workbench — %1 (%2)%3")
                      .arg(QString::fromStdString(robot_ ? robot_->name() : std::string("?")),
-                          QString::fromStdString(revision_.name)));
+                          QString::fromStdString(revision_.name), calibrated));
+}
+
+void MainWindow::setCalibration(const std::optional<Calibration>& calibration,
+                                const QString& source) {
+  calibration_ = calibration;
+  calibration_source_ = source;
+  pushCalibration();
+}
+
+void MainWindow::pushCalibration() {
+  const bool fits = calibration_ && calibration_->robot == revision_.name;
+  const std::optional<Calibration> live = fits ? calibration_ : std::nullopt;
+  onSimulation([live](SimulationWorker& w) { w.setCalibration(live); });
+  if (evolution_ != nullptr) {
+    evolution_->setCalibration(calibration_);
+  }
+  updateTitle();
 }
 
 void MainWindow::setRobotRevision(const RobotRevision& revision) {
@@ -187,6 +211,7 @@ void MainWindow::setRobotRevision(const RobotRevision& revision) {
   SimConfig config;
   revision_.applyTo(config);
   onSimulation([candidate, config](SimulationWorker& w) { w.setRobot(candidate, config); });
+  pushCalibration();  // it fits this robot or not
   editorChanged();
   statusBar()->showMessage(tr("Robot: %1").arg(QString::fromStdString(revision.name)));
 }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "engine/eval/calibration.h"
 #include "engine/eval/robot_revision.h"
 #include "engine/io/gait_file.h"
 
@@ -70,6 +71,10 @@ class MainWindow : public QMainWindow {
   /// file or a run that names its robot).
   void setRobotRevision(const RobotRevision& revision);
   const RobotRevision& robotRevision() const { return revision_; }
+  /// Fitted simulation parameters (`--calibration`): the live simulation uses them while the
+  /// robot is the one they were fitted on; runs started here keep them (none: uncalibrated).
+  void setCalibration(const std::optional<Calibration>& calibration, const QString& source = {});
+  const std::optional<Calibration>& calibration() const { return calibration_; }
   /// Every dock docked and shown where it was first built (View > Reset layout).
   void resetLayout();
   /// Help > Keyboard shortcuts (F1): every key of the window.
@@ -80,6 +85,8 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  /// Hands the calibration to the live simulation (if it fits the robot) and the evolution.
+  void pushCalibration();
   void buildToolBar();
   void buildDocks();
   void startSimulation();
@@ -107,6 +114,8 @@ class MainWindow : public QMainWindow {
   Morphology shown_morphology_;  ///< what the editor shows (the undo stack's "before")
   QMenu* view_menu_{nullptr};
   RobotRevision revision_;
+  std::optional<Calibration> calibration_;
+  QString calibration_source_;
   QComboBox* robot_choice_{nullptr};
   std::optional<GaitFile> loaded_file_;  ///< the file or individual last loaded into the editor
   QByteArray default_layout_;

@@ -21,7 +21,8 @@ void SimulationWorker::guard(Slot&& slot) {
 void SimulationWorker::start() {
   // No exception may leave a slot: report it instead.
   try {
-    simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_, config_);
+    simulation_ = std::make_unique<Simulation>(model_, candidate_, simulatedSurface(),
+                                               simulatedConfig());
   } catch (const std::exception& e) {
     emit failed(QString::fromStdString(e.what()));
     return;
@@ -77,7 +78,7 @@ void SimulationWorker::setSurface(const Surface& surface) {
   guard([&] {
     surface_ = surface;
     if (simulation_) {
-      simulation_->setSurface(surface);
+      simulation_->setSurface(simulatedSurface());
       publish();
     }
   });
@@ -156,11 +157,37 @@ void SimulationWorker::setRobot(const Candidate& candidate, const SimConfig& con
   });
 }
 
+void SimulationWorker::setCalibration(const std::optional<Calibration>& calibration) {
+  guard([&] {
+    calibration_ = calibration;
+    if (simulation_) {
+      restart();
+    }
+  });
+}
+
+Surface SimulationWorker::simulatedSurface() const {
+  Surface surface = surface_;
+  if (calibration_) {
+    applyCalibration(*calibration_, surface);
+  }
+  return surface;
+}
+
+SimConfig SimulationWorker::simulatedConfig() const {
+  SimConfig config = config_;
+  if (calibration_) {
+    applyCalibration(*calibration_, config);
+  }
+  return config;
+}
+
 void SimulationWorker::restart() {
   // A fresh robot with the new legs, at once (as an evaluation would have it).
   const bool paused = simulation_->paused();
   const double speed = simulation_->speedFactor();
-  simulation_ = std::make_unique<Simulation>(model_, candidate_, surface_, config_);
+  simulation_ = std::make_unique<Simulation>(model_, candidate_, simulatedSurface(),
+                                               simulatedConfig());
   simulation_->setVoltage(voltage_v_);
   simulation_->setPaused(paused);
   simulation_->setSpeedFactor(speed);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/workbench/metatypes.h"
+#include "engine/eval/calibration.h"
 #include "engine/eval/live_simulation.h"
 #include "engine/gait/candidate.h"
 #include "engine/model/robot_model.h"
@@ -39,6 +40,9 @@ class SimulationWorker : public QObject {
   /// Restarts the simulation on another robot revision: its controller's rules (in the
   /// candidate), its servos and pose rate (in the config).
   void setRobot(const dyret::Candidate& candidate, const dyret::SimConfig& config);
+  /// Simulates with fitted parameters on top of the surface and the config (none: as they are);
+  /// restarts the walk.
+  void setCalibration(const std::optional<dyret::Calibration>& calibration);
 
  signals:
   void frame(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);
@@ -51,11 +55,15 @@ class SimulationWorker : public QObject {
   void publish();
   /// A new Simulation of candidate_ and config_, keeping pause, speed and voltage.
   void restart();
+  /// The surface and the config with the calibration applied.
+  Surface simulatedSurface() const;
+  SimConfig simulatedConfig() const;
 
   const RobotModel& model_;
   Candidate candidate_;
   SimConfig config_;
   Surface surface_{*findSurfacePreset("lab-carpet")};
+  std::optional<Calibration> calibration_;
   double voltage_v_{kNominalSupplyV};
   std::unique_ptr<Simulation> simulation_;
   QTimer* timer_{nullptr};

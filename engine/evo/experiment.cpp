@@ -13,6 +13,9 @@ EvaluationEnvironment environmentOf(const ExperimentConfig& config) {
   environment.strict_reachability = config.strict_reachability;
   environment.noise.enabled = !config.deterministic;
   config.robot.applyTo(environment.sim);
+  if (config.calibration) {
+    applyCalibration(*config.calibration, environment);
+  }
   return environment;
 }
 

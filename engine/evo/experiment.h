@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/eval/protocol.h"
 #include "engine/eval/robot_revision.h"
@@ -48,6 +49,9 @@ struct ExperimentConfig {
   bool keep_samples{false};
   bool strict_reachability{false};  ///< see EvaluationEnvironment::strict_reachability
   bool deterministic{false};        ///< no evaluation noise (EvaluationNoise): every walk alike
+  /// Fitted simulation parameters applied to every evaluation (`evolve --calibration`; the run's
+  /// manifest keeps them, so a resume and a re-evaluation walk the same simulated robot).
+  std::optional<Calibration> calibration;
   bool operator==(const ExperimentConfig&) const = default;
 
   bool isTestProblem() const { return problem != "dyret"; }
@@ -62,7 +66,8 @@ struct ExperimentConfig {
 };
 
 /// Where the experiment's evaluations walk: its surface, voltage, terrain seed (the run's seed),
-/// samples kept or not, the reachability rule, the robot revision's servos and control rate.
+/// samples kept or not, the reachability rule, the robot revision's servos and control rate, and
+/// the calibration when there is one.
 EvaluationEnvironment environmentOf(const ExperimentConfig& config);
 
 /// Names of the DyRET objectives: "speed" (m/min, max), "stability" (max),

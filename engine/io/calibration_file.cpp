@@ -22,6 +22,14 @@ std::optional<double> numberIn(MapReader& map, const std::string& key, double mi
 
 }  // namespace
 
+void checkCalibrationRobot(const Calibration& calibration, const std::string& robot_name,
+                           const std::string& source) {
+  if (calibration.robot != robot_name) {
+    throw ConfigError(source + ": robot: fitted on " + calibration.robot + ", not on " +
+                      robot_name + " (calibrate on this robot's measurements)");
+  }
+}
+
 Calibration parseCalibration(const std::string& text, const std::string& source) {
   const YAML::Node document = io_detail::loadDocument(text, source);
   MapReader root(document, "", source);

@@ -21,6 +21,11 @@ inline constexpr const char* kCalibrationFormatVersion = "dyret-calibration/1";
 Calibration parseCalibration(const std::string& text, const std::string& source);
 Calibration loadCalibration(const std::filesystem::path& path);
 
+/// A calibration fitted on one robot revision does not describe another.
+/// @throws ConfigError "<source>: fitted on <robot>, not on <robot_name>"
+void checkCalibrationRobot(const Calibration& calibration, const std::string& robot_name,
+                           const std::string& source);
+
 /// The file's text (every value exactly).
 std::string formatCalibration(const Calibration& calibration);
 /// @throws ConfigError when the file cannot be written.

@@ -5,6 +5,7 @@
 #include "engine/core/resource_paths.h"
 #include "engine/core/text_file.h"
 #include "engine/eval/environment_fields.h"
+#include "engine/io/calibration_file.h"
 #include "engine/io/json_reports.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/store/run_session.h"
@@ -34,13 +35,21 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
                       std::to_string(request.individual));
   }
   Reevaluation result;
-  result.environment = environmentOf(config);
+  // The calibration goes on last, onto the surface walked (maybe another than the run's).
+  ExperimentConfig uncalibrated = config;
+  uncalibrated.calibration.reset();
+  result.environment = environmentOf(uncalibrated);
   result.environment.keep_samples = false;  // a re-evaluation keeps only its figures
   if (request.deterministic) {
     result.environment.noise.enabled = false;
   }
   result.environment.surface = request.surface.value_or(config.surface);
   result.environment.voltage_v = request.voltage_v.value_or(config.voltage_v);
+  if (const auto& calibration = request.calibration ? request.calibration : config.calibration) {
+    checkCalibrationRobot(*calibration, config.robot.name, "--calibration");
+    applyCalibration(*calibration, result.environment);
+    result.calibration = calibration;
+  }
   const auto& voltage = environmentField("voltage_v");
   if (!(result.environment.voltage_v >= voltage.min && result.environment.voltage_v <= voltage.max)) {
     throw ConfigError("--voltage: " + formatNumber(result.environment.voltage_v) + " is outside [" +

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/eval/calibration.h"
 #include "engine/eval/evaluation.h"
 #include "engine/evo/evaluation_backend.h"
 #include "engine/store/run_store.h"
@@ -20,10 +21,12 @@ struct ReevaluationRequest {
   std::optional<double> voltage_v;   ///< the run's when empty
   std::string protocol;              ///< the run's when empty
   bool deterministic{false};         ///< no evaluation noise (the run's own setting otherwise)
+  std::optional<Calibration> calibration;  ///< the run's when empty
 };
 
 struct Reevaluation {
   EvaluationEnvironment environment;
+  std::optional<Calibration> calibration;  ///< the one walked with, if any
   std::string protocol;
   std::vector<ObjectiveSpec> objectives;
   std::vector<EvaluationOutcome> outcomes;  ///< one per evaluation, as any DyRET backend reports

@@ -1,5 +1,6 @@
 #include "engine/store/run_session.h"
 
+#include "engine/io/calibration_file.h"
 #include "engine/io/robot_revision_file.h"
 
 #include <algorithm>
@@ -129,6 +130,11 @@ ExperimentConfig runConfig(const RunStore& store) {
     }
     return std::stoull(text);
   };
+  // The calibration's values as they were when the run started (not a file that may change).
+  if (const std::string& calibration = manifest["calibration"]; !calibration.empty()) {
+    config.calibration =
+        parseCalibration(calibration, store.path().string() + " (table manifest, calibration)");
+  }
   config.seed = number("seed", 0x7fffffffffffffffULL);
   config.threads = static_cast<int>(number("threads", 256));
   return config;
@@ -152,7 +158,8 @@ std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
       {"problem", config.problem},
       {"robot", config.robot.name},
       {"libraries", DYRET_LIBRARY_VERSIONS},
-      {"worst_objectives", numbersToJson(config.worstObjectives())}};
+      {"worst_objectives", numbersToJson(config.worstObjectives())},
+      {"calibration", config.calibration ? formatCalibration(*config.calibration) : ""}};
   Nsga2Config nsga_config{config.resolvedPopulation(), config.variation};
   Nsga2 nsga(nsga_config, config.geneCount(), config.resolvedObjectives(), config.seed,
              constraintFor(config));

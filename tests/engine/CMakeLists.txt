@@ -67,6 +67,7 @@ dyret_add_gtest(engine_evo_tests SOURCES
   evo/evaluation_order_test.cpp
   evo/evolution_run_test.cpp
   evo/experiment_fields_test.cpp
+  evo/experiment_test.cpp
   evo/nsga2_test.cpp
   evo/objectives_space_test.cpp)
 

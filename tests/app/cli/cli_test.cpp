@@ -205,6 +205,11 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
   long_femurs.replace(long_femurs.find("robot: dyret-2018"), 17, "robot: dyret-2019");
   long_femurs.replace(long_femurs.find("femur_extension_mm: 0"), 21, "femur_extension_mm: 40");
   std::ofstream(dir / "long-femurs.yaml") << long_femurs;
+  // Fitted on dyret-2018: not a calibration of dyret-2019.
+  std::ofstream(dir / "cal-2018.yaml")
+      << "format: dyret-calibration/1\nrobot: dyret-2018\nsim: {servo_backlash_rad: 0.002}\n";
+  const std::string experiment =
+      (test::resources() / "experiments" / "p4-complexity-0.yaml").string();
   const struct {
     std::string args;
     const char* reason;
@@ -226,6 +231,15 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
       {"bench --repeats 0", "--repeats"},
       {"fidelity /nonexistent.yaml", "no such file"},
       {"evaluate " + preset("p2-base") + " --calibration /nonexistent.yaml", "no such file"},
+      {"evaluate " + preset("p2-base") + " --robot dyret-2019 --calibration " +
+           (dir / "cal-2018.yaml").string(),
+       "cal-2018.yaml: robot: fitted on dyret-2018, not on dyret-2019"},
+      {"evolve " + experiment + " --out " + (dir / "e.db").string() + " --calibration " +
+           (dir / "cal-2018.yaml").string(),
+       "cal-2018.yaml: robot: fitted on dyret-2018, not on dyret-2019"},
+      {"evolve " + experiment + " --out " + (dir / "e.db").string() +
+           " --calibration /nonexistent.yaml",
+       "no such file"},
       {"calibrate " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
            " --fit gravity --out " + (dir / "c.yaml").string(),
        "--fit: 'gravity'"},

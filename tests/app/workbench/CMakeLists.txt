@@ -23,3 +23,8 @@ add_test(NAME workbench_rejects_an_unknown_robot
          COMMAND sh -c "out=$(\"$1\" --robot nope --screenshot x.png 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -- \"--robot: 'nope'\""
                  sh $<TARGET_FILE:dyret-workbench>)
 set_tests_properties(workbench_rejects_an_unknown_robot PROPERTIES TIMEOUT 60)
+# A calibration fitted on another robot than the one simulated is refused before any window.
+add_test(NAME workbench_rejects_a_calibration_of_another_robot
+         COMMAND sh -c "f=\"$(mktemp)\"; printf 'format: dyret-calibration/1\\nrobot: dyret-2019\\n' > \"$f\"; out=$(\"$1\" --robot dyret-2018 --calibration \"$f\" --screenshot x.png 2>&1); rc=$?; rm -f \"$f\"; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'fitted on dyret-2019, not on dyret-2018'"
+                 sh $<TARGET_FILE:dyret-workbench>)
+set_tests_properties(workbench_rejects_a_calibration_of_another_robot PROPERTIES TIMEOUT 60)

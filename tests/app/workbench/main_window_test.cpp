@@ -398,6 +398,63 @@ class MainWindowTest : public QObject {
     QVERIFY(servo_text().contains("servo 78"));
   }
 
+  void aCalibrationIsShownAndTheRunsStartedHereKeepIt() {
+    const QString dir = QDir::tempPath() + "/dyret-test-gui-calibration";
+    QDir(dir).removeRecursively();
+    QDir().mkpath(dir);
+    const auto write = [&](const QString& name, const char* text) {
+      QFile file(dir + "/" + name);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write(text);
+    };
+    write("tiny-2018.yaml",
+          "format: dyret-experiment/1\nproblem: dyret\nrobot: dyret-2018\nprotocol: p4\n"
+          "population: 4\ngenerations: 1\nseed: 5\nthreads: 1\n");
+    write("tiny-2019.yaml",
+          "format: dyret-experiment/1\nproblem: dyret\nrobot: dyret-2019\nprotocol: p4\n"
+          "population: 4\ngenerations: 1\nseed: 5\nthreads: 1\n");
+    dyret::Calibration calibration;
+    calibration.robot = "dyret-2018";
+    calibration.surfaces["lab-carpet"].friction = 0.5;
+    calibration.servo_backlash_rad = 0.003;
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf",
+                             dyret::resolveRobotRevision("dyret-2018"));
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.setCalibration(calibration, "lab.yaml");
+    QVERIFY2(window.windowTitle().contains("calibrated: lab.yaml"), qPrintable(window.windowTitle()));
+    // The live robot walks on, calibrated.
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->readout().time_s > 0.5, 10000);
+
+    dyret::EvolutionDock* evolution = window.evolutionDock();
+    evolution->startRun(dir + "/tiny-2018.yaml", dir + "/calibrated.db");
+    QTRY_VERIFY_WITH_TIMEOUT(!evolution->running(), 60000);
+    {
+      const auto store =
+          dyret::RunStore::open((dir + "/calibrated.db").toStdString(), dyret::RunAccess::kRead);
+      const auto kept = dyret::runConfig(*store).calibration;
+      QVERIFY(kept.has_value());
+      QVERIFY(*kept == calibration);
+    }
+
+    // On another robot the calibration is not used, and a run for that robot is refused.
+    window.setRobotRevision(dyret::resolveRobotRevision("dyret-2019"));
+    QVERIFY2(window.windowTitle().contains("calibration for dyret-2018 not used"),
+             qPrintable(window.windowTitle()));
+    QSignalSpy messages(evolution, &dyret::EvolutionDock::message);
+    evolution->startRun(dir + "/tiny-2019.yaml", dir + "/refused.db");
+    QTRY_VERIFY_WITH_TIMEOUT(!evolution->running(), 10000);
+    QVERIFY(!QFile::exists(dir + "/refused.db"));
+    bool said = false;
+    for (const QList<QVariant>& m : messages) {
+      said = said || m.at(0).toString().contains("fitted on dyret-2018, not on dyret-2019");
+    }
+    QVERIFY(said);
+    // Without a calibration the title says nothing of one.
+    window.setCalibration(std::nullopt);
+    QVERIFY(!window.windowTitle().contains("calibrat"));
+  }
+
   void reportsAnUnreadableRobotInTheWindow() {
     dyret::MainWindow window("/nonexistent/robot.urdf");
     window.show();
