@@ -119,6 +119,7 @@ void registerFidelityCommand(CLI::App& app) {
     environment.noise.enabled = !o->deterministic;
     if (!o->calibration.empty()) {
       const Calibration calibration = loadCalibration(o->calibration);
+      checkCalibrationRobot(calibration, walks.robot.name, o->calibration);
       for (MeasuredCell& cell : walks.cells) {
         applyCalibration(calibration, cell.surface);
       }
