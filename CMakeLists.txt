@@ -34,6 +34,9 @@ find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
 # Derivative-free optimisation for `dyret-cli calibrate` (Nelder-Mead).
 find_package(NLopt 2.7 REQUIRED)
+# OpenMPI (Debian's libopenmpi-dev) for evaluations on a cluster; without it `--mpi` says so.
+find_package(MPI COMPONENTS CXX QUIET)
+option(DYRET_WITH_MPI "Evaluations over MPI (evolve --mpi)" ${MPI_CXX_FOUND})
 
 # Recorded in every run's manifest.
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"

@@ -65,6 +65,7 @@ target_sources(dyret_engine PRIVATE
   eval/simulation_benchmark.cpp
   eval/step_convergence.cpp
   eval/physics_settings_comparison.cpp
+  mpi/evaluation_messages.cpp
   evo/dyret_genome.cpp
   evo/evaluation_backend.cpp
   evo/evaluation_order.cpp
@@ -126,3 +127,12 @@ target_compile_definitions(dyret_engine PRIVATE
   DYRET_VERSION="${PROJECT_VERSION}"
   DYRET_GIT_COMMIT="${DYRET_GIT_COMMIT}"
   DYRET_LIBRARY_VERSIONS="${DYRET_LIBRARY_VERSIONS}")
+
+# dyret_engine_mpi: rank 0's MPI backend and the evaluating ranks' loop (needs OpenMPI).
+if(DYRET_WITH_MPI)
+  add_library(dyret_engine_mpi STATIC mpi/mpi_evaluation.cpp)
+  add_library(dyret::engine_mpi ALIAS dyret_engine_mpi)
+  dyret_configure_target(dyret_engine_mpi)
+  target_link_libraries(dyret_engine_mpi PUBLIC dyret::engine MPI::MPI_CXX)
+  target_compile_definitions(dyret_engine_mpi PUBLIC DYRET_WITH_MPI=1)
+endif()

@@ -10,6 +10,7 @@ add_executable(dyret-cli
   bench_command.cpp
   physics_settings_report.cpp
   hardware_options.cpp
+  mpi_option.cpp
   robot_emulator_command.cpp
   run_commands.cpp
   terminal_operator.cpp
@@ -18,5 +19,8 @@ add_executable(dyret-cli
 )
 dyret_configure_target(dyret-cli)
 target_link_libraries(dyret-cli PRIVATE dyret::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(DYRET_WITH_MPI)
+  target_link_libraries(dyret-cli PRIVATE dyret::engine_mpi)
+endif()
 target_compile_definitions(dyret-cli PRIVATE DYRET_VERSION="${PROJECT_VERSION}")
 install(TARGETS dyret-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

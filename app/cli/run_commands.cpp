@@ -10,6 +10,7 @@
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
 #include "app/cli/hardware_options.h"
+#include "app/cli/mpi_option.h"
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
@@ -154,6 +155,7 @@ void registerRunCommands(CLI::App& app) {
     bool overwrite = false;
     double stale_after_s = WriterPolicy{}.stale_after_s;
     std::string calibration;
+    bool mpi = false;
     HardwareCliOptions hardware;
   };
   auto e = std::make_shared<EvolveOptions>();
@@ -171,20 +173,33 @@ void registerRunCommands(CLI::App& app) {
   evolve->add_option("--calibration", e->calibration,
                      "calibration file (from calibrate) for every evaluation; the run keeps it")
       ->check(nonEmpty());
+  evolve->add_flag("--mpi", e->mpi,
+                   "under mpirun: rank 0 keeps the run file, ranks 1..N-1 evaluate (results as "
+                   "in one process)");
   evolve->add_flag("--overwrite", e->overwrite,
                    "replace an existing run file (never one another process writes)");
   addStaleWriterOption(*evolve, e->stale_after_s);
   e->hardware.addTo(*evolve);
   evolve->callback([e, evolve_threads, evolve_seed] {
+    MpiOption mpi;
+    if (!mpi.startIsRankZero(e->mpi)) {
+      return;  // an evaluating rank: done
+    }
+    if (e->mpi && e->hardware.hardware()) {
+      throw ConfigError("--mpi: one robot is evaluated by one process (leave out --mpi)");
+    }
     g_stop = g_emergency_stop = false;
     hw::SupervisedRobotBackend* robot_backend = nullptr;
-    const BackendFactory backend = e->hardware.factory(&g_emergency_stop, &robot_backend);
+    BackendFactory backend = e->hardware.factory(&g_emergency_stop, &robot_backend);
     const auto file = readWholeFile(e->config);
     if (!file) {
       throw ConfigError(e->config + ": no such file or not readable");
     }
     const std::string& text = *file;
     ExperimentConfig config = parseExperimentConfig(text, e->config);
+    if (e->mpi) {
+      backend = mpi.factory(text, e->config);
+    }
     if (evolve_threads->count() > 0) {
       checkRange(e->threads, 1, 256, "--threads", "");
       config.threads = e->threads;
@@ -216,6 +231,7 @@ void registerRunCommands(CLI::App& app) {
     std::string run;
     int threads = 0;
     double stale_after_s = WriterPolicy{}.stale_after_s;
+    bool mpi = false;
     HardwareCliOptions hardware;
   };
   auto r = std::make_shared<ResumeOptions>();
@@ -223,18 +239,32 @@ void registerRunCommands(CLI::App& app) {
   resume->add_option("run", r->run, "run file")->required();
   CLI::Option* resume_threads =
       resume->add_option("--threads", r->threads, "evaluation threads (1..256)");
+  resume->add_flag("--mpi", r->mpi,
+                   "under mpirun: rank 0 keeps the run file, ranks 1..N-1 evaluate");
   addStaleWriterOption(*resume, r->stale_after_s);
   r->hardware.addTo(*resume);
   resume->callback([r, resume_threads] {
+    MpiOption mpi;
+    if (!mpi.startIsRankZero(r->mpi)) {
+      return;  // an evaluating rank: done
+    }
+    if (r->mpi && r->hardware.hardware()) {
+      throw ConfigError("--mpi: one robot is evaluated by one process (leave out --mpi)");
+    }
     g_stop = g_emergency_stop = false;
     if (resume_threads->count() > 0) {
       checkRange(r->threads, 1, 256, "--threads", "");
     }
     hw::SupervisedRobotBackend* robot_backend = nullptr;
-    const BackendFactory backend = r->hardware.factory(&g_emergency_stop, &robot_backend);
+    BackendFactory backend = r->hardware.factory(&g_emergency_stop, &robot_backend);
     {
       // A run is resumed on the backend it was made with.
-      const std::string made_with = RunStore::open(r->run, RunAccess::kRead)->manifest()["backend"];
+      auto manifest = RunStore::open(r->run, RunAccess::kRead)->manifest();
+      const std::string made_with = manifest["backend"];
+      if (r->mpi) {
+        // The ranks parse the text the run keeps, as resuming here does.
+        backend = mpi.factory(manifest["config"], r->run + " (config)");
+      }
       if ((made_with == "hardware") != r->hardware.hardware()) {
         throw ConfigError(r->run + ": the run was made with the " + made_with +
                           " backend; resume it with --backend " +

@@ -102,3 +102,7 @@ dyret_add_gtest(engine_hw_robot_tests SOURCES
 add_test(NAME engine_module_order
          COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_module_order.cmake)
+
+# The MPI messages' wire format (no MPI needed).
+dyret_add_gtest(engine_mpi_tests SOURCES
+  mpi/evaluation_messages_test.cpp)

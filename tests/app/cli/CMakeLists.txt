@@ -24,3 +24,8 @@ dyret_add_cli_test(cli_hardware_tests SOURCES hardware_run_test.cpp LIBS SQLite:
                    LABELS slow)
 # Slow: the kill campaign, every write point and random signals, each resumed to the same run.
 dyret_add_cli_test(cli_kill_campaign_tests SOURCES run_kill_campaign_test.cpp LABELS slow)
+# Slow: evolve and resume --mpi under a real mpirun at 2 and 3 ranks, and a killed job resumed.
+if(DYRET_WITH_MPI)
+  dyret_add_cli_test(cli_mpi_tests SOURCES mpi_run_test.cpp LIBS SQLite::SQLite3 LABELS slow)
+  target_compile_definitions(cli_mpi_tests PRIVATE DYRET_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

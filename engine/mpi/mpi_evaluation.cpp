@@ -1,0 +1,201 @@
+#include "engine/mpi/mpi_evaluation.h"
+
+#include <mpi.h>
+
+#include <deque>
+#include <exception>
+#include <optional>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "engine/io/calibration_file.h"
+#include "engine/io/experiment_config.h"
+#include "engine/io/robot_revision_file.h"
+#include "engine/model/urdf_loader.h"
+#include "engine/mpi/evaluation_messages.h"
+
+namespace dyret::mpi {
+
+namespace {
+
+enum Tag : int { kSetup = 1, kWork = 2, kResult = 3, kRelease = 4 };
+
+void send(const std::vector<std::uint8_t>& bytes, int to, Tag tag) {
+  MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
+}
+
+/// The next message from `from` (or any rank), whatever its length.
+std::vector<std::uint8_t> receive(int from, int tag, MPI_Status& status) {
+  MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
+  int length = 0;
+  MPI_Get_count(&status, MPI_BYTE, &length);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(length));
+  MPI_Recv(bytes.data(), length, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+           MPI_STATUS_IGNORE);
+  return bytes;
+}
+
+/// The experiment as rank 0 runs it, rebuilt from what it sent.
+ExperimentConfig configOf(const WorkerSetup& setup) {
+  const RobotRevision unnamed = setup.robot == RobotRevision{}.name
+                                    ? RobotRevision{}
+                                    : resolveRobotRevision(setup.robot, "robot");
+  ExperimentConfig config = parseExperimentConfig(setup.config_text, setup.source, unnamed);
+  config.seed = setup.seed;
+  config.threads = 1;  // one evaluation at a time per rank
+  if (!setup.calibration_text.empty()) {
+    config.calibration = parseCalibration(setup.calibration_text, "calibration");
+  }
+  return config;
+}
+
+class MpiBackend : public EvaluationBackend {
+ public:
+  MpiBackend(Session& session, std::string name, int in_flight)
+      : session_(session), name_(std::move(name)), in_flight_(in_flight) {}
+
+  std::string name() const override { return name_; }
+
+  void evaluate(const std::vector<EvaluationRequest>& requests,
+                const EvaluationDone& done) override {
+    std::size_t next = 0;
+    int outstanding = 0;
+    bool halt = false;
+    std::exception_ptr error;
+    const auto hand_out = [&](int rank) {
+      send(pack(WorkItem{next, requests[next]}), rank, kWork);
+      ++next;
+      ++outstanding;
+    };
+    for (int k = 0; k < in_flight_; ++k) {
+      for (int rank = 1; rank < session_.size() && next < requests.size(); ++rank) {
+        hand_out(rank);
+      }
+    }
+    // Every evaluation handed out is received, also after an error: no rank is left sending.
+    while (outstanding > 0) {
+      MPI_Status status;
+      const std::vector<std::uint8_t> bytes = receive(MPI_ANY_SOURCE, kResult, status);
+      --outstanding;
+      if (!error) {
+        try {
+          const WorkResult result = unpackResult(bytes);
+          if (result.index >= requests.size()) {
+            throw Error("rank " + std::to_string(status.MPI_SOURCE) + " answered evaluation " +
+                        std::to_string(result.index) + " of " + std::to_string(requests.size()));
+          }
+          if (result.failed) {
+            throw Error("rank " + std::to_string(status.MPI_SOURCE) + ": " + result.error);
+          }
+          if (!done(result.index, result.outcome)) {
+            halt = true;
+          }
+        } catch (...) {
+          error = std::current_exception();
+        }
+      }
+      if (!halt && !error && next < requests.size()) {
+        hand_out(status.MPI_SOURCE);
+      }
+    }
+    if (error) {
+      std::rethrow_exception(error);
+    }
+  }
+
+ private:
+  Session& session_;
+  std::string name_;
+  int in_flight_;
+};
+
+}  // namespace
+
+Session::Session() {
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised) {
+    MPI_Init(nullptr, nullptr);
+  }
+  // Errors return codes (checked where it matters) rather than aborting every rank.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+Session::~Session() {
+  if (rank_ == 0) {
+    const std::vector<std::uint8_t> nothing;
+    for (int rank = 1; rank < size_; ++rank) {
+      send(nothing, rank, kRelease);
+    }
+  }
+  MPI_Finalize();
+}
+
+void Session::serve() {
+  std::optional<ExperimentConfig> config;
+  std::unique_ptr<RobotModel> model;
+  std::unique_ptr<EvaluationBackend> backend;
+  std::string setup_error = "no setup from rank 0";
+  for (;;) {
+    MPI_Status status;
+    const std::vector<std::uint8_t> bytes = receive(0, MPI_ANY_TAG, status);
+    if (status.MPI_TAG == kRelease) {
+      return;
+    }
+    if (status.MPI_TAG == kSetup) {
+      try {
+        config = configOf(unpackSetup(bytes));
+        model = std::make_unique<RobotModel>(loadRobotModel(config->robot.urdfPath()));
+        backend = makeSimulationBackend(*config, *model);
+        setup_error.clear();
+      } catch (const std::exception& e) {
+        setup_error = e.what();
+      }
+      continue;
+    }
+    WorkResult result;
+    try {
+      const WorkItem item = unpackItem(bytes);
+      result.index = item.index;
+      if (!setup_error.empty()) {
+        throw Error(setup_error);
+      }
+      backend->evaluate({item.request}, [&result](std::size_t, const EvaluationOutcome& outcome) {
+        result.outcome = outcome;
+        return true;
+      });
+    } catch (const std::exception& e) {
+      result.failed = true;
+      result.error = e.what();
+    }
+    send(pack(result), 0, kResult);
+  }
+}
+
+std::unique_ptr<EvaluationBackend> makeMpiBackend(Session& session, const ExperimentConfig& config,
+                                                  const RobotModel& model,
+                                                  const std::string& config_text,
+                                                  const std::string& source, int in_flight) {
+  if (session.size() < 2) {
+    throw ConfigError(
+        "--mpi: this is the only process; start it with mpirun -np N (N >= 2: rank 0 keeps the "
+        "run, the others evaluate)");
+  }
+  WorkerSetup setup;
+  setup.config_text = config_text;
+  setup.source = source;
+  setup.robot = config.robot.name;
+  setup.calibration_text = config.calibration ? formatCalibration(*config.calibration) : "";
+  setup.seed = config.seed;
+  const std::vector<std::uint8_t> bytes = pack(setup);
+  for (int rank = 1; rank < session.size(); ++rank) {
+    send(bytes, rank, kSetup);
+  }
+  // The ranks evaluate exactly as this process would; its own backend names what that is.
+  const std::string name = makeSimulationBackend(config, model)->name();
+  return std::make_unique<MpiBackend>(session, name, in_flight);
+}
+
+}  // namespace dyret::mpi
