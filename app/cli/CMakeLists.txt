@@ -11,6 +11,7 @@ add_executable(dyret-cli
   physics_settings_report.cpp
   hardware_options.cpp
   mpi_option.cpp
+  mpi_bench.cpp
   robot_emulator_command.cpp
   run_commands.cpp
   terminal_operator.cpp

@@ -5,6 +5,7 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/mpi_bench.h"
 #include "app/cli/physics_settings_report.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
@@ -101,6 +102,8 @@ void registerBenchCommand(CLI::App& app) {
     SimulationBenchmarkOptions bench;
     int convergence_seeds = 3;
     bool physics_settings = false;
+    bool mpi = false;
+    int mpi_evaluations = 16;
     int settings_seeds = 2;
   };
   auto o = std::make_shared<Options>();
@@ -123,7 +126,18 @@ void registerBenchCommand(CLI::App& app) {
                 "rounds)");
   cmd->add_option("--settings-seeds", o->settings_seeds,
                   "noise seeds per cell with --physics-settings (1..20)");
+  cmd->add_flag("--mpi", o->mpi,
+                "instead, under mpirun -np N: parallel efficiency of ranks 1..N-1 against one core, "
+                "and rank 0's own cost per evaluation (--repeats rounds)");
+  cmd->add_option("--mpi-evaluations", o->mpi_evaluations,
+                  "P4 evaluations per round with --mpi (2..1000)");
   cmd->callback([o] {
+    if (o->mpi) {
+      checkRange(o->bench.repeats, 1, 100, "--repeats", "");
+      checkRange(o->mpi_evaluations, 2, 1000, "--mpi-evaluations", "");
+      runMpiBenchmark(o->bench.repeats, o->mpi_evaluations, o->json);
+      return;
+    }
     checkRange(o->bench.repeats, 1, 100, "--repeats", "");
     checkRange(o->settings_seeds, 1, 20, "--settings-seeds", "");
     if (o->physics_settings) {

@@ -24,6 +24,10 @@ bool MpiOption::startIsRankZero(bool wanted) {
 MpiOption::MpiOption() = default;
 MpiOption::~MpiOption() = default;
 
+int MpiOption::ranks() const {
+  return session_ ? session_->size() : 1;
+}
+
 BackendFactory MpiOption::factory(const std::string& config_text, const std::string& source) {
   mpi::Session* session = session_.get();
   return [session, config_text, source](const ExperimentConfig& config, const RobotModel& model) {

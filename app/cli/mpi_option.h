@@ -25,6 +25,8 @@ class MpiOption {
   /// Rank 0's backend: evaluations on the other ranks, which rebuild the experiment from its
   /// text (`source`: its file, for messages).
   BackendFactory factory(const std::string& config_text, const std::string& source);
+  /// The number of processes of the job (1 without --mpi).
+  int ranks() const;
 
  private:
   std::unique_ptr<mpi::Session> session_;

@@ -2,9 +2,11 @@
 
 #include <mpi.h>
 
-#include <deque>
+#include <algorithm>
+#include <chrono>
 #include <exception>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -24,9 +26,29 @@ void send(const std::vector<std::uint8_t>& bytes, int to, Tag tag) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
 }
 
+/// Waits for a message without spinning a core: MPI_Probe busy-polls, and on a machine where
+/// the ranks outnumber the cores the waiting rank 0 (or an idle rank) would slow the evaluating
+/// ones. A quick answer is caught by polling for 50 us; after that the wait sleeps, at most 1 ms
+/// between polls (nothing next to an evaluation of a tenth of a second).
+void waitFor(int from, int tag, MPI_Status& status) {
+  const auto start = std::chrono::steady_clock::now();
+  auto pause = std::chrono::microseconds(20);
+  for (;;) {
+    int arrived = 0;
+    MPI_Iprobe(from, tag, MPI_COMM_WORLD, &arrived, &status);
+    if (arrived) {
+      return;
+    }
+    if (std::chrono::steady_clock::now() - start > std::chrono::microseconds(50)) {
+      std::this_thread::sleep_for(pause);
+      pause = std::min(pause * 2, std::chrono::microseconds(1000));
+    }
+  }
+}
+
 /// The next message from `from` (or any rank), whatever its length.
 std::vector<std::uint8_t> receive(int from, int tag, MPI_Status& status) {
-  MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
+  waitFor(from, tag, status);
   int length = 0;
   MPI_Get_count(&status, MPI_BYTE, &length);
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(length));
