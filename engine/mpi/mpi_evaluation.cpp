@@ -82,23 +82,31 @@ class MpiBackend : public EvaluationBackend {
                 const EvaluationDone& done) override {
     std::size_t next = 0;
     int outstanding = 0;
+    std::vector<int> queued(static_cast<std::size_t>(session_.size()), 0);  // per rank
     bool halt = false;
     std::exception_ptr error;
-    const auto hand_out = [&](int rank) {
-      send(pack(WorkItem{next, requests[next]}), rank, kWork);
-      ++next;
-      ++outstanding;
-    };
-    for (int k = 0; k < in_flight_; ++k) {
-      for (int rank = 1; rank < session_.size() && next < requests.size(); ++rank) {
-        hand_out(rank);
+    const int ranks = session_.size() - 1;
+    // A rank gets a second evaluation queued behind its current one (hiding the round trip)
+    // only while more remain than there are ranks: at the end of a batch the last evaluations
+    // go to whichever rank is free, not into one rank's queue while another waits.
+    const auto feed = [&](int rank) {
+      while (!halt && !error && next < requests.size() && queued[std::size_t(rank)] < in_flight_ &&
+             (queued[std::size_t(rank)] == 0 || requests.size() - next > std::size_t(ranks))) {
+        send(pack(WorkItem{next, requests[next]}), rank, kWork);
+        ++next;
+        ++outstanding;
+        ++queued[std::size_t(rank)];
       }
+    };
+    for (int rank = 1; rank <= ranks; ++rank) {
+      feed(rank);
     }
     // Every evaluation handed out is received, also after an error: no rank is left sending.
     while (outstanding > 0) {
       MPI_Status status;
       const std::vector<std::uint8_t> bytes = receive(MPI_ANY_SOURCE, kResult, status);
       --outstanding;
+      --queued[std::size_t(status.MPI_SOURCE)];
       if (!error) {
         try {
           const WorkResult result = unpackResult(bytes);
@@ -116,8 +124,12 @@ class MpiBackend : public EvaluationBackend {
           error = std::current_exception();
         }
       }
-      if (!halt && !error && next < requests.size()) {
-        hand_out(status.MPI_SOURCE);
+      // The rank that answered first, then any rank left idle by the rule above.
+      feed(status.MPI_SOURCE);
+      for (int rank = 1; rank <= ranks; ++rank) {
+        if (queued[std::size_t(rank)] == 0) {
+          feed(rank);
+        }
       }
     }
     if (error) {
