@@ -59,10 +59,22 @@ std::vector<std::uint8_t> receive(int from, int tag, MPI_Status& status) {
 
 /// The experiment as rank 0 runs it, rebuilt from what it sent.
 ExperimentConfig configOf(const WorkerSetup& setup) {
-  const RobotRevision unnamed = setup.robot == RobotRevision{}.name
-                                    ? RobotRevision{}
-                                    : resolveRobotRevision(setup.robot, "robot");
+  // The robot rank 0 runs on: a config without `robot:` takes it (a run resumed from before
+  // revisions, the built-in one); a config that names one (a bundled name or a revision file)
+  // says it itself, and it must be the same.
+  RobotRevision unnamed;
+  if (setup.robot != RobotRevision{}.name) {
+    try {
+      unnamed = resolveRobotRevision(setup.robot, "robot");
+    } catch (const Error&) {
+      // not a bundled name: the config's own `robot:` key names its file
+    }
+  }
   ExperimentConfig config = parseExperimentConfig(setup.config_text, setup.source, unnamed);
+  if (config.robot.name != setup.robot) {
+    throw Error("the experiment rebuilt here runs on " + config.robot.name + ", rank 0 on " +
+                setup.robot);
+  }
   config.seed = setup.seed;
   config.threads = 1;  // one evaluation at a time per rank
   if (!setup.calibration_text.empty()) {

@@ -117,10 +117,24 @@ ExperimentConfig runConfig(const RunStore& store) {
   // before robot revisions ran on the built-in robot and goes on with it.
   const auto recorded = manifest.find("robot");
   const bool built_in = recorded == manifest.end() || recorded->second == RobotRevision{}.name;
-  const RobotRevision unnamed =
-      built_in ? RobotRevision{} : resolveRobotRevision(recorded->second, "manifest robot");
+  // A config that names its robot (a bundled name or a revision file) says it itself; the
+  // manifest's name is then only checked against it (a revision file's name is not a path).
+  RobotRevision unnamed;
+  std::optional<std::string> unresolvable;
+  if (!built_in) {
+    try {
+      unnamed = resolveRobotRevision(recorded->second, "manifest robot");
+    } catch (const ConfigError& e) {
+      unresolvable = e.what();
+    }
+  }
   ExperimentConfig config =
       parseExperimentConfig(manifest["config"], store.path().string() + " (config)", unnamed);
+  if (!built_in && config.robot.name != recorded->second) {
+    store.fail(unresolvable ? *unresolvable
+                            : "table manifest, field robot: the run was made on " +
+                                  recorded->second + ", its config names " + config.robot.name);
+  }
   const auto number = [&](const char* key, std::uint64_t most) {
     const std::string& text = manifest[key];
     if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos ||

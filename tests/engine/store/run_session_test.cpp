@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <fstream>
+#include <iterator>
 
 #include "engine/io/experiment_config.h"
 #include "engine/store/run_report_builder.h"
@@ -68,6 +70,33 @@ TEST(RunSession, RepairsWhatAnOlderVersionLeftBetweenItsTransactions) {
   EXPECT_NE(repair->message.find("10 individuals"), std::string::npos) << repair->message;
   EXPECT_NE(repair->message.find("generation 1"), std::string::npos) << repair->message;
   EXPECT_EQ(store->manifest()["schema_version"], std::to_string(kRunSchemaVersion));
+}
+
+}  // namespace
+}  // namespace dyret
+
+namespace dyret {
+namespace {
+
+// A run on a robot revision file: the manifest keeps the revision's name, which is not a path;
+// the run is read back (report, resume) by the file its config names.
+TEST(RunSession, ARunOnARevisionFileIsReadBack) {
+  const auto dir = test::scratchDir("run-session-revision-file");
+  std::ifstream in(test::resources() / "robots" / "dyret-2018.yaml");
+  std::string revision((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  revision.replace(revision.find("name: dyret-2018"), 16, "name: lab-dyret");
+  revision.replace(revision.find("urdf: dyret/dyret.urdf"), 22, "urdf: " + test::bundledUrdf().string());
+  std::ofstream(dir / "lab-dyret.yaml") << revision;
+  const std::string text = "format: dyret-experiment/1\nproblem: dyret\nrobot: " +
+                           (dir / "lab-dyret.yaml").string() +
+                           "\nprotocol: p4\npopulation: 2\ngenerations: 1\n";
+  {
+    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
+    session->run->run();
+  }
+  const auto store = RunStore::open(dir / "r.db", RunAccess::kRead);
+  EXPECT_EQ(runConfig(*store).robot.name, "lab-dyret");
+  EXPECT_EQ(buildRunReport(*store).evaluations.size(), 2U);
 }
 
 }  // namespace
