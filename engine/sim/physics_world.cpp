@@ -184,6 +184,8 @@ struct PhysicsWorld::Impl {
   Eigen::Vector3d base_push_n{Eigen::Vector3d::Zero()};  ///< external force on the body (world)
   bool stepped{false};
   PhysicsState state;
+  /// The solver's report of each step, kept so its storage is reused rather than reallocated.
+  btAlignedObjectArray<btSolverAnalyticsData> analytics;
 
   void buildGround();
   void buildRobot(const Morphology& morphology, const Eigen::Isometry3d& base_pose,
@@ -521,11 +523,11 @@ void PhysicsWorld::step() {
                                         btScalar(d.base_push_n.z())));
   }
   d.world->stepSimulation(btScalar(dt), 0, btScalar(dt));
-  btAlignedObjectArray<btSolverAnalyticsData> analytics;
-  d.world->getAnalyticsData(analytics);
+  d.world->getAnalyticsData(d.analytics);
   d.state.solver_iterations = 0;
-  for (int i = 0; i < analytics.size(); ++i) {
-    d.state.solver_iterations = std::max(d.state.solver_iterations, analytics[i].m_numIterationsUsed);
+  for (int i = 0; i < d.analytics.size(); ++i) {
+    d.state.solver_iterations =
+        std::max(d.state.solver_iterations, d.analytics[i].m_numIterationsUsed);
   }
   d.stepped = true;
   d.state.time_s += dt;
