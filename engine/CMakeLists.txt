@@ -105,6 +105,13 @@ target_sources(dyret_engine PRIVATE
   store/run_json.cpp
   raster/svg_to_png.cpp
   stats/nonparametric.cpp
+  stats/discriminant.cpp
+  io/campaign_file.cpp
+  campaign/campaign_folder.cpp
+  campaign/campaign_plots.cpp
+  campaign/campaign_report.cpp
+  campaign/campaign_runner.cpp
+  campaign/campaign_status.cpp
   store/reevaluation.cpp
   store/run_comparison.cpp
   store/run_report_builder.cpp

@@ -14,6 +14,8 @@ add_executable(dyret-cli
   mpi_bench.cpp
   robot_emulator_command.cpp
   run_commands.cpp
+  campaign_commands.cpp
+  campaign_output.cpp
   terminal_operator.cpp
   statistics_commands.cpp
   run_plot.cpp

@@ -23,6 +23,7 @@ void registerBenchCommand(CLI::App& app);
 void registerFidelityCommand(CLI::App& app);
 void registerCalibrateCommand(CLI::App& app);
 void registerRunCommands(CLI::App& app);
+void registerCampaignCommands(CLI::App& app);
 void registerStatisticsCommands(CLI::App& app);
 void registerRobotEmulatorCommand(CLI::App& app);
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   dyret::cli::registerFidelityCommand(app);
   dyret::cli::registerCalibrateCommand(app);
   dyret::cli::registerRunCommands(app);
+  dyret::cli::registerCampaignCommands(app);
   dyret::cli::registerStatisticsCommands(app);
   dyret::cli::registerRobotEmulatorCommand(app);
 

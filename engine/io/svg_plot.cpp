@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 #include "engine/core/format.h"
@@ -149,6 +150,121 @@ std::string runPlotSvg(const RunReport& r) {
       << "' font-size='12' text-anchor='middle' fill='#555'>" << escape(r.path) << ": "
       << r.evaluations.size() << " evaluations, final hypervolume "
       << formatFixed(r.final_hypervolume, 4) << "</text>\n";
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+namespace {
+
+const char* const kSeriesColours[] = {"#2060c0", "#d02020", "#20a040", "#e08000", "#8040c0",
+                                      "#00a0a0", "#a06020", "#c04080", "#606060", "#80a000"};
+
+}  // namespace
+
+std::string linePlotSvg(const LinePlot& plot) {
+  std::ostringstream svg;
+  const double w = 900, h = 520;
+  svg << "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='"
+      << w << "' height='" << h << "' viewBox='0 0 " << w << " " << h
+      << "' font-family='sans-serif'>\n";
+  svg << "<rect x='0' y='0' width='" << w << "' height='" << h << "' fill='#fafafa'/>\n";
+  const auto xOf = [&plot](double v) { return plot.log_x ? std::log2(std::max(v, 1e-12)) : v; };
+  Panel panel{100, 50, 560, 400, {}, {}};
+  bool first = true;
+  const auto fit = [&](double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      return;
+    }
+    if (first) {
+      panel.ax = {x, x};
+      panel.ay = {y, y};
+      first = false;
+    }
+    panel.ax.fit(x);
+    panel.ay.fit(y);
+  };
+  for (const auto& s : plot.series) {
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      fit(xOf(s.x[i]), s.y[i]);
+      if (i < s.lo.size() && i < s.hi.size()) {
+        fit(xOf(s.x[i]), s.lo[i]);
+        fit(xOf(s.x[i]), s.hi[i]);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < plot.y_tick_names.size(); ++k) {
+    fit(panel.ax.lo, double(k));
+  }
+  for (std::size_t k = 0; k < plot.x_tick_names.size(); ++k) {
+    fit(double(k), panel.ay.lo);
+  }
+  panel.ax.pad();
+  panel.ay.pad();
+  frame(svg, panel, plot.title, plot.x_label + (plot.log_x ? " (log scale)" : ""), plot.y_label);
+  if (plot.log_x) {
+    // The frame's ticks are in log2 units: name them by their values instead.
+    svg << "<rect x='" << panel.x << "' y='" << panel.y + panel.height + 2 << "' width='"
+        << panel.width << "' height='18' fill='#fafafa'/>\n";
+    for (int e = static_cast<int>(std::ceil(panel.ax.lo)); e <= panel.ax.hi; ++e) {
+      svg << "<text x='" << panel.px(e) << "' y='" << panel.y + panel.height + 16
+          << "' font-size='11' text-anchor='middle'>" << formatNumber(std::exp2(e)) << "</text>\n";
+    }
+  }
+  if (!plot.x_tick_names.empty()) {
+    svg << "<rect x='" << panel.x - 30 << "' y='" << panel.y + panel.height + 2 << "' width='"
+        << panel.width + 60 << "' height='18' fill='#fafafa'/>\n";
+    for (std::size_t k = 0; k < plot.x_tick_names.size(); ++k) {
+      svg << "<text x='" << panel.px(double(k)) << "' y='" << panel.y + panel.height + 16
+          << "' font-size='10' text-anchor='middle'>" << escape(plot.x_tick_names[k])
+          << "</text>\n";
+    }
+  }
+  if (!plot.y_tick_names.empty()) {
+    svg << "<rect x='" << panel.x - 90 << "' y='" << panel.y - 4 << "' width='88' height='"
+        << panel.height + 8 << "' fill='#fafafa'/>\n";
+    for (std::size_t k = 0; k < plot.y_tick_names.size(); ++k) {
+      svg << "<text x='" << panel.x - 6 << "' y='" << panel.py(double(k)) + 4
+          << "' font-size='11' text-anchor='end'>" << escape(plot.y_tick_names[k]) << "</text>\n";
+    }
+  }
+  for (std::size_t k = 0; k < plot.series.size(); ++k) {
+    const PlotSeries& s = plot.series[k];
+    const char* colour = kSeriesColours[k % std::size(kSeriesColours)];
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    if (s.lo.size() >= n && s.hi.size() >= n && n > 0) {
+      std::string band;
+      for (std::size_t i = 0; i < n; ++i) {
+        band +=
+            formatFixed(panel.px(xOf(s.x[i])), 2) + "," + formatFixed(panel.py(s.hi[i]), 2) + " ";
+      }
+      for (std::size_t i = n; i-- > 0;) {
+        band +=
+            formatFixed(panel.px(xOf(s.x[i])), 2) + "," + formatFixed(panel.py(s.lo[i]), 2) + " ";
+      }
+      svg << "<polygon points='" << band << "' fill='" << colour
+          << "' fill-opacity='0.18' stroke='none'/>\n";
+    }
+    if (!plot.markers_only) {
+      std::string points;
+      for (std::size_t i = 0; i < n; ++i) {
+        points +=
+            formatFixed(panel.px(xOf(s.x[i])), 2) + "," + formatFixed(panel.py(s.y[i]), 2) + " ";
+      }
+      svg << "<polyline points='" << points << "' fill='none' stroke='" << colour
+          << "' stroke-width='2'/>\n";
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      svg << "<circle cx='" << panel.px(xOf(s.x[i])) << "' cy='" << panel.py(s.y[i]) << "' r='"
+          << (plot.markers_only ? 3.5 : 2.5) << "' fill='" << colour
+          << (plot.markers_only ? "' fill-opacity='0.6" : "") << "'/>\n";
+    }
+    // Legend, right of the panel.
+    const double ly = panel.y + 14 + 20 * double(k);
+    svg << "<rect x='" << panel.x + panel.width + 20 << "' y='" << ly - 9
+        << "' width='14' height='10' fill='" << colour << "'/>\n";
+    svg << "<text x='" << panel.x + panel.width + 40 << "' y='" << ly << "' font-size='12'>"
+        << escape(s.name) << "</text>\n";
+  }
   svg << "</svg>\n";
   return svg.str();
 }

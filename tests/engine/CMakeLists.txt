@@ -72,6 +72,7 @@ dyret_add_gtest(engine_evo_tests SOURCES
   evo/objectives_space_test.cpp)
 
 dyret_add_gtest(engine_stats_tests SOURCES
+  stats/discriminant_test.cpp
   stats/nonparametric_test.cpp)
 
 dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
@@ -81,6 +82,7 @@ dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
   store/run_store_test.cpp
   io/experiment_config_test.cpp
   io/experiment_overrides_test.cpp
+  io/campaign_file_test.cpp
   io/json_reports_test.cpp)
 
 dyret_add_gtest(engine_hw_protocol_tests SOURCES
@@ -106,3 +108,7 @@ add_test(NAME engine_module_order
 # The MPI messages' wire format (no MPI needed).
 dyret_add_gtest(engine_mpi_tests SOURCES
   mpi/evaluation_messages_test.cpp)
+
+# Campaigns of runs: folders, running and resuming at any job count, status and report.
+dyret_add_gtest(engine_campaign_tests SOURCES
+  campaign/campaign_test.cpp)

@@ -29,3 +29,6 @@ if(DYRET_WITH_MPI)
   dyret_add_cli_test(cli_mpi_tests SOURCES mpi_run_test.cpp LIBS SQLite::SQLite3 LABELS slow)
   target_compile_definitions(cli_mpi_tests PRIVATE DYRET_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# Campaigns of runs: run, status, report, bad input; the kill test and a preset are slow.
+dyret_add_cli_test(cli_campaign_tests SOURCES campaign_commands_test.cpp)
+dyret_add_cli_test(cli_campaign_slow_tests SOURCES campaign_commands_slow_test.cpp LABELS slow)

@@ -1,0 +1,10 @@
+# Thesis P5: co-evolution on two carpets of different hardness (lab carpet, soft carpet),
+# three runs each, 8 x 8, on the 2019 robot.
+format: dyret-campaign/1
+name: p5
+base: ../experiments/p5-carpets.yaml
+grid:
+  surface: [lab-carpet, soft-carpet]
+  seed: [1, 2, 3]
+compare:
+  - [surface=lab-carpet, surface=soft-carpet]
