@@ -100,6 +100,29 @@ TEST(CliMpi, TheSameRunInOneProcessAndAtTwoAndThreeRanks) {
   }
 }
 
+// A campaign over MPI: its runs one after another, each run's evaluations on the other ranks;
+// every run file is the one a campaign in one process writes.
+TEST(CliMpi, ACampaignOverMpiWritesTheSameRunsAsOneProcess) {
+  const auto dir = test::scratchDir("cli-mpi-campaign");
+  experiment(dir, 2);
+  std::ofstream(dir / "sweep.yaml") << "format: dyret-campaign/1\nbase: dyret-2.yaml\n"
+                                    << "grid:\n  seed: [4, 5]\n";
+  const std::string sweep = (dir / "sweep.yaml").string();
+  ASSERT_EQ(cli("campaign " + sweep + " --out " + (dir / "one").string() + " --jobs 2").exit_code,
+            0);
+  ASSERT_EQ(shell(mpirun(3) + " campaign " + sweep + " --out " + (dir / "mpi").string() + " --mpi"),
+            0);
+  for (const char* run : {"seed-4", "seed-5"}) {
+    const std::string one = runBits(dir / "one/runs" / (std::string(run) + ".db"));
+    ASSERT_NE(one.find('\n'), std::string::npos);
+    EXPECT_EQ(runBits(dir / "mpi/runs" / (std::string(run) + ".db")), one) << run;
+  }
+  // --jobs with --mpi is refused (the runs go one after another over all ranks).
+  EXPECT_EQ(shell("timeout 60 " + mpirun(2) + " campaign " + sweep + " --out " +
+                  (dir / "jobs").string() + " --mpi --jobs 2"),
+            2);
+}
+
 TEST(CliMpi, AJobKilledWithItsLauncherResumesToTheSameBits) {
   const auto dir = test::scratchDir("cli-mpi-kill");
   const auto config = experiment(dir, 4).string();
