@@ -96,62 +96,55 @@ struct BadCampaign {
   const char* message;  ///< a part of the error
 };
 
-class CampaignFileErrors : public ::testing::TestWithParam<BadCampaign> {};
-
-TEST_P(CampaignFileErrors, NameTheFileLineAndKey) {
-  try {
-    planOf(GetParam().text);
-    FAIL() << "accepted: " << GetParam().text;
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("sweep.yaml"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+TEST(CampaignFile, BadFilesAreRefusedNamingTheFileAndKey) {
+  const std::vector<BadCampaign> table = {
+      BadCampaign{"format: dyret-campaign/2\nbase: b\ngrid: {seed: [1]}\n", "format"},
+      BadCampaign{"format: dyret-campaign/1\ngrid: {seed: [1]}\n", "base"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\n", "grid"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {}\n", "grid"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: []}\n", "grid.seed"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1, 1]}\n", "twice"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: 3}\n", "grid.seed"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: {from: 1, to: 3}}\n", "step"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: {from: 3, to: 1, step: 1}}\n",
+                  "to"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: {from: 0, to: 1e9, step: 1}}\n",
+                  "1000"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\ncolour: red\n", "colour"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {format: [1]}\n", "format"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\nset: {seed: 2}\ngrid: {seed: [1]}\n", "set"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {colour: [1, 2]}\n", "colour"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {population: [4, -1]}\n", "population"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\nreplicate: genes\n",
+                  "replicate"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\nbudgets: [8, 4]\n",
+                  "budgets"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\nbudgets: [0]\n",
+                  "budgets"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {genes: [4, 6]}\n"
+                  "compare: [[genes=4, genes=8]]\n",
+                  "genes=8"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {genes: [4, 6]}\ncompare: [genes=4]\n",
+                  "pair"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {s: [{population: 4}]}\n", "name"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {s: [{name: x}]}\n", "sets no key"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {surface: [a/b, a_b]}\n",
+                  "both be named"},
+      BadCampaign{"format: dyret-campaign/1\nname: ../x\nbase: b\ngrid: {seed: [1]}\n", "name"},
+      BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\ngrid: {seed: [2]}\n",
+                  "grid"},
+      BadCampaign{"\x01\x02", "sweep.yaml"}};
+  for (const BadCampaign& bad : table) {
+    SCOPED_TRACE(bad.text);
+    try {
+      planOf(bad.text);
+      ADD_FAILURE() << "accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("sweep.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(bad.message), std::string::npos) << e.what();
+    }
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(
-    Table, CampaignFileErrors,
-    ::testing::Values(
-        BadCampaign{"format: dyret-campaign/2\nbase: b\ngrid: {seed: [1]}\n", "format"},
-        BadCampaign{"format: dyret-campaign/1\ngrid: {seed: [1]}\n", "base"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\n", "grid"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {}\n", "grid"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: []}\n", "grid.seed"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1, 1]}\n", "twice"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: 3}\n", "grid.seed"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: {from: 1, to: 3}}\n", "step"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: {from: 3, to: 1, step: 1}}\n",
-                    "to"},
-        BadCampaign{
-            "format: dyret-campaign/1\nbase: b\ngrid: {seed: {from: 0, to: 1e9, step: 1}}\n",
-            "1000"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\ncolour: red\n",
-                    "colour"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {format: [1]}\n", "format"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\nset: {seed: 2}\ngrid: {seed: [1]}\n",
-                    "set"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {colour: [1, 2]}\n", "colour"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {population: [4, -1]}\n",
-                    "population"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\nreplicate: genes\n",
-                    "replicate"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\nbudgets: [8, 4]\n",
-                    "budgets"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\nbudgets: [0]\n",
-                    "budgets"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {genes: [4, 6]}\n"
-                    "compare: [[genes=4, genes=8]]\n",
-                    "genes=8"},
-        BadCampaign{
-            "format: dyret-campaign/1\nbase: b\ngrid: {genes: [4, 6]}\ncompare: [genes=4]\n",
-            "pair"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {s: [{population: 4}]}\n", "name"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {s: [{name: x}]}\n", "sets no key"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {surface: [a/b, a_b]}\n",
-                    "both be named"},
-        BadCampaign{"format: dyret-campaign/1\nname: ../x\nbase: b\ngrid: {seed: [1]}\n", "name"},
-        BadCampaign{"format: dyret-campaign/1\nbase: b\ngrid: {seed: [1]}\ngrid: {seed: [2]}\n",
-                    "grid"},
-        BadCampaign{"\x01\x02", "sweep.yaml"}));
 
 TEST(CampaignFile, DamagedFilesAreRefusedWithAConfigErrorNeverACrash) {
   const std::string good =
