@@ -109,6 +109,7 @@ target_sources(dyret_engine PRIVATE
   io/campaign_file.cpp
   campaign/campaign_folder.cpp
   campaign/campaign_plots.cpp
+  campaign/campaign_reevaluation.cpp
   campaign/campaign_report.cpp
   campaign/campaign_runner.cpp
   campaign/campaign_status.cpp

@@ -37,6 +37,17 @@ class CampaignProgress {
       started_ = true;
     }
     using Kind = CampaignEvent::Kind;
+    if (e.kind == Kind::kReevaluated) {
+      ++walks_;
+      if (now - last_ < std::chrono::milliseconds(200)) {
+        return;
+      }
+      last_ = now;
+      std::fprintf(stderr, "\r%-100s\rre-evaluation: %d walks, last %s %s ", "", walks_,
+                   e.run.c_str(), e.detail.c_str());
+      std::fflush(stderr);
+      return;
+    }
     if (e.kind != Kind::kProgress) {
       const char* what = e.kind == Kind::kStarted           ? "started"
                          : e.kind == Kind::kResumed         ? "resumed"
@@ -76,6 +87,7 @@ class CampaignProgress {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_;
   std::int64_t first_{0};
+  int walks_{0};
 };
 
 void writeText(const std::filesystem::path& path, const std::string& text) {

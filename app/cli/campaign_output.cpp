@@ -141,6 +141,33 @@ void printCampaignReport(const CampaignReport& report) {
       std::printf("\n");
     }
   }
+  for (const auto& r : report.reevaluations) {
+    std::printf("\nre-evaluation of %s: median per condition (walks)\n", r.group.c_str());
+    for (const auto& ind : r.individuals) {
+      std::printf("  %s individual %lld, evolved", ind.run.c_str(), static_cast<long long>(ind.id));
+      for (std::size_t k = 0; k < r.objectives.size(); ++k) {
+        std::printf(" %s %s", r.objectives[k].c_str(), formatFixed(ind.evolved[k], 3).c_str());
+      }
+      std::printf("\n");
+      for (std::size_t c = 0; c < r.conditions.size(); ++c) {
+        std::printf("    %-12s", r.conditions[c].c_str());
+        for (std::size_t k = 0; k < r.objectives.size(); ++k) {
+          const auto& samples = ind.samples[c][k];
+          std::printf(" %s %s (%zu)", r.objectives[k].c_str(),
+                      samples.empty() ? "-" : formatFixed(summarize(samples).median, 3).c_str(),
+                      samples.size());
+        }
+        std::printf("\n");
+      }
+    }
+    for (const auto& c : r.comparisons) {
+      std::printf("  %s %lld %-18s %s vs %s: p %s, p (Holm) %s, Cliff's delta %s%s\n",
+                  c.run.c_str(), static_cast<long long>(c.individual), c.objective.c_str(),
+                  c.a.c_str(), c.b.c_str(), formatFixed(c.test.p_value, 4).c_str(),
+                  formatFixed(c.p_holm, 4).c_str(), formatFixed(c.cliffs_delta, 3).c_str(),
+                  c.p_holm < 0.05 ? "  *" : "");
+    }
+  }
   if (!report.notes.empty()) {
     std::printf("\n");
     for (const auto& note : report.notes) {
@@ -209,6 +236,40 @@ std::string campaignReportJson(const CampaignReport& report) {
     }
     json["comparisons"].push_back(
         {{"a", c.a}, {"b", c.b}, {"tests", tests}, {"discriminants", discriminants}});
+  }
+  json["reevaluations"] = Json::array();
+  for (const auto& r : report.reevaluations) {
+    Json individuals = Json::array();
+    for (const auto& ind : r.individuals) {
+      Json conditions = Json::object();
+      for (std::size_t c = 0; c < r.conditions.size(); ++c) {
+        Json samples = Json::object();
+        for (std::size_t k = 0; k < r.objectives.size(); ++k) {
+          samples[r.objectives[k]] = ind.samples[c][k];
+        }
+        conditions[r.conditions[c]] = samples;
+      }
+      individuals.push_back(
+          {{"run", ind.run}, {"id", ind.id}, {"evolved", ind.evolved}, {"samples", conditions}});
+    }
+    Json tests = Json::array();
+    for (const auto& c : r.comparisons) {
+      tests.push_back({{"run", c.run},
+                       {"individual", c.individual},
+                       {"objective", c.objective},
+                       {"a", c.a},
+                       {"b", c.b},
+                       {"u", c.test.u},
+                       {"p", c.test.p_value},
+                       {"p_holm", c.p_holm},
+                       {"cliffs_delta", c.cliffs_delta}});
+    }
+    json["reevaluations"].push_back({{"group", r.group},
+                                     {"objectives", r.objectives},
+                                     {"conditions", r.conditions},
+                                     {"walks_missing", r.walks_missing},
+                                     {"individuals", individuals},
+                                     {"tests", tests}});
   }
   json["notes"] = report.notes;
   return json.dump(2);

@@ -317,6 +317,18 @@ CampaignReport buildCampaignReport(const CampaignFolder& folder) {
       report.notes.push_back(std::string("compare ") + a + " with " + b + ": " + e.what());
     }
   }
+  if (folder.plan.spec.reevaluation) {
+    report.reevaluations = readReevaluations(folder);
+    if (report.reevaluations.empty()) {
+      report.notes.push_back("the re-evaluation waits for the runs to finish");
+    }
+    for (const auto& r : report.reevaluations) {
+      if (r.walks_missing > 0) {
+        report.notes.push_back("the re-evaluation of " + r.group + " misses " +
+                               std::to_string(r.walks_missing) + " walks (run the campaign again)");
+      }
+    }
+  }
   return report;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/campaign/campaign_folder.h"
+#include "engine/campaign/campaign_reevaluation.h"
 #include "engine/stats/discriminant.h"
 #include "engine/store/run_comparison.h"
 
@@ -66,7 +67,8 @@ struct CampaignReport {
   std::vector<CampaignGroup> groups;  ///< in grid order
   std::vector<BudgetRanking> budgets;
   std::vector<GroupComparison> comparisons;
-  std::vector<std::string> notes;  ///< what could not be reported and why
+  std::vector<GroupReevaluation> reevaluations;  ///< the campaign's re-evaluation, if it has one
+  std::vector<std::string> notes;                ///< what could not be reported and why
 };
 
 /// Reads every run file of a campaign (finished or not) into the report.

@@ -3,6 +3,7 @@
 #include <mutex>
 #include <thread>
 
+#include "engine/campaign/campaign_reevaluation.h"
 #include "engine/core/error.h"
 #include "engine/io/experiment_config.h"
 #include "engine/store/run_report_builder.h"
@@ -163,7 +164,32 @@ CampaignOutcome runCampaign(const CampaignFolder& folder, const CampaignRunOptio
   for (auto& thread : threads) {
     thread.join();
   }
-  return jobs.outcome();
+  CampaignOutcome outcome = jobs.outcome();
+  outcome.reevaluated = !folder.plan.spec.reevaluation;
+  if (outcome.stopped || outcome.finished < outcome.total || outcome.reevaluated) {
+    return outcome;
+  }
+  std::mutex events;
+  try {
+    outcome.reevaluated = runReevaluations(
+        folder, options.jobs, options.stop,
+        [&](const std::string& run, std::int64_t individual, const std::string& condition) {
+          std::lock_guard lock(events);
+          if (options.on_event) {
+            CampaignEvent event;
+            event.kind = CampaignEvent::Kind::kReevaluated;
+            event.run = run;
+            event.detail = "individual " + std::to_string(individual) + ", " + condition;
+            event.runs_finished = outcome.finished;
+            event.runs_total = outcome.total;
+            options.on_event(event);
+          }
+        });
+    outcome.stopped = !outcome.reevaluated;
+  } catch (const std::exception& e) {
+    outcome.failures.push_back(std::string("re-evaluation: ") + e.what());
+  }
+  return outcome;
 }
 
 }  // namespace dyret

@@ -13,7 +13,16 @@ namespace dyret {
 
 /// What happened to one run of a campaign, or how far the campaign is.
 struct CampaignEvent {
-  enum class Kind { kStarted, kResumed, kAlreadyFinished, kFinished, kStopped, kFailed, kProgress };
+  enum class Kind {
+    kStarted,
+    kResumed,
+    kAlreadyFinished,
+    kFinished,
+    kStopped,
+    kFailed,
+    kProgress,
+    kReevaluated  ///< one walk of the re-evaluation (detail: "individual N, CONDITION")
+  };
   Kind kind{Kind::kProgress};
   std::string run;     ///< the run's name (empty for kProgress)
   std::string detail;  ///< why it stopped or failed
@@ -38,12 +47,14 @@ struct CampaignOutcome {
   int total{0};
   bool stopped{false};
   std::vector<std::string> failures;  ///< "NAME: reason", in grid order
+  bool reevaluated{false};            ///< the campaign's re-evaluation is complete (or it has none)
 };
 
 /// Runs every unfinished run of the campaign: a run not started is started, a stopped or killed
 /// one is resumed, a finished one is left as it is. `jobs` runs go at once; a run that fails
 /// (a damaged file, a run file of another config) is reported and the others go on. Every run is
-/// its own config's run, so the results do not depend on `jobs`.
+/// its own config's run, so the results do not depend on `jobs`. When every run is finished, the
+/// campaign's re-evaluation (if any) makes the walks it has not made yet.
 CampaignOutcome runCampaign(const CampaignFolder& folder, const CampaignRunOptions& options);
 
 }  // namespace dyret

@@ -8,8 +8,10 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
+#include "engine/eval/protocol.h"
 #include "engine/io/experiment_config.h"
 #include "engine/io/strict_yaml.h"
+#include "engine/io/surface_file.h"
 
 namespace dyret {
 
@@ -176,12 +178,70 @@ std::string applyOverrides(YAML::Node base, const std::vector<ConfigOverride>& o
   return std::string(out.c_str()) + "\n";
 }
 
+CampaignReevaluation readReevaluation(const YAML::Node& node, const std::string& source) {
+  MapReader map(node, "reevaluate", source);
+  map.allowOnly({"groups", "individuals", "times", "conditions"});
+  CampaignReevaluation out;
+  if (const YAML::Node groups = map.optional("groups"); groups.IsDefined()) {
+    if (!groups.IsSequence() || groups.size() == 0) {
+      io_detail::failAt(source, groups, "reevaluate.groups", "expected a list of group names");
+    }
+    for (const auto& group : groups) {
+      out.groups.push_back(io_detail::readString(group, "reevaluate.groups", source));
+    }
+  }
+  if (map.has("individuals")) {
+    out.individuals = static_cast<int>(map.integer("individuals"));
+    if (out.individuals < 1 || out.individuals > 100) {
+      map.fail("individuals", "1..100 per group");
+    }
+  }
+  if (map.has("times")) {
+    out.times = static_cast<int>(map.integer("times"));
+    if (out.times < 1 || out.times > 1000) {
+      map.fail("times", "1..1000 walks");
+    }
+  }
+  const YAML::Node conditions = map.require("conditions");
+  if (!conditions.IsSequence() || conditions.size() == 0 || conditions.size() > 20) {
+    io_detail::failAt(source, conditions, "reevaluate.conditions",
+                      "expected a list of 1..20 conditions {name, voltage, surface, protocol}");
+  }
+  std::set<std::string> names;
+  for (const auto& entry : conditions) {
+    MapReader c(entry, "reevaluate.conditions", source);
+    c.allowOnly({"name", "voltage", "surface", "protocol"});
+    ReevaluationCondition condition;
+    condition.name = c.string("name");
+    if (!isFileName(condition.name) || !names.insert(condition.name).second) {
+      c.fail("name", "a name of its own: letters, digits, '.', '-', '+' or '_'");
+    }
+    condition.voltage_v = c.optionalNumber("voltage");
+    if (condition.voltage_v && !(*condition.voltage_v >= 10.0 && *condition.voltage_v <= 16.0)) {
+      c.fail("voltage", "10..16 V");
+    }
+    condition.surface = c.optionalString("surface").value_or("");
+    if (!condition.surface.empty()) {
+      resolveSurface(condition.surface, source + ": reevaluate.conditions.surface");
+    }
+    condition.protocol = c.optionalString("protocol").value_or("");
+    if (!condition.protocol.empty() && !findProtocol(condition.protocol)) {
+      c.fail("protocol", "p1, p3, p4 or final");
+    }
+    c.finish();
+    out.conditions.push_back(std::move(condition));
+  }
+  map.finish();
+  return out;
+}
+
 }  // namespace
 
 CampaignSpec parseCampaignSpec(const std::string& text, const std::string& source) {
   const YAML::Node root = io_detail::loadDocument(text, source);
   MapReader top(root, "", source);
-  top.allowOnly({"format", "name", "base", "set", "grid", "replicate", "budgets", "compare"});
+  top.allowOnly(
+      {"format", "name", "base", "set", "grid", "replicate", "budgets", "compare", "reevaluate"});
   const std::string format = top.string("format");
   if (format != kCampaignFormatVersion) {
     top.fail("format",
@@ -278,6 +338,9 @@ CampaignSpec parseCampaignSpec(const std::string& text, const std::string& sourc
       spec.compare.emplace_back(pair[0].Scalar(), pair[1].Scalar());
     }
   }
+  if (const YAML::Node reevaluate = top.optional("reevaluate"); reevaluate.IsDefined()) {
+    spec.reevaluation = readReevaluation(reevaluate, source);
+  }
   top.finish();
   return spec;
 }
@@ -327,6 +390,13 @@ CampaignPlan expandCampaign(const CampaignSpec& spec, const std::string& base_te
         throw ConfigError(source + ": compare: no group is named " + excerpt(name) +
                           " (the groups are " + plan.groups.front() +
                           (plan.groups.size() > 1 ? ", ..." : "") + ")");
+      }
+    }
+  }
+  if (spec.reevaluation) {
+    for (const auto& name : spec.reevaluation->groups) {
+      if (!groups.count(name)) {
+        throw ConfigError(source + ": reevaluate.groups: no group is named " + excerpt(name));
       }
     }
   }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,23 @@ struct CampaignAxis {
   std::vector<std::vector<ConfigOverride>> settings;
 };
 
+/// Where the chosen individuals walk again: any of voltage, surface and protocol (else the run's).
+struct ReevaluationCondition {
+  std::string name;  ///< "12V"
+  std::optional<double> voltage_v;
+  std::string surface;   ///< a preset name or surface file; empty: the run's
+  std::string protocol;  ///< empty: the run's
+};
+
+/// After the runs: individuals of the final populations walk again, N times in each condition
+/// (P3: five individuals of the 14.8 V runs, 10 times at both voltages).
+struct CampaignReevaluation {
+  std::vector<std::string> groups;  ///< whose runs' individuals (empty: every group)
+  int individuals{5};               ///< per group, spread along the front of its final populations
+  int times{10};
+  std::vector<ReevaluationCondition> conditions;
+};
+
 /// A campaign file (`format: dyret-campaign/1`) as written.
 struct CampaignSpec {
   std::string name;
@@ -33,6 +51,7 @@ struct CampaignSpec {
   std::string replicate{"seed"};    ///< the axis whose runs are repeats of one group
   std::vector<long long> budgets;   ///< evaluation budgets the report ranks the groups at
   std::vector<std::pair<std::string, std::string>> compare;  ///< pairs of group names
+  std::optional<CampaignReevaluation> reevaluation;
 };
 
 /// Reads a campaign file.

@@ -51,7 +51,8 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
     result.calibration = calibration;
   }
   const auto& voltage = environmentField("voltage_v");
-  if (!(result.environment.voltage_v >= voltage.min && result.environment.voltage_v <= voltage.max)) {
+  if (!(result.environment.voltage_v >= voltage.min &&
+        result.environment.voltage_v <= voltage.max)) {
     throw ConfigError("--voltage: " + formatNumber(result.environment.voltage_v) + " is outside [" +
                       formatNumber(voltage.min) + ", " + formatNumber(voltage.max) + "] " +
                       voltage.unit);
@@ -64,8 +65,9 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
   result.objectives = config.resolvedObjectives();
   const RobotModel model = loadRobotModel(config.robot.urdfPath());
   const Candidate candidate = config.genome.decode(individual->genes);
-  const std::string environment = environmentJson(result.environment, result.protocol);
-  for (int i = 0; i < request.times; ++i) {
+  result.environment_json = environmentJson(result.environment, result.protocol);
+  const std::string& environment = result.environment_json;
+  for (int i = request.first; i < request.first + request.times; ++i) {
     const EvaluationResult walked =
         evaluateInSimulation(model, candidate, *protocol, result.environment,
                              1000003ULL * (i + 1) + static_cast<std::uint64_t>(request.individual));

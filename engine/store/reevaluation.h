@@ -17,10 +17,13 @@ namespace dyret {
 struct ReevaluationRequest {
   std::int64_t individual{0};
   int times{10};
-  std::optional<Surface> surface;    ///< the run's when empty
-  std::optional<double> voltage_v;   ///< the run's when empty
-  std::string protocol;              ///< the run's when empty
-  bool deterministic{false};         ///< no evaluation noise (the run's own setting otherwise)
+  /// The index of the first evaluation: evaluations first ... first + times - 1 are made, with
+  /// the noise seeds of their indices, so a re-evaluation done in parts has the samples of one.
+  int first{0};
+  std::optional<Surface> surface;   ///< the run's when empty
+  std::optional<double> voltage_v;  ///< the run's when empty
+  std::string protocol;             ///< the run's when empty
+  bool deterministic{false};        ///< no evaluation noise (the run's own setting otherwise)
   std::optional<Calibration> calibration;  ///< the run's when empty
 };
 
@@ -28,6 +31,7 @@ struct Reevaluation {
   EvaluationEnvironment environment;
   std::optional<Calibration> calibration;  ///< the one walked with, if any
   std::string protocol;
+  std::string environment_json;  ///< as each sample records it (environment and protocol)
   std::vector<ObjectiveSpec> objectives;
   std::vector<EvaluationOutcome> outcomes;  ///< one per evaluation, as any DyRET backend reports
   /// The objective values per objective, over the evaluations.

@@ -10,3 +10,12 @@ grid:
   seed: [1, 2, 3]
 compare:
   - [voltage=14.8, voltage=12]
+# Then five individuals of the 14.8 V runs (spread along their front) walk 10 times at both
+# voltages.
+reevaluate:
+  groups: [voltage=14.8]
+  individuals: 5
+  times: 10
+  conditions:
+    - {name: 14.8V, voltage: 14.8}
+    - {name: 12V, voltage: 12}

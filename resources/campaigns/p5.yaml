@@ -8,3 +8,11 @@ grid:
   seed: [1, 2, 3]
 compare:
   - [surface=lab-carpet, surface=soft-carpet]
+# Then the evolved individuals (five per carpet, spread along the front) walk 10 times on two
+# other surfaces, to test how they generalise.
+reevaluate:
+  individuals: 5
+  times: 10
+  conditions:
+    - {name: concrete, surface: concrete}
+    - {name: sand, surface: sand}

@@ -111,4 +111,5 @@ dyret_add_gtest(engine_mpi_tests SOURCES
 
 # Campaigns of runs: folders, running and resuming at any job count, status and report.
 dyret_add_gtest(engine_campaign_tests SOURCES
-  campaign/campaign_test.cpp)
+  campaign/campaign_test.cpp
+  campaign/campaign_reevaluation_test.cpp)

@@ -72,6 +72,14 @@ TEST(CliCampaign, TheP3QuickPresetRunsAndItsReportComparesTheVoltages) {
   EXPECT_EQ(d["morphology"]["weights"].size(), 2U);  // femur and tibia
   EXPECT_EQ(d["control"]["weights"].size(), 8U);
   EXPECT_EQ(json["comparisons"][0]["tests"][0]["name"], "speed");
+  // Then two individuals of the 14.8 V runs walked 3 times at both voltages.
+  ASSERT_EQ(json["reevaluations"].size(), 1U);
+  const auto& r = json["reevaluations"][0];
+  EXPECT_EQ(r["group"], "voltage=14.8");
+  EXPECT_EQ(r["walks_missing"], 0);
+  ASSERT_EQ(r["individuals"].size(), 2U);
+  EXPECT_EQ(r["individuals"][0]["samples"]["12V"]["speed"].size(), 3U);
+  EXPECT_EQ(r["tests"].size(), 4U);  // 2 individuals x 2 objectives, 14.8 V against 12 V
 }
 
 }  // namespace
