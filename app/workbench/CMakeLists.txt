@@ -1,4 +1,9 @@
 add_library(dyret_workbench_app STATIC
+  campaign_dock.cpp
+  campaign_dock.h
+  campaign_reader.cpp
+  campaign_reader.h
+  campaign_snapshot.h
   evolution_dock.cpp
   evolution_dock.h
   evolution_worker.cpp
@@ -29,7 +34,7 @@ add_library(dyret_workbench_app STATIC
 )
 dyret_configure_target(dyret_workbench_app)
 set_target_properties(dyret_workbench_app PROPERTIES AUTOMOC ON)
-target_link_libraries(dyret_workbench_app PUBLIC dyret::widgets dyret::engine Qt5::Widgets)
+target_link_libraries(dyret_workbench_app PUBLIC dyret::widgets dyret::engine Qt5::Widgets Qt5::Svg)
 target_compile_definitions(dyret_workbench_app PUBLIC DYRET_VERSION="${PROJECT_VERSION}")
 
 add_executable(dyret-workbench main.cpp)

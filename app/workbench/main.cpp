@@ -12,6 +12,7 @@
 #include "app/workbench/responsiveness_benchmark.h"
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
+#include "engine/campaign/campaign_folder.h"
 #include "engine/io/calibration_file.h"
 #include "engine/io/robot_revision_file.h"
 
@@ -47,6 +48,10 @@ int main(int argc, char** argv) {
   QCommandLineOption open_option("open", "Open a run file (it refreshes while a CLI writes it).",
                                  "RUN.db");
   parser.addOption(open_option);
+  QCommandLineOption campaign_option(
+      "campaign", "Open a campaign folder (from dyret-cli campaign; it refreshes while it runs).",
+      "DIR");
+  parser.addOption(campaign_option);
   QCommandLineOption measure_option(
       "measure-responsiveness",
       "Benchmark: evolve an experiment beside the window for N seconds while measuring "
@@ -155,6 +160,15 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(open_option)) {
     window.openRun(parser.value(open_option));
+  }
+  if (parser.isSet(campaign_option)) {
+    try {
+      dyret::openCampaignFolder(parser.value(campaign_option).toStdString());
+    } catch (const dyret::Error& e) {
+      std::cerr << "dyret-workbench: --campaign: " << e.what() << "\n";
+      return 2;
+    }
+    window.openCampaign(parser.value(campaign_option));
   }
   window.show();
   if (parser.isSet(screenshot_option)) {

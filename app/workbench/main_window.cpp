@@ -15,6 +15,7 @@
 #include <QTimer>
 #include <QToolBar>
 
+#include "app/workbench/campaign_dock.h"
 #include "app/workbench/evolution_dock.h"
 #include "app/workbench/editor_edit_command.h"
 #include "app/workbench/robot_dock.h"
@@ -85,6 +86,13 @@ MainWindow::MainWindow(const QString& urdf_path, const RobotRevision& robot, QWi
         QFileDialog::getOpenFileName(this, tr("Open run"), QString(), tr("Runs (*.db)"));
     if (!path.isEmpty()) {
       openRun(path);
+    }
+  });
+  QAction* open_campaign = file_menu->addAction(tr("Open &campaign..."));
+  connect(open_campaign, &QAction::triggered, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open campaign folder"));
+    if (!dir.isEmpty()) {
+      openCampaign(dir);
     }
   });
   QAction* save_gait = file_menu->addAction(tr("&Export gait..."));
@@ -309,7 +317,18 @@ void MainWindow::buildDocks() {
   auto* supervisor_dock =
       dock(tr("Robot supervisor"), robot_supervisor_, Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(evolution_dock, supervisor_dock);
+  campaign_ = new CampaignDock;
+  campaign_dock_ = dock(tr("Campaign"), campaign_, Qt::BottomDockWidgetArea, false);
+  tabifyDockWidget(evolution_dock, campaign_dock_);
+  evolution_dock_ = evolution_dock;
   evolution_dock->raise();
+  connect(campaign_, &CampaignDock::openRunRequested, this, [this](const QString& path) {
+    openRun(path);
+    evolution_dock_->show();
+    evolution_dock_->raise();
+  });
+  connect(campaign_, &CampaignDock::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
   connect(robot_supervisor_, &RobotDock::runningChanged, this, [this, supervisor_dock](bool on) {
     evolution_->setRobotRunActive(on);
     if (on) {
@@ -563,6 +582,13 @@ void MainWindow::rememberRun(const QString& path) {
   runs.prepend(path);
   settings.setValue("recent/runs", QStringList(runs.mid(0, 8)));
   updateRecentRuns();
+}
+
+void MainWindow::openCampaign(const QString& dir) {
+  campaign_->openCampaign(dir);
+  campaign_dock_->show();
+  campaign_dock_->raise();
+  statusBar()->showMessage(tr("Campaign %1").arg(dir));
 }
 
 void MainWindow::openRun(const QString& path) {

@@ -15,6 +15,7 @@
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QDoubleSpinBox;
 class QUndoStack;
 class QMenu;
@@ -28,6 +29,7 @@ class MorphologyPanel;
 class FeasibilityPanel;
 class SplineEditor;
 class EvolutionDock;
+class CampaignDock;
 class RobotDock;
 class SimulationWorker;
 struct GaitFile;
@@ -52,9 +54,13 @@ class MainWindow : public QMainWindow {
   SplineEditor* splineEditor() const { return spline_; }
   QUndoStack* undoStack() const { return undo_; }
   EvolutionDock* evolutionDock() const { return evolution_; }
+  CampaignDock* campaignDock() const { return campaign_; }
   RobotDock* robotDock() const { return robot_supervisor_; }
   /// Shows a run file in the evolution dock (and keeps refreshing it).
   void openRun(const QString& path);
+  /// Shows a campaign folder (made by `dyret-cli campaign`) in the campaign dock; double-clicking
+  /// one of its runs opens that run in the evolution dock.
+  void openCampaign(const QString& dir);
   /// Writes what the editor shows as a gait file (by the extension: .yaml, .json, .ros.yaml):
   /// an unedited individual of a run with its provenance, as `dyret-cli export` writes it.
   bool exportGait(const QString& path);
@@ -106,6 +112,9 @@ class MainWindow : public QMainWindow {
   FeasibilityPanel* feasibility_{nullptr};
   SplineEditor* spline_{nullptr};
   EvolutionDock* evolution_{nullptr};
+  CampaignDock* campaign_{nullptr};
+  QDockWidget* campaign_dock_{nullptr};
+  QDockWidget* evolution_dock_{nullptr};
   RobotDock* robot_supervisor_{nullptr};
   bool showing_robot_{false};
   QMenu* recent_menu_{nullptr};

@@ -10,6 +10,7 @@ void registerWorkbenchMetaTypes() {
   qRegisterMetaType<Surface>();
   qRegisterMetaType<PlotData>();
   qRegisterMetaType<RunFileSummary>();
+  qRegisterMetaType<CampaignSnapshot>();
 }
 
 }  // namespace dyret

@@ -5,6 +5,7 @@
 // registerWorkbenchMetaTypes(), called by the main window and by each dock that has a worker).
 #include <QMetaType>
 
+#include "app/workbench/campaign_snapshot.h"
 #include "app/workbench/run_file_summary.h"
 #include "engine/eval/live_readout.h"
 #include "engine/gait/gait_params.h"
@@ -20,6 +21,7 @@ Q_DECLARE_METATYPE(dyret::Morphology)
 Q_DECLARE_METATYPE(dyret::Surface)
 Q_DECLARE_METATYPE(dyret::PlotData)
 Q_DECLARE_METATYPE(dyret::RunFileSummary)
+Q_DECLARE_METATYPE(dyret::CampaignSnapshot)
 
 namespace dyret {
 /// Registers every type above (idempotent).

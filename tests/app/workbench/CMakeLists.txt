@@ -2,6 +2,7 @@ dyret_add_qtest(main_window_test SOURCES main_window_test.cpp LIBS dyret_workben
 dyret_add_qtest(new_run_dialog_test SOURCES new_run_dialog_test.cpp LIBS dyret_workbench_app)
 dyret_add_qtest(evolution_dock_test SOURCES evolution_dock_test.cpp LIBS dyret_workbench_app SQLite::SQLite3)
 dyret_add_qtest(robot_dock_test SOURCES robot_dock_test.cpp LIBS dyret_workbench_app)
+dyret_add_qtest(campaign_dock_test SOURCES campaign_dock_test.cpp LIBS dyret_workbench_app)
 
 # The real executable starts, shows the bundled robot and closes by itself with exit code 0.
 add_test(NAME workbench_starts_and_quits
@@ -28,3 +29,8 @@ add_test(NAME workbench_rejects_a_calibration_of_another_robot
          COMMAND sh -c "f=\"$(mktemp)\"; printf 'format: dyret-calibration/1\\nrobot: dyret-2019\\n' > \"$f\"; out=$(\"$1\" --robot dyret-2018 --calibration \"$f\" --screenshot x.png 2>&1); rc=$?; rm -f \"$f\"; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q 'fitted on dyret-2019, not on dyret-2018'"
                  sh $<TARGET_FILE:dyret-workbench>)
 set_tests_properties(workbench_rejects_a_calibration_of_another_robot PROPERTIES TIMEOUT 60)
+# A folder that is no campaign: exit code 2 and a message that names it.
+add_test(NAME workbench_rejects_a_folder_that_is_no_campaign
+         COMMAND sh -c "out=$(\"$1\" --campaign /nonexistent --screenshot x.png 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -- '--campaign: /nonexistent: no such campaign folder'"
+                 sh $<TARGET_FILE:dyret-workbench>)
+set_tests_properties(workbench_rejects_a_folder_that_is_no_campaign PROPERTIES TIMEOUT 60)

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <QByteArray>
+#include <QString>
+#include <QVector>
+#include <utility>
+
+namespace dyret {
+
+/// A campaign folder as the campaign dock shows it (read on the reader's thread).
+struct CampaignSnapshot {
+  struct Run {
+    QString name;
+    QString group;
+    QString state;  ///< "finished", "unfinished", "not started", "unreadable"
+    qint64 evaluations{0};
+    qint64 evaluations_planned{0};
+    double hypervolume{0.0};
+    QString path;     ///< its run file
+    QString problem;  ///< why it is unreadable
+  };
+  QString dir;
+  QString title;    ///< "p4-quick: 7 of 9 runs finished"
+  QString summary;  ///< best group per budget, notes
+  QVector<Run> runs;
+  QVector<std::pair<QString, QByteArray>> plots;  ///< name, SVG (the report's plots)
+  bool all_finished{false};
+};
+
+}  // namespace dyret
