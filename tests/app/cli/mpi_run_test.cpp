@@ -5,6 +5,7 @@
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -121,6 +122,41 @@ TEST(CliMpi, ACampaignOverMpiWritesTheSameRunsAsOneProcess) {
   EXPECT_EQ(shell("timeout 60 " + mpirun(2) + " campaign " + sweep + " --out " +
                   (dir / "jobs").string() + " --mpi --jobs 2"),
             2);
+}
+
+// Every quick campaign preset end to end under mpirun at 3 ranks: every run finished, the
+// report's figures drawn (P4's hypervolume per budget among them), P3's and P5's re-evaluations
+// made.
+TEST(CliMpi, TheQuickCampaignPresetsRunEndToEndUnderMpi) {
+  const auto dir = test::scratchDir("cli-mpi-presets");
+  for (const std::string name : {"p1-quick", "p3-quick", "p5-quick", "p4-quick"}) {
+    SCOPED_TRACE(name);
+    const auto preset = test::resources() / "campaigns" / (name + ".yaml");
+    const auto out = dir / name;
+    ASSERT_EQ(
+        shell(mpirun(3) + " campaign " + preset.string() + " --out " + out.string() + " --mpi"), 0);
+    const auto status =
+        nlohmann::json::parse(cli("campaign status " + out.string() + " --json").out);
+    for (const auto& run : status["runs"]) {
+      EXPECT_EQ(run["state"], "finished") << run["name"];
+    }
+    const CliRun report = cli("campaign report " + out.string() + " --json --plot " +
+                              (dir / (name + "-plots")).string());
+    ASSERT_EQ(report.exit_code, 0) << report.err;
+    const auto json = nlohmann::json::parse(report.out);
+    EXPECT_GE(json["groups"].size(), 2U);
+    EXPECT_TRUE(std::filesystem::exists(dir / (name + "-plots") / "hypervolume.png"));
+    if (name == "p4-quick") {
+      ASSERT_EQ(json["budgets"].size(), 2U);  // 64 and 128 evaluations
+      EXPECT_EQ(json["groups"].size(), 3U);
+      EXPECT_TRUE(std::filesystem::exists(dir / (name + "-plots") / "budgets.svg"));
+    }
+    if (name == "p3-quick" || name == "p5-quick") {
+      ASSERT_FALSE(json["reevaluations"].empty());
+      EXPECT_EQ(json["reevaluations"][0]["walks_missing"], 0);
+      EXPECT_FALSE(json["comparisons"].empty());
+    }
+  }
 }
 
 TEST(CliMpi, AJobKilledWithItsLauncherResumesToTheSameBits) {
