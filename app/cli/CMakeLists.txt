@@ -16,6 +16,7 @@ add_executable(dyret-cli
   run_commands.cpp
   campaign_commands.cpp
   campaign_output.cpp
+  comparison_output.cpp
   terminal_operator.cpp
   statistics_commands.cpp
   run_plot.cpp

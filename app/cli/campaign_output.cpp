@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/comparison_output.h"
 #include "engine/core/format.h"
 
 namespace dyret::cli {
@@ -115,15 +116,7 @@ void printCampaignReport(const CampaignReport& report) {
   }
   for (const auto& c : report.comparisons) {
     std::printf("\nfinal populations: A = %s, B = %s\n", c.a.c_str(), c.b.c_str());
-    std::printf("%-28s %10s %10s %8s %9s %9s %8s\n", "", "median A", "median B", "U", "p",
-                "p (Holm)", "delta");
-    for (const ComparedValue& v : c.values.values) {
-      std::printf("%-28s %10s %10s %8s %9s %9s %8s%s\n", v.name.c_str(),
-                  formatFixed(summarize(v.a).median, 3).c_str(),
-                  formatFixed(summarize(v.b).median, 3).c_str(), formatFixed(v.test.u, 1).c_str(),
-                  formatFixed(v.test.p_value, 4).c_str(), formatFixed(v.p_holm, 4).c_str(),
-                  formatFixed(v.cliffs_delta, 3).c_str(), v.p_holm < 0.05 ? "  *" : "");
-    }
+    printComparisonTable(c.values.values);
     for (const auto& [genes, d] : c.discriminants) {
       const std::string label = genes == "all" ? "all" : "the " + genes;
       if (!d.defined) {
@@ -211,17 +204,7 @@ std::string campaignReportJson(const CampaignReport& report) {
   }
   json["comparisons"] = Json::array();
   for (const auto& c : report.comparisons) {
-    Json tests = Json::array();
-    for (const ComparedValue& v : c.values.values) {
-      tests.push_back({{"name", v.name},
-                       {"median_a", summarize(v.a).median},
-                       {"median_b", summarize(v.b).median},
-                       {"u", v.test.u},
-                       {"p", v.test.p_value},
-                       {"p_holm", v.p_holm},
-                       {"exact", v.test.exact},
-                       {"cliffs_delta", v.cliffs_delta}});
-    }
+    const Json tests = comparisonJson(c.values.values);
     Json discriminants = Json::object();
     for (const auto& [genes, d] : c.discriminants) {
       Json weights = Json::object();

@@ -158,26 +158,6 @@ bool isFileName(const std::string& name) {
   return true;
 }
 
-/// The base experiment with `overrides` applied to its top level, as YAML text.
-std::string applyOverrides(YAML::Node base, const std::vector<ConfigOverride>& overrides,
-                           const std::string& source) {
-  YAML::Node root = YAML::Clone(base);
-  for (const auto& change : overrides) {
-    if (!change.yaml_value) {
-      root.remove(change.key);
-      continue;
-    }
-    try {
-      root[change.key] = YAML::Load(*change.yaml_value);
-    } catch (const YAML::Exception& e) {
-      throw ConfigError(source + ": " + change.key + ": not a YAML value (" + e.msg + ")");
-    }
-  }
-  YAML::Emitter out;
-  out << root;
-  return std::string(out.c_str()) + "\n";
-}
-
 CampaignReevaluation readReevaluation(const YAML::Node& node, const std::string& source) {
   MapReader map(node, "reevaluate", source);
   map.allowOnly({"groups", "individuals", "times", "conditions"});
@@ -400,10 +380,10 @@ CampaignPlan expandCampaign(const CampaignSpec& spec, const std::string& base_te
       }
     }
   }
-  const YAML::Node base = YAML::Load(base_text);
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     PlannedRun& run = plan.runs[i];
-    run.config_text = applyOverrides(base, overrides[i], source + ": run " + run.name);
+    run.config_text =
+        applyExperimentOverrides(base_text, source + ": run " + run.name, overrides[i]);
     const ExperimentConfig config =
         parseExperimentConfig(run.config_text, source + ": run " + run.name);
     run.evaluations_planned =

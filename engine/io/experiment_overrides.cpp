@@ -7,10 +7,8 @@
 
 namespace dyret {
 
-std::string overrideExperimentKeys(const std::string& text, const std::string& source,
-                                   const std::vector<ConfigOverride>& overrides) {
-  // The original must be a valid config first, so errors point at the file, not the form.
-  parseExperimentConfig(text, source);
+std::string applyExperimentOverrides(const std::string& text, const std::string& source,
+                                     const std::vector<ConfigOverride>& overrides) {
   YAML::Node root = YAML::Load(text);
   for (const auto& change : overrides) {
     if (!change.yaml_value) {
@@ -25,7 +23,14 @@ std::string overrideExperimentKeys(const std::string& text, const std::string& s
   }
   YAML::Emitter out;
   out << root;
-  std::string result = std::string(out.c_str()) + "\n";
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string overrideExperimentKeys(const std::string& text, const std::string& source,
+                                   const std::vector<ConfigOverride>& overrides) {
+  // The original must be a valid config first, so errors point at the file, not the form.
+  parseExperimentConfig(text, source);
+  std::string result = applyExperimentOverrides(text, source, overrides);
   parseExperimentConfig(result, source + " (as changed in the form)");
   return result;
 }

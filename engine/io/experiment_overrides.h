@@ -18,6 +18,12 @@ struct ConfigOverride {
 /// by the config reader (so a bad value is reported by field). Used by the workbench's new-run
 /// form; comments of the original are not kept.
 /// @throws ConfigError "<source>: <key>: <reason>"
+/// Applies `overrides` to the top level of a config's YAML text without checking the result
+/// (the caller does); comments are not kept.
+/// @throws ConfigError "<source>: <key>: not a YAML value (...)"
+std::string applyExperimentOverrides(const std::string& text, const std::string& source,
+                                     const std::vector<ConfigOverride>& overrides);
+
 std::string overrideExperimentKeys(const std::string& text, const std::string& source,
                                    const std::vector<ConfigOverride>& overrides);
 
