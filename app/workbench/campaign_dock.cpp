@@ -116,11 +116,12 @@ void CampaignDock::showSnapshot(const CampaignSnapshot& snapshot) {
     const CampaignSnapshot::Run& run = snapshot.runs[row];
     auto* name = cell(run.name);
     name->setData(Qt::UserRole, run.path);
-    name->setData(Qt::UserRole + 1, run.state != QLatin1String("not started") &&
-                                        run.state != QLatin1String("unreadable"));
+    // A run with a readable file opens; one not started (or unreadable) says so instead.
+    name->setData(Qt::UserRole + 1, run.state == CampaignRunStatus::State::kFinished ||
+                                        run.state == CampaignRunStatus::State::kUnfinished);
     table_->setItem(row, 0, name);
     table_->setItem(row, 1, cell(run.group));
-    auto* state = cell(run.state);
+    auto* state = cell(QString::fromLatin1(stateName(run.state)));
     if (!run.problem.isEmpty()) {
       state->setToolTip(run.problem);
     }

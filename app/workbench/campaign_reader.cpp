@@ -47,7 +47,7 @@ void CampaignReader::read(const QString& dir) {
       CampaignSnapshot::Run run;
       run.name = QString::fromStdString(status.name);
       run.group = QString::fromStdString(status.group);
-      run.state = QString::fromLatin1(stateName(status.state));
+      run.state = status.state;
       run.evaluations = status.evaluations;
       run.evaluations_planned = status.evaluations_planned;
       run.hypervolume = status.hypervolume;

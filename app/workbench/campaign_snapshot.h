@@ -5,6 +5,8 @@
 #include <QVector>
 #include <utility>
 
+#include "engine/campaign/campaign_status.h"
+
 namespace dyret {
 
 /// A campaign folder as the campaign dock shows it (read on the reader's thread).
@@ -12,7 +14,7 @@ struct CampaignSnapshot {
   struct Run {
     QString name;
     QString group;
-    QString state;  ///< "finished", "unfinished", "not started", "unreadable"
+    CampaignRunStatus::State state{CampaignRunStatus::State::kNotStarted};
     qint64 evaluations{0};
     qint64 evaluations_planned{0};
     double hypervolume{0.0};

@@ -38,12 +38,10 @@ std::vector<std::vector<double>> recordedSamples(const RunStore& store, std::int
   return out;
 }
 
-/// The environment a condition's walks record (a re-evaluation of no walk works it out).
-std::string environmentOfCondition(RunStore& store, const ReevaluationCondition& condition,
+/// The environment a condition's walks record.
+std::string environmentOfCondition(const RunStore& store, const ReevaluationCondition& condition,
                                    std::int64_t individual) {
-  ReevaluationRequest request = requestFor(condition, individual);
-  request.times = 0;
-  return reevaluate(store, request).environment_json;
+  return reevaluationEnvironment(store, requestFor(condition, individual));
 }
 
 bool allFinished(const CampaignFolder& folder, const std::vector<std::string>& groups) {

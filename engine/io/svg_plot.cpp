@@ -168,7 +168,6 @@ std::string linePlotSvg(const LinePlot& plot) {
       << w << "' height='" << h << "' viewBox='0 0 " << w << " " << h
       << "' font-family='sans-serif'>\n";
   svg << "<rect x='0' y='0' width='" << w << "' height='" << h << "' fill='#fafafa'/>\n";
-  const auto xOf = [&plot](double v) { return plot.log_x ? std::log2(std::max(v, 1e-12)) : v; };
   Panel panel{100, 50, 560, 400, {}, {}};
   bool first = true;
   const auto fit = [&](double x, double y) {
@@ -185,10 +184,10 @@ std::string linePlotSvg(const LinePlot& plot) {
   };
   for (const auto& s : plot.series) {
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      fit(xOf(s.x[i]), s.y[i]);
+      fit(s.x[i], s.y[i]);
       if (i < s.lo.size() && i < s.hi.size()) {
-        fit(xOf(s.x[i]), s.lo[i]);
-        fit(xOf(s.x[i]), s.hi[i]);
+        fit(s.x[i], s.lo[i]);
+        fit(s.x[i], s.hi[i]);
       }
     }
   }
@@ -200,16 +199,7 @@ std::string linePlotSvg(const LinePlot& plot) {
   }
   panel.ax.pad();
   panel.ay.pad();
-  frame(svg, panel, plot.title, plot.x_label + (plot.log_x ? " (log scale)" : ""), plot.y_label);
-  if (plot.log_x) {
-    // The frame's ticks are in log2 units: name them by their values instead.
-    svg << "<rect x='" << panel.x << "' y='" << panel.y + panel.height + 2 << "' width='"
-        << panel.width << "' height='18' fill='#fafafa'/>\n";
-    for (int e = static_cast<int>(std::ceil(panel.ax.lo)); e <= panel.ax.hi; ++e) {
-      svg << "<text x='" << panel.px(e) << "' y='" << panel.y + panel.height + 16
-          << "' font-size='11' text-anchor='middle'>" << formatNumber(std::exp2(e)) << "</text>\n";
-    }
-  }
+  frame(svg, panel, plot.title, plot.x_label, plot.y_label);
   if (!plot.x_tick_names.empty()) {
     svg << "<rect x='" << panel.x - 30 << "' y='" << panel.y + panel.height + 2 << "' width='"
         << panel.width + 60 << "' height='18' fill='#fafafa'/>\n";
@@ -234,12 +224,10 @@ std::string linePlotSvg(const LinePlot& plot) {
     if (s.lo.size() >= n && s.hi.size() >= n && n > 0) {
       std::string band;
       for (std::size_t i = 0; i < n; ++i) {
-        band +=
-            formatFixed(panel.px(xOf(s.x[i])), 2) + "," + formatFixed(panel.py(s.hi[i]), 2) + " ";
+        band += formatFixed(panel.px(s.x[i]), 2) + "," + formatFixed(panel.py(s.hi[i]), 2) + " ";
       }
       for (std::size_t i = n; i-- > 0;) {
-        band +=
-            formatFixed(panel.px(xOf(s.x[i])), 2) + "," + formatFixed(panel.py(s.lo[i]), 2) + " ";
+        band += formatFixed(panel.px(s.x[i]), 2) + "," + formatFixed(panel.py(s.lo[i]), 2) + " ";
       }
       svg << "<polygon points='" << band << "' fill='" << colour
           << "' fill-opacity='0.18' stroke='none'/>\n";
@@ -247,14 +235,13 @@ std::string linePlotSvg(const LinePlot& plot) {
     if (!plot.markers_only) {
       std::string points;
       for (std::size_t i = 0; i < n; ++i) {
-        points +=
-            formatFixed(panel.px(xOf(s.x[i])), 2) + "," + formatFixed(panel.py(s.y[i]), 2) + " ";
+        points += formatFixed(panel.px(s.x[i]), 2) + "," + formatFixed(panel.py(s.y[i]), 2) + " ";
       }
       svg << "<polyline points='" << points << "' fill='none' stroke='" << colour
           << "' stroke-width='2'/>\n";
     }
     for (std::size_t i = 0; i < n; ++i) {
-      svg << "<circle cx='" << panel.px(xOf(s.x[i])) << "' cy='" << panel.py(s.y[i]) << "' r='"
+      svg << "<circle cx='" << panel.px(s.x[i]) << "' cy='" << panel.py(s.y[i]) << "' r='"
           << (plot.markers_only ? 3.5 : 2.5) << "' fill='" << colour
           << (plot.markers_only ? "' fill-opacity='0.6" : "") << "'/>\n";
     }

@@ -27,7 +27,6 @@ struct LinePlot {
   std::string x_label;  ///< with its unit: "evaluations", "complexity (0..1)"
   std::string y_label;
   std::vector<PlotSeries> series;
-  bool log_x{false};                      ///< a base-2 logarithmic x axis (evaluation budgets)
   bool markers_only{false};               ///< points without lines (a strip plot)
   std::vector<std::string> y_tick_names;  ///< names instead of numbers at y = 0, 1, ...
   std::vector<std::string> x_tick_names;  ///< names instead of numbers at x = 0, 1, ...

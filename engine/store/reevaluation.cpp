@@ -22,15 +22,18 @@ std::vector<std::vector<double>> Reevaluation::samples() const {
   return out;
 }
 
-Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
-  const ExperimentConfig config = runConfig(store);
+namespace {
+
+/// What a request walks in: the run's environment with the request's changes, checked; no walk
+/// and no robot model yet.
+Reevaluation describe(const RunStore& store, const ReevaluationRequest& request,
+                      const ExperimentConfig& config) {
   const std::string run = store.path().string();
   if (config.isTestProblem()) {
     throw ConfigError(run + ": re-evaluation is for DyRET runs (a " + config.problem +
                       " run is exact)");
   }
-  const auto individual = store.individual(request.individual);
-  if (!individual) {
+  if (!store.individual(request.individual)) {
     throw ConfigError("--individual: run " + run + " has no individual " +
                       std::to_string(request.individual));
   }
@@ -62,10 +65,24 @@ Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
   if (!protocol) {
     throw ConfigError("--protocol: '" + excerpt(result.protocol) + "' is not p1, p3, p4 or final");
   }
+  result.environment_json = environmentJson(result.environment, result.protocol);
   result.objectives = config.resolvedObjectives();
+  return result;
+}
+
+}  // namespace
+
+std::string reevaluationEnvironment(const RunStore& store, const ReevaluationRequest& request) {
+  return describe(store, request, runConfig(store)).environment_json;
+}
+
+Reevaluation reevaluate(RunStore& store, const ReevaluationRequest& request) {
+  const ExperimentConfig config = runConfig(store);
+  Reevaluation result = describe(store, request, config);
+  const auto individual = store.individual(request.individual);
+  const auto protocol = findProtocol(result.protocol);  // checked by describe()
   const RobotModel model = loadRobotModel(config.robot.urdfPath());
   const Candidate candidate = config.genome.decode(individual->genes);
-  result.environment_json = environmentJson(result.environment, result.protocol);
   const std::string& environment = result.environment_json;
   for (int i = request.first; i < request.first + request.times; ++i) {
     const EvaluationResult walked =

@@ -38,6 +38,11 @@ struct Reevaluation {
   std::vector<std::vector<double>> samples() const;
 };
 
+/// The environment JSON each sample of `request` records (its surface, voltage, protocol, noise
+/// and calibration), checked as reevaluate() checks it, without walking: which samples a run
+/// already holds for a request. @throws ConfigError as reevaluate()
+std::string reevaluationEnvironment(const RunStore& store, const ReevaluationRequest& request);
+
 /// Re-evaluates an individual in simulation and records every sample in the run (kind
 /// "reevaluation"). Results do not depend on when or how often it is called: evaluation i has
 /// the noise seed 1000003 (i + 1) + individual.
