@@ -44,4 +44,7 @@ function(dyret_add_qtest name)
     DYRET_RESOURCE_DIR_FOR_TESTS="${DYRET_SOURCE_RESOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  # The GUI tests share one X display (xvfb-run around ctest -j): a window shown by one test
+  # takes the keyboard focus from another's, whose shortcuts then see no key.
+  set_tests_properties(${name} PROPERTIES RESOURCE_LOCK x_display_keyboard_focus)
 endfunction()

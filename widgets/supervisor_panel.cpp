@@ -205,7 +205,9 @@ SupervisorPanel::SupervisorPanel(QWidget* parent)
   // editor's fields (a typed value is taken with Return).
   const auto shortcut = [this](const QKeySequence& key, QPushButton* b) {
     auto* s = new QShortcut(key, this);
-    s->setContext(Qt::WindowShortcut);
+    // The E-stop answers in every window of the application (a floating dock is a window of
+    // its own); the other keys only where the panel is.
+    s->setContext(b == estop_ ? Qt::ApplicationShortcut : Qt::WindowShortcut);
     s->setEnabled(false);
     shortcuts_.push_back(s);
     connect(s, &QShortcut::activated, b, [this, b] {
