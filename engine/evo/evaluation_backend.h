@@ -45,6 +45,9 @@ class EvaluationBackend {
   /// (those in flight still finish and are reported).
   virtual void evaluate(const std::vector<EvaluationRequest>& requests,
                         const EvaluationDone& done) = 0;
+  /// Asked from within `done`: another outcome has already arrived and is reported next (rank
+  /// 0 of a busy MPI job), so the run may commit them together.
+  virtual bool moreOutcomesWaiting() const { return false; }
 };
 
 /// The backend of an experiment: a test problem, or DyRET in simulation on `threads` threads.

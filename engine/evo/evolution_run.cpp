@@ -133,6 +133,7 @@ void EvolutionRun::run(const std::atomic<bool>* stop,
       report();
       return !stopping();
     });
+    recorder_.flush();
   }
 }
 
@@ -212,7 +213,8 @@ void EvolutionRun::handle(const EvaluationRequest& request, const EvaluationOutc
     }
   }
   recorder_.recordStep(RunStep{individual, request, outcome, disposition, nsga_.state(),
-                               std::move(created), std::move(completed), std::move(events)});
+                               std::move(created), std::move(completed), std::move(events),
+                               backend_.moreOutcomesWaiting()});
 }
 
 }  // namespace dyret

@@ -48,16 +48,22 @@ struct RunStep {
   std::vector<Individual> created;               ///< a redrawn individual, or the next generation
   std::optional<CompletedGeneration> completed;  ///< the generation it completed, if any
   std::vector<RunEvent> events;                  ///< what the operator should read about it
+  /// Other outcomes have already arrived and are recorded next: the recorder may commit this
+  /// step together with them (they came in together, so nothing completed waits on a commit).
+  bool more_waiting{false};
 };
 
 /// Where a run is written as it goes (store/ implements it with SQLite). Each call is one
-/// transaction, so a run killed at any moment loses at most the evaluations in flight.
+/// transaction, so a run killed at any moment loses at most the evaluations in flight; steps
+/// whose outcomes arrived together (`more_waiting`) may share one, committed with the last.
 class RunRecorder {
  public:
   virtual ~RunRecorder() = default;
   virtual void recordStep(const RunStep& step) = 0;
   virtual void recordEvent(EventKind kind, std::int64_t individual_id,
                            const std::string& message) = 0;
+  /// Commits steps recorded with `more_waiting` whose followers did not come.
+  virtual void flush() {}
 };
 
 /// The operator's answer when the policy says "stop and ask".

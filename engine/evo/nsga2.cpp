@@ -94,8 +94,10 @@ void Nsga2::tell(std::int64_t id, const std::vector<double>& objectives) {
     selectSurvivors();
     ++state_.generation;
     makeOffspring();
+    // Only a new generation draws numbers; writing the generator's state out after every
+    // evaluation was a tenth of rank 0's cost.
+    state_.random_state = random_.saveState();
   }
-  state_.random_state = random_.saveState();
 }
 
 std::int64_t Nsga2::redraw(std::int64_t id) {

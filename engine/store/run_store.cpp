@@ -8,13 +8,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <ctime>
+#include <set>
+#include <unordered_map>
 
 #include "engine/core/error.h"
 #include "engine/core/text_file.h"
-#include "engine/store/run_json.h"
 #include "engine/store/crash_points.h"
+#include "engine/store/run_json.h"
 
 namespace dyret {
 
@@ -52,8 +53,7 @@ CREATE TABLE IF NOT EXISTS writer (
 )sql";
 
 double unixSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 std::string nowUtc() {
@@ -75,7 +75,17 @@ class Statement {
       fail();
     }
   }
-  ~Statement() { sqlite3_finalize(stmt_); }
+  /// Borrows a statement prepared once (a StatementCache's): reset, not finalised, at the end.
+  Statement(sqlite3* db, const std::filesystem::path& path, sqlite3_stmt* prepared)
+      : db_(db), path_(path), stmt_(prepared), borrowed_(true) {}
+  ~Statement() {
+    if (borrowed_) {
+      sqlite3_reset(stmt_);
+      sqlite3_clear_bindings(stmt_);
+    } else {
+      sqlite3_finalize(stmt_);
+    }
+  }
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
 
@@ -120,12 +130,11 @@ class Statement {
     }
     return *this;
   }
-  [[noreturn]] void fail() const {
-    throw StoreError(path_.string() + ": " + sqlite3_errmsg(db_));
-  }
+  [[noreturn]] void fail() const { throw StoreError(path_.string() + ": " + sqlite3_errmsg(db_)); }
   sqlite3* db_;
   const std::filesystem::path& path_;
   sqlite3_stmt* stmt_{nullptr};
+  bool borrowed_{false};
 };
 
 void run(sqlite3* db, const std::filesystem::path& path, const char* sql) {
@@ -137,11 +146,54 @@ void run(sqlite3* db, const std::filesystem::path& path, const char* sql) {
   }
 }
 
+}  // namespace
+
+/// The statements of the writes every evaluation makes, each prepared once: parsing them again
+/// for every evaluation was a third of rank 0's cost. Used only inside a Write (under the
+/// store's write mutex), one statement of a text at a time.
+class RunStore::StatementCache {
+ public:
+  StatementCache(sqlite3* db, const std::filesystem::path& path) : db_(db), path_(path) {}
+  ~StatementCache() {
+    for (const auto& [sql, stmt] : statements_) {
+      sqlite3_finalize(stmt);
+    }
+  }
+  StatementCache(const StatementCache&) = delete;
+  StatementCache& operator=(const StatementCache&) = delete;
+
+  Statement operator()(const char* sql) {
+    auto it = statements_.find(sql);
+    if (it == statements_.end()) {
+      sqlite3_stmt* stmt = nullptr;
+      if (sqlite3_prepare_v3(db_, sql, -1, SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) !=
+          SQLITE_OK) {
+        throw StoreError(path_.string() + ": " + sqlite3_errmsg(db_));
+      }
+      it = statements_.emplace(sql, stmt).first;
+    }
+    return Statement(db_, path_, it->second);
+  }
+
+ private:
+  sqlite3* db_;
+  const std::filesystem::path& path_;
+  std::unordered_map<std::string, sqlite3_stmt*> statements_;
+};
+
+namespace {
+
 /// BEGIN IMMEDIATE ... COMMIT, rolled back when left by an exception.
 class Transaction {
  public:
   Transaction(sqlite3* db, const std::filesystem::path& path) : db_(db), path_(path) {
     run(db_, path_, "BEGIN IMMEDIATE");
+  }
+  /// The same with BEGIN and COMMIT from the store's prepared statements.
+  explicit Transaction(RunStore::StatementCache& cache, sqlite3* db,
+                       const std::filesystem::path& path)
+      : db_(db), path_(path), cache_(&cache) {
+    cache("BEGIN IMMEDIATE").step();
   }
   ~Transaction() {
     if (!committed_) {
@@ -156,7 +208,11 @@ class Transaction {
     if (crash_point) {
       CrashPoints::beforeCommit();
     }
-    run(db_, path_, "COMMIT");
+    if (cache_ != nullptr) {
+      (*cache_)("COMMIT").step();
+    } else {
+      run(db_, path_, "COMMIT");
+    }
     committed_ = true;
     if (crash_point) {
       CrashPoints::afterCommit();
@@ -166,6 +222,7 @@ class Transaction {
  private:
   sqlite3* db_;
   const std::filesystem::path& path_;
+  RunStore::StatementCache* cache_{nullptr};
   bool committed_{false};
 };
 
@@ -211,8 +268,8 @@ auto parsed(const RunStore& store, const char* table, std::int64_t row, const ch
   try {
     return read(text);
   } catch (const std::exception& e) {
-    store.fail(std::string("table ") + table + ", row " + std::to_string(row) + ", field " +
-               field + ": not valid (" + std::string(e.what()).substr(0, 120) + ")");
+    store.fail(std::string("table ") + table + ", row " + std::to_string(row) + ", field " + field +
+               ": not valid (" + std::string(e.what()).substr(0, 120) + ")");
   }
 }
 
@@ -249,8 +306,8 @@ class WrittenHere {
 
 std::string RunWriter::describe() const {
   return "pid " + std::to_string(process.pid) + " on " + process.host + " (since " + started_at +
-         ", last heartbeat " + std::to_string(static_cast<long long>(std::lround(heartbeat_age_s))) +
-         " s ago)";
+         ", last heartbeat " +
+         std::to_string(static_cast<long long>(std::lround(heartbeat_age_s))) + " s ago)";
 }
 
 /// A write transaction that first checks this process still is the run's writer (a process
@@ -258,17 +315,16 @@ std::string RunWriter::describe() const {
 class RunStore::Write {
  public:
   explicit Write(RunStore& store, bool needs_writer = true)
-      : lock_(store.write_mutex_), transaction_(store.db_, store.path_) {
+      : lock_(store.write_mutex_), transaction_(*store.statements_, store.db_, store.path_) {
     if (!needs_writer) {
       return;
     }
     if (!store.writer_) {
       store.fail("not opened as this run's writer");
     }
-    Statement row(store.db_, store.path_,
-                  "SELECT pid, host, process_start FROM writer WHERE id = 1");
-    if (!row.step() ||
-        ProcessIdentity{row.integer(0), row.text(1), row.text(2)} != store.self_) {
+    Statement row =
+        (*store.statements_)("SELECT pid, host, process_start FROM writer WHERE id = 1");
+    if (!row.step() || ProcessIdentity{row.integer(0), row.text(1), row.text(2)} != store.self_) {
       store.fail("another process took over this run while this one was stalled; it stops here");
     }
   }
@@ -280,10 +336,21 @@ class RunStore::Write {
 };
 
 RunStore::RunStore(sqlite3* db, std::filesystem::path path, RunAccess access)
-    : db_(db), path_(std::move(path)), access_(access), self_(currentProcess()) {}
+    : db_(db),
+      path_(std::move(path)),
+      access_(access),
+      self_(currentProcess()),
+      statements_(std::make_unique<StatementCache>(db_, path_)) {}
 
 RunStore::~RunStore() {
+  try {
+    flush();  // the steps recorded are complete evaluations: kept
+  } catch (const std::exception&) {
+    // rolled back below; a resume evaluates them again
+  }
+  group_.reset();  // before the heartbeat, which waits for the write mutex, is joined
   stopWriting();
+  statements_.reset();  // finalised before the connection closes
   sqlite3_close_v2(db_);
 }
 
@@ -465,8 +532,8 @@ void RunStore::checkReadable() {
          std::to_string(kRunSchemaVersion) + ")");
   }
   if (version == 0) {
-    fail("table manifest, field schema_version: bad schema version '" +
-         version_text.substr(0, 20) + "'");
+    fail("table manifest, field schema_version: bad schema version '" + version_text.substr(0, 20) +
+         "'");
   }
   backend_ = values["backend"];
 }
@@ -560,7 +627,8 @@ void RunStore::becomeWriter(const WriterPolicy& policy) {
 }
 
 void RunStore::startHeartbeat(const WriterPolicy& policy) {
-  const auto period = std::chrono::duration<double>(std::clamp(policy.stale_after_s / 6.0, 0.05, 5.0));
+  const auto period =
+      std::chrono::duration<double>(std::clamp(policy.stale_after_s / 6.0, 0.05, 5.0));
   heartbeat_ = std::thread([this, period] {
     std::unique_lock lock(heartbeat_mutex_);
     while (!heartbeat_wake_.wait_for(lock, period, [this] { return heartbeat_stop_; })) {
@@ -574,9 +642,7 @@ void RunStore::startHeartbeat(const WriterPolicy& policy) {
 void RunStore::heartbeat() {
   try {
     Write write(*this);
-    Statement(db_, path_, "UPDATE writer SET heartbeat = ? WHERE id = 1")
-        .bind(1, unixSeconds())
-        .step();
+    (*statements_)("UPDATE writer SET heartbeat = ? WHERE id = 1").bind(1, unixSeconds()).step();
     write.commit(false);
   } catch (const std::exception&) {
     // Busy or taken over: the next evaluation's write reports it.
@@ -617,9 +683,9 @@ void RunStore::stopWriting() noexcept {
 
 void RunStore::insertIndividuals(const std::vector<Individual>& individuals) {
   for (const Individual& ind : individuals) {
-    Statement(db_, path_,
-              "INSERT OR REPLACE INTO individuals (id, generation, genes, parents, created_at) "
-              "VALUES (?, ?, ?, ?, ?)")
+    (*statements_)(
+        "INSERT OR REPLACE INTO individuals (id, generation, genes, parents, created_at) "
+        "VALUES (?, ?, ?, ?, ?)")
         .bind(1, ind.id)
         .bind(2, ind.generation)
         .bind(3, numbersToJson(ind.genes))
@@ -629,9 +695,8 @@ void RunStore::insertIndividuals(const std::vector<Individual>& individuals) {
   }
 }
 
-void RunStore::insertEvent(EventKind kind, std::int64_t individual_id,
-                           const std::string& message) {
-  Statement(db_, path_, "INSERT INTO events (at, kind, individual_id, message) VALUES (?, ?, ?, ?)")
+void RunStore::insertEvent(EventKind kind, std::int64_t individual_id, const std::string& message) {
+  (*statements_)("INSERT INTO events (at, kind, individual_id, message) VALUES (?, ?, ?, ?)")
       .bind(1, nowUtc())
       .bind(2, std::string(eventKindName(kind)))
       .bind(3, individual_id)
@@ -639,13 +704,28 @@ void RunStore::insertEvent(EventKind kind, std::int64_t individual_id,
       .step();
 }
 
+void RunStore::flush() {
+  if (group_ && group_thread_ == std::this_thread::get_id()) {
+    std::unique_ptr<Write> group = std::move(group_);
+    group_steps_ = 0;
+    group->commit();
+  }
+}
+
 void RunStore::recordStep(const RunStep& step) {
-  Write write(*this);
+  // The steps of a group are the same writes as one by one, with one COMMIT for them all.
+  std::unique_ptr<Write> held;
+  if (group_ && group_thread_ == std::this_thread::get_id()) {
+    held = std::move(group_);
+  } else {
+    held = std::make_unique<Write>(*this);
+  }
+  Write& write = *held;
   insertIndividuals(step.created);
-  Statement(db_, path_,
-            "INSERT INTO evaluations (individual_id, kind, attempt, status, reason, disposition, "
-            "objectives, measurements, backend, environment, noise_seed, wall_s, finished_at) "
-            "VALUES (?, 'evolution', ?, ?, ?, ?, ?, ?, ?, '{}', ?, ?, ?)")
+  (*statements_)(
+      "INSERT INTO evaluations (individual_id, kind, attempt, status, reason, disposition, "
+      "objectives, measurements, backend, environment, noise_seed, wall_s, finished_at) "
+      "VALUES (?, 'evolution', ?, ?, ?, ?, ?, ?, ?, '{}', ?, ?, ?)")
       .bind(1, step.individual.id)
       .bind(2, step.request.attempt)
       .bind(3, std::string(statusName(step.outcome.status)))
@@ -667,9 +747,9 @@ void RunStore::recordStep(const RunStep& step) {
     insert.step();
   }
   if (step.completed) {
-    Statement(db_, path_,
-              "INSERT OR REPLACE INTO generations (idx, evaluations, hypervolume, population) "
-              "VALUES (?, ?, ?, ?)")
+    (*statements_)(
+        "INSERT OR REPLACE INTO generations (idx, evaluations, hypervolume, population) "
+        "VALUES (?, ?, ?, ?)")
         .bind(1, step.completed->index)
         .bind(2, step.completed->evaluations)
         .bind(3, step.completed->hypervolume)
@@ -686,15 +766,20 @@ void RunStore::recordStep(const RunStep& step) {
   for (const RunEvent& event : step.events) {
     insertEvent(event.kind, event.individual_id, event.message);
   }
-  write.commit();
+  if (step.more_waiting && ++group_steps_ < kMaxStepsPerCommit) {
+    group_ = std::move(held);  // committed with the step that follows, or by flush()
+    group_thread_ = std::this_thread::get_id();
+  } else {
+    group_steps_ = 0;
+    write.commit();
+  }
   if (save_state) {
     saved_generation_ = step.state.generation;
   }
 }
 
 void RunStore::writeState(const Nsga2State& state) {
-  Statement(db_, path_,
-            "INSERT OR REPLACE INTO algorithm_state (id, generation, state) VALUES (1, ?, ?)")
+  (*statements_)("INSERT OR REPLACE INTO algorithm_state (id, generation, state) VALUES (1, ?, ?)")
       .bind(1, state.generation)
       .bind(2, nsga2StateToJson(state))
       .step();
@@ -703,6 +788,7 @@ void RunStore::writeState(const Nsga2State& state) {
 void RunStore::repair(const std::vector<Individual>& individuals,
                       const std::optional<CompletedGeneration>& generation,
                       const std::string& message) {
+  flush();  // a group this thread holds holds the write mutex too
   Write write(*this);
   insertIndividuals(individuals);
   if (generation) {
@@ -719,8 +805,8 @@ void RunStore::repair(const std::vector<Individual>& individuals,
   write.commit();
 }
 
-void RunStore::recordEvent(EventKind kind, std::int64_t individual_id,
-                           const std::string& message) {
+void RunStore::recordEvent(EventKind kind, std::int64_t individual_id, const std::string& message) {
+  flush();  // a group this thread holds holds the write mutex too
   Write write(*this, access_ != RunAccess::kAnnotate);
   insertEvent(kind, individual_id, message);
   write.commit();
@@ -728,11 +814,12 @@ void RunStore::recordEvent(EventKind kind, std::int64_t individual_id,
 
 void RunStore::recordReevaluation(std::int64_t individual_id, const EvaluationOutcome& outcome,
                                   const std::string& environment_json, const std::string& backend) {
+  flush();  // a group this thread holds holds the write mutex too
   Write write(*this, access_ != RunAccess::kAnnotate);
-  Statement(db_, path_,
-            "INSERT INTO evaluations (individual_id, kind, attempt, status, reason, disposition, "
-            "objectives, measurements, backend, environment, noise_seed, wall_s, finished_at) "
-            "VALUES (?, 'reevaluation', 1, ?, ?, 'sample', ?, ?, ?, ?, 0, ?, ?)")
+  (*statements_)(
+      "INSERT INTO evaluations (individual_id, kind, attempt, status, reason, disposition, "
+      "objectives, measurements, backend, environment, noise_seed, wall_s, finished_at) "
+      "VALUES (?, 'reevaluation', 1, ?, ?, 'sample', ?, ?, ?, ?, 0, ?, ?)")
       .bind(1, individual_id)
       .bind(2, std::string(statusName(outcome.status)))
       .bind(3, outcome.reason)
@@ -781,10 +868,9 @@ std::optional<Nsga2State> RunStore::latestState(
   }
   const auto manifest_values = manifest();
   const auto worst_text = manifest_values.find("worst_objectives");
-  const std::vector<double> worst =
-      parsed(*this, "manifest", 0, "worst_objectives",
-             worst_text == manifest_values.end() ? std::string() : worst_text->second,
-             numbersFromJson);
+  const std::vector<double> worst = parsed(
+      *this, "manifest", 0, "worst_objectives",
+      worst_text == manifest_values.end() ? std::string() : worst_text->second, numbersFromJson);
   for (const StoredEvaluation& e : evaluations) {
     const auto it = untold.find(e.individual_id);
     if (!e.told() || it == untold.end()) {
@@ -853,10 +939,10 @@ std::vector<StoredEvaluation> RunStore::evaluations() const {
     e.attempt = static_cast<int>(statement.integer(3));
     e.status = statement.text(4);
     e.reason = statement.text(5);
-    e.objectives = parsed(*this, "evaluations", e.id, "objectives", statement.text(7),
-                          numbersFromJson);
-    e.measurements = parsed(*this, "evaluations", e.id, "measurements", statement.text(8),
-                            measurementsFromJson);
+    e.objectives =
+        parsed(*this, "evaluations", e.id, "objectives", statement.text(7), numbersFromJson);
+    e.measurements =
+        parsed(*this, "evaluations", e.id, "measurements", statement.text(8), measurementsFromJson);
     e.backend = statement.text(9);
     e.environment = statement.text(10);
     e.wall_s = statement.real(11);
@@ -869,13 +955,12 @@ std::vector<StoredEvaluation> RunStore::evaluations() const {
 std::vector<StoredGeneration> RunStore::generations() const {
   std::vector<StoredGeneration> out;
   Statement statement(
-      db_, path_,
-      "SELECT idx, evaluations, hypervolume, population FROM generations ORDER BY idx");
+      db_, path_, "SELECT idx, evaluations, hypervolume, population FROM generations ORDER BY idx");
   while (statement.step()) {
     const std::int64_t index = statement.integer(0);
-    out.push_back({static_cast<int>(index), statement.integer(1), statement.real(2),
-                   parsed(*this, "generations", index, "population", statement.text(3),
-                          idsFromJson)});
+    out.push_back(
+        {static_cast<int>(index), statement.integer(1), statement.real(2),
+         parsed(*this, "generations", index, "population", statement.text(3), idsFromJson)});
   }
   return out;
 }

@@ -128,9 +128,13 @@ class RunStore : public RunRecorder {
   std::optional<RunWriter> writer(const WriterPolicy& policy = {}) const;
 
   // RunRecorder
+  /// One transaction per step, or one for steps that arrived together (at most
+  /// kMaxStepsPerCommit), committed with the last of them or by flush().
   void recordStep(const RunStep& step) override;
   void recordEvent(EventKind kind, std::int64_t individual_id,
                    const std::string& message) override;
+  void flush() override;
+  static constexpr int kMaxStepsPerCommit = 32;
 
   /// Writes what a kill between the transactions of an older version left out (individuals of
   /// the saved state, the generation it completed), with a "repair" event, in one transaction.
@@ -155,6 +159,8 @@ class RunStore : public RunRecorder {
   const std::filesystem::path& path() const { return path_; }
   /// "PATH: what": every store message names the run file.
   [[noreturn]] void fail(const std::string& what) const;
+
+  class StatementCache;  ///< the writes' prepared statements (run_store.cpp)
 
  private:
   class Write;
@@ -185,6 +191,12 @@ class RunStore : public RunRecorder {
   std::mutex heartbeat_mutex_;
   std::condition_variable heartbeat_wake_;
   bool heartbeat_stop_{false};
+  std::unique_ptr<StatementCache> statements_;  ///< used under write_mutex_ only
+  /// The open transaction of steps that arrived together, with the thread that holds it (and
+  /// the write mutex with it) and how many steps it holds.
+  std::unique_ptr<Write> group_;
+  std::thread::id group_thread_;
+  int group_steps_{0};
 };
 
 }  // namespace dyret

@@ -198,6 +198,81 @@ std::int64_t evolutionEvaluations(const std::filesystem::path& path) {
 
 // Stop starts no further evaluation: with one thread, exactly the evaluations before the flag
 // (the generation has 10).
+/// The test problem's backend, saying that more outcomes have arrived for all but every
+/// fourth outcome (or always), as rank 0 of a busy MPI job does.
+class ArrivingTogetherBackend : public EvaluationBackend {
+ public:
+  ArrivingTogetherBackend(std::unique_ptr<EvaluationBackend> inner, bool always)
+      : inner_(std::move(inner)), always_(always) {}
+  std::string name() const override { return inner_->name(); }
+  void evaluate(const std::vector<EvaluationRequest>& requests,
+                const EvaluationDone& done) override {
+    inner_->evaluate(requests, done);
+  }
+  bool moreOutcomesWaiting() const override { return always_ || ++asked_ % 4 != 0; }
+
+ private:
+  std::unique_ptr<EvaluationBackend> inner_;
+  bool always_;
+  mutable int asked_{0};
+};
+
+std::size_t committedEvaluations(const std::filesystem::path& path) {
+  return RunStore::open(path, RunAccess::kRead)->evaluations().size();
+}
+
+TEST(RunStore, OutcomesThatArriveTogetherShareOneCommitAndEndTheSame) {
+  const auto dir = test::scratchDir("store-grouped");
+  runToEnd(dir / "plain.db", kZdtConfig);
+  for (const bool always : {false, true}) {
+    SCOPED_TRACE(always ? "always more waiting" : "three of four");
+    const auto path = dir / (always ? "always.db" : "some.db");
+    const BackendFactory together = [always](const ExperimentConfig& c, const RobotModel& m) {
+      return std::make_unique<ArrivingTogetherBackend>(makeSimulationBackend(c, m), always);
+    };
+    auto session =
+        startRun(path, parseExperimentConfig(kZdtConfig, "t"), kZdtConfig, true, together);
+    std::vector<std::size_t> visible;
+    session->run->run(nullptr, [&](const RunProgress& p) {
+      if (p.evaluations > 0) {
+        visible.push_back(committedEvaluations(path));  // what a reader (or a kill) sees
+      }
+      if (always && p.evaluations == 5) {
+        // A note written on the run's thread commits the open group first (no deadlock).
+        session->store->recordEvent(EventKind::kNote, 0, "written between steps");
+        EXPECT_EQ(committedEvaluations(path), 5U);
+      }
+    });
+    ASSERT_EQ(visible.size(), 50U);
+    // What should be committed after each evaluation: a step that says nothing more is waiting
+    // commits its group, as does the kMaxStepsPerCommit-th step of a group, the note, and the
+    // end of each generation's batch (10 evaluations).
+    std::size_t committed = 0;
+    int grouped = 0;
+    for (std::size_t k = 1; k <= 50; ++k) {
+      const bool more = always || k % 4 != 0;
+      if (!more || ++grouped >= RunStore::kMaxStepsPerCommit) {
+        committed = k;
+        grouped = 0;
+      }
+      EXPECT_EQ(visible[k - 1], committed) << "after evaluation " << k;
+      if (k % 10 == 0 || (always && k == 5)) {
+        committed = k;
+        grouped = 0;
+      }
+    }
+    session.reset();
+    EXPECT_EQ(committedEvaluations(path), 50U);
+    const auto a = buildRunReport(*RunStore::open(dir / "plain.db", RunAccess::kRead));
+    const auto b = buildRunReport(*RunStore::open(path, RunAccess::kRead));
+    ASSERT_EQ(a.evaluations.size(), b.evaluations.size());
+    for (std::size_t i = 0; i < a.evaluations.size(); ++i) {
+      EXPECT_EQ(a.evaluations[i].objectives, b.evaluations[i].objectives);
+    }
+    EXPECT_EQ(a.final_hypervolume, b.final_hypervolume);
+  }
+}
+
 TEST(RunStore, StopStartsNoFurtherEvaluation) {
   const auto dir = test::scratchDir("store-stop");
   runUntil(dir / "s.db", kZdtConfig, 3);
