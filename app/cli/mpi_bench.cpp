@@ -1,5 +1,6 @@
 #include "app/cli/mpi_bench.h"
 
+#include <time.h>
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
@@ -26,6 +27,17 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Evaluations queued per rank for the zdt1 rounds: the ranks answer faster than rank 0 handles
+/// an answer, so answers queue up and rank 0 is the bottleneck, as with many ranks.
+constexpr int kSaturatingInFlight = 16;
+
+/// CPU seconds this process has used (all its threads).
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 /// Times one batch through a backend (every outcome waited for).
@@ -66,6 +78,15 @@ void runMpiBenchmark(int repeats, int evaluations, bool json) {
   }
   const auto local = makeSimulationBackend(p4, model);
   const auto remote = mpi.factory(text, preset.string())(p4, model);
+  // The ranks' start-up: their process start to MPI initialised, then the P4 experiment set up.
+  std::vector<double> startup;
+  const std::vector<MpiOption::RankStartup> p4_setup = mpi.lastSetup();
+  for (const MpiOption::RankStartup& s : p4_setup) {
+    startup.push_back(s.started_s < 0 ? -1.0 : s.started_s + s.setup_s);
+    say("rank " + std::to_string(startup.size()) + " start-up: " + formatFixed(s.loaded_s, 3) +
+        " s to main, " + formatFixed(s.started_s - s.loaded_s, 3) + " s in MPI_Init, " +
+        formatFixed(s.setup_s, 3) + " s to set up P4");
+  }
   std::vector<double> efficiency, local_rate, remote_rate;
   for (int r = 0; r < repeats; ++r) {
     // Interleaved, so that both see the machine as it is at that moment.
@@ -86,16 +107,24 @@ void runMpiBenchmark(int repeats, int evaluations, bool json) {
   const ExperimentConfig zdt = parseExperimentConfig(zdt_text, "bench zdt1");
   const auto run_path = std::filesystem::temp_directory_path() /
                         ("dyret-bench-mpi-" + std::to_string(getpid()) + ".db");
-  std::vector<double> per_evaluation;
+  // The ranks answer zdt1 faster than rank 0 handles an answer (16 queued per rank), so rank 0
+  // is the bottleneck, as with many ranks: its wall time per evaluation is its cost (the
+  // conservative figure: it includes waits and sharing a core), its CPU time the lower bound.
+  std::vector<double> per_evaluation, cpu_per_evaluation;
   for (int r = 0; r < repeats; ++r) {
     std::filesystem::remove(run_path);
-    auto session = startRun(run_path, zdt, zdt_text, true, mpi.factory(zdt_text, "bench zdt1"));
+    auto session = startRun(run_path, zdt, zdt_text, true,
+                            mpi.factory(zdt_text, "bench zdt1", kSaturatingInFlight));
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = processCpuSeconds();
     session->run->run();
+    const double cpu = processCpuSeconds() - cpu_start;
     const double wall = secondsSince(start);
     per_evaluation.push_back(wall / (zdt.population * zdt.generations));
+    cpu_per_evaluation.push_back(cpu / (zdt.population * zdt.generations));
     say("zdt1 round " + std::to_string(r + 1) + ": " + formatFixed(1e6 * per_evaluation.back(), 1) +
-        " us per evaluation on rank 0");
+        " us wall, " + formatFixed(1e6 * cpu_per_evaluation.back(), 1) +
+        " us CPU per evaluation on rank 0");
   }
   for (const char* suffix : {"", "-wal", "-shm"}) {
     std::filesystem::remove(run_path.string() + suffix);
@@ -103,8 +132,17 @@ void runMpiBenchmark(int repeats, int evaluations, bool json) {
   const double eff_min = *std::min_element(efficiency.begin(), efficiency.end());
   const double cost_median = median(per_evaluation);
   const double cost_min = *std::min_element(per_evaluation.begin(), per_evaluation.end());
+  const double cpu_median = median(cpu_per_evaluation);
+  const double cpu_min = *std::min_element(cpu_per_evaluation.begin(), cpu_per_evaluation.end());
   // A dyret evaluation on one core takes 1 / rate; rank 0 spends cost_median on each.
   const double busy_ranks = (1.0 / median(local_rate)) / cost_median;
+  const double startup_max =
+      startup.empty() ? 0.0 : *std::max_element(startup.begin(), startup.end());
+  // The part this program decides: everything but OpenMPI's MPI_Init (its wire-up of the job).
+  double own_max = 0.0;
+  for (const MpiOption::RankStartup& s : p4_setup) {
+    own_max = std::max(own_max, s.loaded_s + s.setup_s);
+  }
   if (json) {
     nlohmann::ordered_json j;
     j["ranks"] = ranks;
@@ -116,6 +154,11 @@ void runMpiBenchmark(int repeats, int evaluations, bool json) {
     j["parallel_efficiency_median"] = median(efficiency);
     j["rank0_s_per_evaluation"] = per_evaluation;
     j["rank0_s_per_evaluation_median"] = cost_median;
+    j["rank0_cpu_s_per_evaluation"] = cpu_per_evaluation;
+    j["rank0_cpu_s_per_evaluation_median"] = cpu_median;
+    j["rank_startup_s"] = startup;
+    j["rank_startup_s_max"] = startup_max;
+    j["rank_startup_without_mpi_init_s_max"] = own_max;
     j["ranks_one_rank0_keeps_busy"] = busy_ranks;
     std::cout << j.dump(2) << "\n";
     return;
@@ -131,8 +174,12 @@ void runMpiBenchmark(int repeats, int evaluations, bool json) {
   std::printf("parallel efficiency               %s / %s %% of %dx one core (target >= 90 %%)\n",
               formatFixed(100 * eff_min, 1).c_str(),
               formatFixed(100 * median(efficiency), 1).c_str(), workers);
-  std::printf("rank 0 per evaluation (zdt1)      %s / %s us (messages and run store)\n",
+  std::printf("rank 0 per evaluation (zdt1)      %s / %s us wall (answers queued: rank 0 the bottleneck)\n",
               formatFixed(1e6 * cost_min, 1).c_str(), formatFixed(1e6 * cost_median, 1).c_str());
+  std::printf("rank 0 CPU per evaluation (zdt1)  %s / %s us (messages, NSGA-II, run store)\n",
+              formatFixed(1e6 * cpu_min, 1).c_str(), formatFixed(1e6 * cpu_median, 1).c_str());
+  std::printf("start-up per rank                 %s s at most, %s s without MPI_Init (target < 0.2 s)\n",
+              formatFixed(startup_max, 3).c_str(), formatFixed(own_max, 3).c_str());
   std::printf("ranks one rank 0 keeps busy       %s at P4 speed (target >= 1000)\n",
               formatFixed(busy_ranks, 0).c_str());
 }

@@ -28,10 +28,22 @@ int MpiOption::ranks() const {
   return session_ ? session_->size() : 1;
 }
 
-BackendFactory MpiOption::factory(const std::string& config_text, const std::string& source) {
+std::vector<MpiOption::RankStartup> MpiOption::lastSetup() const {
+  std::vector<RankStartup> startups;
+  if (session_) {
+    for (const mpi::WorkerReady& ready : session_->lastSetup()) {
+      startups.push_back({ready.loaded_s, ready.started_s, ready.setup_s});
+    }
+  }
+  return startups;
+}
+
+BackendFactory MpiOption::factory(const std::string& config_text, const std::string& source,
+                                  int in_flight) {
   mpi::Session* session = session_.get();
-  return [session, config_text, source](const ExperimentConfig& config, const RobotModel& model) {
-    return mpi::makeMpiBackend(*session, config, model, config_text, source);
+  return [session, config_text, source, in_flight](const ExperimentConfig& config,
+                                                   const RobotModel& model) {
+    return mpi::makeMpiBackend(*session, config, model, config_text, source, in_flight);
   };
 }
 
@@ -48,7 +60,11 @@ bool MpiOption::startIsRankZero(bool wanted) {
 MpiOption::MpiOption() = default;
 MpiOption::~MpiOption() = default;
 
-BackendFactory MpiOption::factory(const std::string&, const std::string&) {
+BackendFactory MpiOption::factory(const std::string&, const std::string&, int) {
+  return {};
+}
+
+std::vector<MpiOption::RankStartup> MpiOption::lastSetup() const {
   return {};
 }
 

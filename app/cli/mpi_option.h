@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/store/run_session.h"
 
@@ -24,9 +25,19 @@ class MpiOption {
 
   /// Rank 0's backend: evaluations on the other ranks, which rebuild the experiment from its
   /// text (`source`: its file, for messages).
-  BackendFactory factory(const std::string& config_text, const std::string& source);
+  /// `in_flight`: evaluations queued per rank (two hide the round trip of a real evaluation).
+  BackendFactory factory(const std::string& config_text, const std::string& source,
+                         int in_flight = 2);
   /// The number of processes of the job (1 without --mpi).
   int ranks() const;
+
+  /// How long each evaluating rank took to be ready for the last experiment set up on them.
+  struct RankStartup {
+    double loaded_s{0};   ///< process start to MPI_Init called (< 0: unknown)
+    double started_s{0};  ///< process start to MPI initialised (< 0: unknown)
+    double setup_s{0};    ///< the experiment rebuilt (robot, simulation)
+  };
+  std::vector<RankStartup> lastSetup() const;
 
  private:
   std::unique_ptr<mpi::Session> session_;

@@ -3,6 +3,8 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <time.h>
+
 #include <cerrno>
 #include <fstream>
 #include <sstream>
@@ -53,6 +55,17 @@ std::string startOf(std::int64_t pid) {
 }
 
 }  // namespace
+
+double secondsSinceProcessStart() {
+  const std::string tick = statField(getpid(), 22);  // start time in ticks after boot
+  const long ticks_per_s = sysconf(_SC_CLK_TCK);
+  timespec now{};
+  if (tick.empty() || ticks_per_s <= 0 || clock_gettime(CLOCK_BOOTTIME, &now) != 0) {
+    return -1.0;
+  }
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec) -
+         std::stod(tick) / static_cast<double>(ticks_per_s);
+}
 
 ProcessIdentity currentProcess() {
   const std::int64_t pid = getpid();

@@ -17,6 +17,10 @@ struct ProcessIdentity {
 /// This process.
 ProcessIdentity currentProcess();
 
+/// Seconds since the kernel started this process (its exec, loading and linking included), to
+/// the kernel's clock tick (10 ms); negative where /proc cannot tell.
+double secondsSinceProcessStart();
+
 enum class ProcessLiveness { kRunning, kGone, kOnAnotherHost };
 
 /// Whether the process still runs (a zombie, or another process under the same pid, is gone).

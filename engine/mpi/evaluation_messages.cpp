@@ -114,6 +114,26 @@ WorkerSetup unpackSetup(const std::vector<std::uint8_t>& bytes) {
   return setup;
 }
 
+std::vector<std::uint8_t> pack(const WorkerReady& ready) {
+  Writer w;
+  w.value(ready.loaded_s);
+  w.value(ready.started_s);
+  w.value(ready.setup_s);
+  w.text(ready.error);
+  return w.take();
+}
+
+WorkerReady unpackReady(const std::vector<std::uint8_t>& bytes) {
+  Reader r(bytes, "ready");
+  WorkerReady ready;
+  ready.loaded_s = r.value<double>("loaded_s");
+  ready.started_s = r.value<double>("started_s");
+  ready.setup_s = r.value<double>("setup_s");
+  ready.error = r.text("error");
+  r.end();
+  return ready;
+}
+
 std::vector<std::uint8_t> pack(const WorkItem& item) {
   Writer w;
   w.value(item.index);

@@ -21,6 +21,14 @@ struct WorkerSetup {
   std::uint64_t seed{1};
 };
 
+/// A rank's answer to a setup: ready to evaluate, and how long it took to get there.
+struct WorkerReady {
+  double loaded_s{0};   ///< process start to MPI_Init called: exec, loading (< 0: unknown)
+  double started_s{0};  ///< process start to MPI initialised (< 0: unknown)
+  double setup_s{0};    ///< rebuilding the experiment from the setup (robot, simulation)
+  std::string error;    ///< why the setup failed, if it did
+};
+
 /// One evaluation sent to a rank: its place in rank 0's batch and the request.
 struct WorkItem {
   std::uint64_t index{0};
@@ -36,12 +44,14 @@ struct WorkResult {
 };
 
 std::vector<std::uint8_t> pack(const WorkerSetup& setup);
+std::vector<std::uint8_t> pack(const WorkerReady& ready);
 std::vector<std::uint8_t> pack(const WorkItem& item);
 std::vector<std::uint8_t> pack(const WorkResult& result);
 
 /// @throws Error "<what>: message of N bytes ends inside <field>" (or names the bad field) on a
 ///         truncated or damaged message; never reads past the bytes.
 WorkerSetup unpackSetup(const std::vector<std::uint8_t>& bytes);
+WorkerReady unpackReady(const std::vector<std::uint8_t>& bytes);
 WorkItem unpackItem(const std::vector<std::uint8_t>& bytes);
 WorkResult unpackResult(const std::vector<std::uint8_t>& bytes);
 

@@ -14,13 +14,14 @@
 #include "engine/io/experiment_config.h"
 #include "engine/io/robot_revision_file.h"
 #include "engine/model/urdf_loader.h"
+#include "engine/core/process_identity.h"
 #include "engine/mpi/evaluation_messages.h"
 
 namespace dyret::mpi {
 
 namespace {
 
-enum Tag : int { kSetup = 1, kWork = 2, kResult = 3, kRelease = 4 };
+enum Tag : int { kSetup = 1, kWork = 2, kResult = 3, kRelease = 4, kReady = 5 };
 
 void send(const std::vector<std::uint8_t>& bytes, int to, Tag tag) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
@@ -90,6 +91,13 @@ class MpiBackend : public EvaluationBackend {
 
   std::string name() const override { return name_; }
 
+  bool moreOutcomesWaiting() const override {
+    int arrived = 0;
+    MPI_Status status;
+    MPI_Iprobe(MPI_ANY_SOURCE, kResult, MPI_COMM_WORLD, &arrived, &status);
+    return arrived != 0;
+  }
+
   void evaluate(const std::vector<EvaluationRequest>& requests,
                 const EvaluationDone& done) override {
     std::size_t next = 0;
@@ -158,6 +166,7 @@ class MpiBackend : public EvaluationBackend {
 }  // namespace
 
 Session::Session() {
+  loaded_s_ = secondsSinceProcessStart();
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (!initialised) {
@@ -167,6 +176,7 @@ Session::Session() {
   MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  started_s_ = secondsSinceProcessStart();
 }
 
 Session::~Session() {
@@ -191,6 +201,7 @@ void Session::serve() {
       return;
     }
     if (status.MPI_TAG == kSetup) {
+      const auto start = std::chrono::steady_clock::now();
       try {
         config = configOf(unpackSetup(bytes));
         model = std::make_unique<RobotModel>(loadRobotModel(config->robot.urdfPath()));
@@ -199,6 +210,12 @@ void Session::serve() {
       } catch (const std::exception& e) {
         setup_error = e.what();
       }
+      WorkerReady ready;
+      ready.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ready.loaded_s = loaded_s_;
+      ready.started_s = started_s_;
+      ready.error = setup_error;
+      send(pack(ready), 0, kReady);
       continue;
     }
     WorkResult result;
@@ -239,6 +256,16 @@ std::unique_ptr<EvaluationBackend> makeMpiBackend(Session& session, const Experi
   for (int rank = 1; rank < session.size(); ++rank) {
     send(bytes, rank, kSetup);
   }
+  // Every rank says when it is ready (and how long it took); a rank whose setup failed says
+  // why with its first evaluation, as the run's policy for evaluation errors wants.
+  std::vector<WorkerReady> ready(static_cast<std::size_t>(session.size()));
+  for (int answered = 1; answered < session.size(); ++answered) {
+    MPI_Status status;
+    const std::vector<std::uint8_t> answer = receive(MPI_ANY_SOURCE, kReady, status);
+    ready[static_cast<std::size_t>(status.MPI_SOURCE)] = unpackReady(answer);
+  }
+  ready.erase(ready.begin());  // rank 0 sets nothing up
+  session.ready_ = std::move(ready);
   // The ranks evaluate exactly as this process would; its own backend names what that is.
   const std::string name = makeSimulationBackend(config, model)->name();
   return std::make_unique<MpiBackend>(session, name, in_flight);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/evo/evaluation_backend.h"
+#include "engine/mpi/evaluation_messages.h"
 #include "engine/model/robot_model.h"
 
 namespace dyret::mpi {
@@ -27,9 +28,18 @@ class Session {
   /// On ranks 1..N-1: evaluates what rank 0 sends until it releases this rank.
   void serve();
 
+  /// On rank 0: what ranks 1..N-1 answered to the last setup (makeMpiBackend), in rank order.
+  const std::vector<WorkerReady>& lastSetup() const { return ready_; }
+
  private:
+  friend std::unique_ptr<EvaluationBackend> makeMpiBackend(Session&, const ExperimentConfig&,
+                                                           const RobotModel&, const std::string&,
+                                                           const std::string&, int);
   int rank_{0};
   int size_{1};
+  double loaded_s_{-1};   ///< process start to MPI_Init called
+  double started_s_{-1};  ///< process start to MPI initialised
+  std::vector<WorkerReady> ready_;
 };
 
 /// Rank 0's backend: hands the requests to ranks 1..N-1 as they become free (evaluations

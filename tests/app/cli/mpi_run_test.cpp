@@ -1,6 +1,6 @@
 // evolve --mpi under a real mpirun: the run is the same, bit for bit, in one process and at 2 and
-// 3 ranks; a job killed with kill -9 of its launcher resumes (with --mpi or without) to the same
-// bits; a single process asked for --mpi says how to start it.
+// 3 ranks; a job (an evolution or a campaign) killed with kill -9 of its launcher resumes (with
+// --mpi or without) to the same bits; a single process asked for --mpi says how to start it.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
@@ -22,11 +22,12 @@ using test::cli;
 using test::CliRun;
 
 /// mpirun as a batch system would start it here: root allowed (containers), more ranks than
-/// cores, shared memory between the ranks.
+/// cores, shared memory between the ranks (ob1: no probing for a network fabric).
 std::string mpirun(int ranks) {
   return std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
          DYRET_MPIEXEC +
-         " --oversubscribe --mca btl self,vader --mca btl_vader_single_copy_mechanism none -np " +
+         " --oversubscribe --mca pml ob1 --mca btl self,vader"
+         " --mca btl_vader_single_copy_mechanism none -np " +
          std::to_string(ranks) + " " + DYRET_CLI_PATH;
 }
 
@@ -159,30 +160,35 @@ TEST(CliMpi, TheQuickCampaignPresetsRunEndToEndUnderMpi) {
   }
 }
 
+/// Starts `arguments` under mpirun at 3 ranks, the launcher in its own process group, and kills
+/// the whole job with kill -9 (as a batch system's time limit would) once `run` holds
+/// `evaluations` stored evaluations.
+void killJobOnceStored(const std::string& arguments, const std::filesystem::path& run,
+                       int evaluations) {
+  const pid_t launcher = fork();
+  ASSERT_GE(launcher, 0);
+  if (launcher == 0) {
+    setpgid(0, 0);
+    const std::string command = "exec " + mpirun(3) + " " + arguments + " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && storedEvaluations(run) < evaluations) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  kill(-launcher, SIGKILL);
+  waitpid(launcher, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // the ranks go with it
+}
+
 TEST(CliMpi, AJobKilledWithItsLauncherResumesToTheSameBits) {
   const auto dir = test::scratchDir("cli-mpi-kill");
   const auto config = experiment(dir, 4).string();
   ASSERT_EQ(cli("evolve " + config + " --out " + (dir / "whole.db").string()).exit_code, 0);
   const std::string whole = runBits(dir / "whole.db");
   const auto run = dir / "killed.db";
-  // The launcher in its own process group, killed as a batch system's time limit would.
-  const pid_t launcher = fork();
-  ASSERT_GE(launcher, 0);
-  if (launcher == 0) {
-    setpgid(0, 0);
-    const std::string command = "exec " + mpirun(3) + " evolve " + config + " --out " +
-                                run.string() + " --mpi >/dev/null 2>&1";
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Until a few evaluations are stored, then kill -9 the whole job.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline && storedEvaluations(run) < 8) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  kill(-launcher, SIGKILL);
-  waitpid(launcher, nullptr, 0);
-  std::this_thread::sleep_for(std::chrono::seconds(1));  // the ranks go with it
+  killJobOnceStored("evolve " + config + " --out " + run.string() + " --mpi", run, 8);
   ASSERT_GE(storedEvaluations(run), 8);
   ASSERT_LT(storedEvaluations(run), 24) << "the job finished before it was killed";
   std::filesystem::copy_file(run, dir / "killed-plain.db");
@@ -192,6 +198,29 @@ TEST(CliMpi, AJobKilledWithItsLauncherResumesToTheSameBits) {
   const CliRun plain = cli("resume " + (dir / "killed-plain.db").string());
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_EQ(runBits(dir / "killed-plain.db"), whole);
+}
+
+// A campaign over MPI killed whole in its first run: running it again over MPI ends with the
+// run files of a campaign that was never stopped.
+TEST(CliMpi, AKilledCampaignResumesToTheSameBits) {
+  const auto dir = test::scratchDir("cli-mpi-campaign-kill");
+  experiment(dir, 4);
+  std::ofstream(dir / "sweep.yaml") << "format: dyret-campaign/1\nbase: dyret-4.yaml\n"
+                                    << "grid:\n  seed: [4, 5]\n";
+  const std::string sweep = (dir / "sweep.yaml").string();
+  ASSERT_EQ(cli("campaign " + sweep + " --out " + (dir / "whole").string() + " --jobs 2").exit_code,
+            0);
+  const std::string campaign = "campaign " + sweep + " --out " + (dir / "killed").string();
+  killJobOnceStored(campaign + " --mpi", dir / "killed/runs/seed-4.db", 8);
+  ASSERT_GE(storedEvaluations(dir / "killed/runs/seed-4.db"), 8);
+  ASSERT_LT(storedEvaluations(dir / "killed/runs/seed-4.db"), 24)
+      << "the first run finished before the job was killed";
+  ASSERT_EQ(shell(mpirun(3) + " " + campaign + " --mpi"), 0);
+  for (const char* run : {"seed-4", "seed-5"}) {
+    const std::string whole = runBits(dir / "whole/runs" / (std::string(run) + ".db"));
+    ASSERT_NE(whole.find('\n'), std::string::npos);
+    EXPECT_EQ(runBits(dir / "killed/runs" / (std::string(run) + ".db")), whole) << run;
+  }
 }
 
 TEST(CliMpi, OneProcessAskedForMpiSaysHowToStartIt) {

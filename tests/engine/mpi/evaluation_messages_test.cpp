@@ -53,6 +53,12 @@ TEST(EvaluationMessages, EveryFieldComesBack) {
   EXPECT_EQ(r.outcome.samples[1].position_m[2], 0.4F);
   EXPECT_EQ(r.outcome.wall_s, 0.125);
 
+  const WorkerReady ready = unpackReady(pack(WorkerReady{0.02, 0.31, 0.006, "no such robot"}));
+  EXPECT_EQ(ready.loaded_s, 0.02);
+  EXPECT_EQ(ready.started_s, 0.31);
+  EXPECT_EQ(ready.setup_s, 0.006);
+  EXPECT_EQ(ready.error, "no such robot");
+
   WorkResult failed;
   failed.index = 1;
   failed.failed = true;
@@ -83,7 +89,7 @@ TEST(EvaluationMessages, EveryTruncationIsAnErrorNamingTheField) {
 TEST(EvaluationMessages, RandomDamageNeverCrashes) {
   const std::vector<std::vector<std::uint8_t>> messages = {
       pack(aResult()), pack(WorkItem{3, EvaluationRequest{17, 2, {0.1, 0.5}, 99}}),
-      pack(WorkerSetup{"text", "s", "r", "c", 1})};
+      pack(WorkerSetup{"text", "s", "r", "c", 1}), pack(WorkerReady{0.1, 0.2, 0.3, "e"})};
   std::mt19937_64 random(5);
   for (int trial = 0; trial < 3000; ++trial) {
     std::vector<std::uint8_t> bytes = messages[std::size_t(trial) % messages.size()];
@@ -93,15 +99,18 @@ TEST(EvaluationMessages, RandomDamageNeverCrashes) {
     }
     // Either it reads (a damaged number is still a number) or it says why: no crash, no hang.
     try {
-      switch (trial % 3) {
+      switch (trial % 4) {
         case 0:
           unpackResult(bytes);
           break;
         case 1:
           unpackItem(bytes);
           break;
-        default:
+        case 2:
           unpackSetup(bytes);
+          break;
+        default:
+          unpackReady(bytes);
           break;
       }
     } catch (const Error&) {

@@ -29,7 +29,7 @@ chmod +x "${dir}/sbatch"
 
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export CAMPAIGN="${dir}/sweep.yaml" OUT="${dir}/out" DYRET_CLI="${cli}" SBATCH="${dir}/sbatch"
-export MPIRUN="${mpiexec} --oversubscribe --mca btl self,vader --mca btl_vader_single_copy_mechanism none"
+export MPIRUN="${mpiexec} --oversubscribe --mca pml ob1 --mca btl self,vader --mca btl_vader_single_copy_mechanism none"
 export SLURM_NTASKS=3
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
