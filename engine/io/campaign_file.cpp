@@ -101,7 +101,7 @@ std::string readNamedValue(const YAML::Node& node, const std::string& path,
 
 CampaignAxis readAxis(const std::string& key, const YAML::Node& node, const std::string& path,
                       const std::string& source) {
-  CampaignAxis axis{key, {}};
+  CampaignAxis axis{key, {}, {}};
   if (node.IsMap()) {
     axis.values = rangeValues(node, path, source);
     for (const auto& value : axis.values) {
