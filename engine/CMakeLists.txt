@@ -41,6 +41,7 @@ target_sources(dyret_engine PRIVATE
   io/strict_yaml.cpp
   io/surface_file.cpp
   io/svg_plot.cpp
+  sim/depth_camera.cpp
   sim/imu_model.cpp
   sim/physics_world.cpp
   sim/sensor_suite.cpp
@@ -52,6 +53,8 @@ target_sources(dyret_engine PRIVATE
   eval/batch_evaluator.cpp
   eval/environment_fields.cpp
   eval/evaluation.cpp
+  eval/terrain_reading.cpp
+  eval/terrain_sensing.cpp
   eval/calibration.cpp
   eval/calibration_fit.cpp
   eval/fall_rule.cpp
@@ -106,6 +109,10 @@ target_sources(dyret_engine PRIVATE
   raster/svg_to_png.cpp
   stats/nonparametric.cpp
   stats/discriminant.cpp
+  terrain/plane_fit_roughness.cpp
+  terrain/force_hardness.cpp
+  terrain/cot_map_model.cpp
+  terrain/adaptation_step.cpp
   io/campaign_file.cpp
   campaign/campaign_folder.cpp
   campaign/campaign_plots.cpp

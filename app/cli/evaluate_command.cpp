@@ -37,6 +37,7 @@ void registerEvaluateCommand(CLI::App& app) {
     bool json = false;
     bool strict_reach = false;
     bool deterministic = false;
+    bool sense_terrain = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -68,6 +69,9 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->add_flag("--strict-reach", o->strict_reach,
                 "a gait with any foot target out of reach is invalid (default: as the robot, "
                 "such control periods are skipped and the walk goes on)");
+  cmd->add_flag("--sense-terrain", o->sense_terrain,
+                "the terrain camera and the foot force sensors: print each walk's roughness "
+                "(depth-camera plane fit MSE, mm^2) and hardness (front feet's force peaks, N)");
   cmd->callback([o] {
     checkField(o->voltage_v, environmentField("voltage_v"), "--voltage");
     checkField(o->time_step_s, *findField(simFields(), "time_step_s"), "--time-step");
@@ -94,6 +98,7 @@ void registerEvaluateCommand(CLI::App& app) {
     environment.sim.time_step_s = o->time_step_s;
     environment.strict_reachability = o->strict_reach;
     environment.noise.enabled = !o->deterministic;
+    environment.sense_terrain = o->sense_terrain;
     if (!o->calibration.empty()) {
       const Calibration calibration = loadCalibration(o->calibration);
       checkCalibrationRobot(calibration, robot.name, o->calibration);
@@ -122,6 +127,13 @@ void registerEvaluateCommand(CLI::App& app) {
     if (result.skipped_periods > 0) {
       std::printf("skipped            %d control periods (a foot target out of reach)\n",
                   result.skipped_periods);
+    }
+    for (const WalkMeasurement& w : result.walks) {
+      if (w.terrain) {
+        std::printf("terrain            roughness %s mm^2 (%d of %d frames counted), hardness %s N\n",
+                    formatFixed(w.terrain->roughness_mse_mm2, 2).c_str(), w.terrain->frames_counted,
+                    w.terrain->frames, formatFixed(w.terrain->hardness, 1).c_str());
+      }
     }
   });
 }

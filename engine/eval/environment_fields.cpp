@@ -28,6 +28,8 @@ const ConfigFields<EvaluationEnvironment>& environmentFields() {
       flagField("keep_samples", "Keep the raw sensor samples", &E::keep_samples),
       flagField("strict_reachability", "Out-of-reach foot targets make the gait invalid",
                 &E::strict_reachability),
+      flagField("sense_terrain", "Sense the terrain (depth camera roughness, foot force hardness)",
+                &E::sense_terrain),
       nestedField(flagField("noise", "Evaluation noise", &Noise::enabled), &E::noise),
       noiseField("noise_friction_rel_sd", "Friction spread (relative sd)", 0.0, 0.5,
                  &Noise::friction_rel_sd),

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/eval/terrain_reading.h"
 #include "engine/eval/protocol.h"
 #include "engine/gait/candidate.h"
 #include "engine/gait/gait_params.h"
@@ -48,6 +49,8 @@ struct EvaluationEnvironment {
   /// skipped (the servos keep their goals) and the walk goes on; skips are counted.
   bool strict_reachability{false};
   EvaluationNoise noise;
+  /// The terrain camera and the foot force sensors: each walk reports roughness and hardness.
+  bool sense_terrain{false};
 };
 
 /// One raw sensor sample of a walk (IMU at 100 Hz with the motion-capture position).
@@ -76,6 +79,7 @@ struct WalkMeasurement {
   double energy_j{0.0};
   double max_tilt_rad{0.0};
   int imu_samples{0};
+  std::optional<TerrainSummary> terrain;  ///< when the robot sensed the terrain
 };
 
 /// The outcome of an evaluation: always a result, never an exception or a NaN.
@@ -95,6 +99,9 @@ struct EvaluationResult {
   /// Control periods whose pose was not sent: a foot target out of reach (the robot's
   /// controller skips such a period and walks on).
   int skipped_periods{0};
+  /// The walks' terrain features (their means over the walks that sensed the terrain).
+  std::optional<double> terrain_roughness_mse_mm2;
+  std::optional<double> terrain_hardness;
   double wall_s{0.0};
   std::vector<WalkMeasurement> walks;
   std::vector<SensorSample> samples;  ///< only with EvaluationEnvironment::keep_samples

@@ -12,11 +12,23 @@ namespace {
 
 /// Adds up the walks' distance, duration, energy and largest tilt into the result.
 void sumWalks(EvaluationResult& result) {
+  double roughness = 0.0;
+  double hardness = 0.0;
+  int sensed = 0;
   for (const WalkMeasurement& w : result.walks) {
     result.distance_m += w.distance_m;
     result.duration_s += w.duration_s;
     result.energy_j += w.energy_j;
     result.max_tilt_rad = std::max(result.max_tilt_rad, w.max_tilt_rad);
+    if (w.terrain) {
+      roughness += w.terrain->roughness_mse_mm2;
+      hardness += w.terrain->hardness;
+      ++sensed;
+    }
+  }
+  if (sensed > 0) {
+    result.terrain_roughness_mse_mm2 = roughness / sensed;
+    result.terrain_hardness = hardness / sensed;
   }
 }
 
@@ -116,9 +128,15 @@ WalkMeasurement ProtocolRunner::walk(const Candidate& candidate, const GaitPlann
   const double forward_sign = planner.direction() == WalkDirection::kForward ? 1.0 : -1.0;
   double phase = 0.0;
   double elapsed = 0.0;
+  TerrainSummariser terrain;
+  bool sensed = false;
   for (;;) {
     feet_ = planner.footTargets(phase);
     const RobotReading r = period(candidate.morphology, feet_);
+    for (const TerrainReading& t : r.terrain) {
+      terrain.add(t);
+      sensed = true;
+    }
     phase += planner.frequencyHz() * period_s;
     elapsed += period_s;
     summed_energy += r.power_w * period_s;
@@ -147,6 +165,9 @@ WalkMeasurement ProtocolRunner::walk(const Candidate& candidate, const GaitPlann
     }
   }
   walking_ = false;
+  if (sensed) {
+    m.terrain = terrain.summary();
+  }
   if (keep_samples_) {
     for (std::size_t i = 0; i < imu.size(); ++i) {
       const ImuSample& s = imu[i];

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/eval/terrain_reading.h"
 #include "engine/kinematics/leg_kinematics.h"
 #include "engine/model/morphology.h"
 #include "engine/sim/imu_model.h"
@@ -39,6 +40,7 @@ struct RobotReading {
   std::vector<TiltSample> tilt;                   ///< the period's tilt, from the best source
   std::vector<MocapSample> mocap;                 ///< the period's motion-capture samples
   std::optional<Eigen::Vector3d> position_m;      ///< the latest pose (x, y, z), if one came
+  std::vector<TerrainReading> terrain;            ///< terrain features published in the period
 };
 
 /// A robot a protocol runner drives one control period at a time: the physical DyRET over its

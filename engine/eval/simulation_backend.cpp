@@ -50,6 +50,9 @@ SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& c
   }
   world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, surface,
                                           environment.terrain_seed, config_, base, start_angles_);
+  if (environment.sense_terrain) {
+    terrain_.emplace(noise_seed ^ 0x8cb92ba72f3d8dd7ULL);  // the depth noise's own stream
+  }
   steps_per_period_ = std::max(
       1, static_cast<int>(std::lround(1.0 / (config_.control_rate_hz * config_.time_step_s))));
   sensors_.setRecording(true);  // cleared at every read()
@@ -89,6 +92,9 @@ void SimulationBackend::commandJoints(const std::array<LegAngles, 4>& goals) {
     }
     tilt_.push_back(sample);
     fallen_ = fall_rule_.check(sample).has_value();
+    if (terrain_) {
+      terrain_->afterStep(*world_, state);
+    }
   }
   if (observer_) {
     observer_(*world_, sensors_);
@@ -115,6 +121,9 @@ RobotReading SimulationBackend::read() {
   r.tilt = std::move(tilt_);
   tilt_.clear();
   r.position_m = sensors_.lastMocap().position_m;
+  if (terrain_) {
+    r.terrain = terrain_->take();
+  }
   sensors_.clearRecording();
   return r;
 }

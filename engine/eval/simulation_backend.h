@@ -7,6 +7,7 @@
 #include "engine/eval/evaluation.h"
 #include "engine/eval/fall_rule.h"
 #include "engine/eval/robot_backend.h"
+#include "engine/eval/terrain_sensing.h"
 #include "engine/gait/candidate.h"
 #include "engine/model/robot_model.h"
 #include "engine/sim/physics_world.h"
@@ -58,6 +59,7 @@ class SimulationBackend : public RobotBackend {
   std::int64_t steps_{0};
   std::int64_t solver_iterations_{0};
   bool fallen_{false};
+  std::optional<SimulatedTerrainSensors> terrain_;  ///< with EvaluationEnvironment::sense_terrain
 };
 
 }  // namespace dyret

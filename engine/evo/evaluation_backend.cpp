@@ -45,6 +45,12 @@ EvaluationOutcome dyretOutcome(const EvaluationResult& result, const ExperimentC
   if (result.skipped_periods > 0) {
     outcome.measurements["skipped_periods"] = result.skipped_periods;
   }
+  if (result.terrain_roughness_mse_mm2) {
+    outcome.measurements["terrain_roughness_mse_mm2"] = *result.terrain_roughness_mse_mm2;
+  }
+  if (result.terrain_hardness) {
+    outcome.measurements["terrain_hardness"] = *result.terrain_hardness;
+  }
   return outcome;
 }
 

@@ -10,6 +10,7 @@ EvaluationEnvironment environmentOf(const ExperimentConfig& config) {
   environment.voltage_v = config.voltage_v;
   environment.terrain_seed = config.seed;
   environment.keep_samples = config.keep_samples;
+  environment.sense_terrain = config.sense_terrain;
   environment.strict_reachability = config.strict_reachability;
   environment.noise.enabled = !config.deterministic;
   config.robot.applyTo(environment.sim);

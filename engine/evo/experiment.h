@@ -47,6 +47,7 @@ struct ExperimentConfig {
   std::vector<double> reference;  ///< hypervolume reference (objective units); empty: default
   std::optional<bool> order_by_morphology;  ///< empty: when the backend says reconfiguring is slow
   bool keep_samples{false};
+  bool sense_terrain{false};  ///< the terrain camera and foot force sensors (P6)
   bool strict_reachability{false};  ///< see EvaluationEnvironment::strict_reachability
   bool deterministic{false};        ///< no evaluation noise (EvaluationNoise): every walk alike
   /// Fitted simulation parameters applied to every evaluation (`evolve --calibration`; the run's

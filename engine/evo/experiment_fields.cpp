@@ -51,6 +51,8 @@ const ConfigFields<ExperimentConfig>& experimentFields() {
       flagField("strict_reachability", "Out-of-reach foot targets make the gait invalid",
                 &Experiment::strict_reachability),
       flagField("deterministic", "No evaluation noise", &Experiment::deterministic),
+      flagField("sense_terrain", "Sense the terrain (roughness, hardness)",
+                &Experiment::sense_terrain),
   };
   return fields;
 }

@@ -152,16 +152,28 @@ std::string evaluationResultJson(const EvaluationResult& r) {
   json["skipped_periods"] = r.skipped_periods;
   json["wall_s"] = r.wall_s;
   json["reason"] = r.reason;
+  if (r.terrain_roughness_mse_mm2) {
+    json["terrain_roughness_mse_mm2"] = *r.terrain_roughness_mse_mm2;
+    json["terrain_hardness"] = r.terrain_hardness.value_or(0.0);
+  }
   Json walks = Json::array();
   for (const auto& w : r.walks) {
-    walks.push_back({{"direction", w.direction == WalkDirection::kForward ? "forward" : "reverse"},
-                     {"ended_by", std::string(walkEndName(w.ended_by))},
-                     {"distance_m", w.distance_m},
-                     {"duration_s", w.duration_s},
-                     {"speed_m_per_min", w.speed_m_per_min},
-                     {"stability", w.stability},
-                     {"energy_j", w.energy_j},
-                     {"max_tilt_rad", w.max_tilt_rad}});
+    Json walk = {{"direction", w.direction == WalkDirection::kForward ? "forward" : "reverse"},
+                 {"ended_by", std::string(walkEndName(w.ended_by))},
+                 {"distance_m", w.distance_m},
+                 {"duration_s", w.duration_s},
+                 {"speed_m_per_min", w.speed_m_per_min},
+                 {"stability", w.stability},
+                 {"energy_j", w.energy_j},
+                 {"max_tilt_rad", w.max_tilt_rad}};
+    if (w.terrain) {
+      walk["terrain"] = {{"frames", w.terrain->frames},
+                         {"frames_counted", w.terrain->frames_counted},
+                         {"roughness_mse_mm2", w.terrain->roughness_mse_mm2},
+                         {"hardness_readings", w.terrain->hardness_readings},
+                         {"hardness", w.terrain->hardness}};
+    }
+    walks.push_back(walk);
   }
   json["walks"] = walks;
   return json.dump(2);

@@ -630,6 +630,14 @@ std::array<Eigen::Vector3d, 4> PhysicsWorld::footPositions() const {
   return feet;
 }
 
+std::pair<double, double> PhysicsWorld::groundHeightRange() const {
+  const Heightfield& field = *impl_->heightfield;
+  if (field.samples_per_side == 0) {
+    return {0.0, 0.0};
+  }
+  return {field.min_height_m, field.max_height_m};
+}
+
 double PhysicsWorld::groundHeightAt(double x_m, double y_m) const {
   const Heightfield& field = *impl_->heightfield;
   if (field.samples_per_side == 0) {

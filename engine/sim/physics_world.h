@@ -97,6 +97,8 @@ class PhysicsWorld {
   SceneSnapshot snapshot() const;
   /// Height of the ground surface under (x, y) (m).
   double groundHeightAt(double x_m, double y_m) const;
+  /// The lowest and the highest ground (m): (0, 0) on flat ground.
+  std::pair<double, double> groundHeightRange() const;
   const SimConfig& config() const;
 
  private:

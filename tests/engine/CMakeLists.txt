@@ -39,6 +39,7 @@ dyret_add_gtest(engine_sim_tests SOURCES
   sim/physics_world_test.cpp
   sim/servo_model_test.cpp
   sim/surface_test.cpp
+  sim/depth_camera_test.cpp
   sim/terrain_test.cpp)
 
 dyret_add_gtest(engine_eval_tests SOURCES
@@ -48,6 +49,7 @@ dyret_add_gtest(engine_eval_tests SOURCES
   eval/objectives_test.cpp
   eval/protocol_runner_test.cpp
   eval/step_convergence_test.cpp
+  eval/terrain_sensing_test.cpp
   eval/physics_settings_comparison_test.cpp
   eval/fidelity_test.cpp
   eval/calibration_fit_test.cpp
@@ -74,6 +76,12 @@ dyret_add_gtest(engine_evo_tests SOURCES
 dyret_add_gtest(engine_stats_tests SOURCES
   stats/discriminant_test.cpp
   stats/nonparametric_test.cpp)
+
+dyret_add_gtest(engine_terrain_tests SOURCES
+  terrain/plane_fit_roughness_test.cpp
+  terrain/force_hardness_test.cpp
+  terrain/cot_map_model_test.cpp
+  terrain/adaptation_step_test.cpp)
 
 dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
   store/reevaluation_test.cpp
