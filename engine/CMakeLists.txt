@@ -21,6 +21,7 @@ target_sources(dyret_engine PRIVATE
   kinematics/robot_ik.cpp
   kinematics/robot_pose.cpp
   gait/complexity_map.cpp
+  gait/conservative_individual.cpp
   gait/foot_path.cpp
   gait/gait_fields.cpp
   gait/gait_params.cpp

@@ -16,6 +16,7 @@ dyret_add_gtest(engine_kinematics_tests SOURCES
 
 dyret_add_gtest(engine_gait_tests SOURCES
   gait/complexity_map_test.cpp
+  gait/conservative_individual_test.cpp
   gait/foot_path_test.cpp
   gait/gait_fields_test.cpp
   gait/gait_planner_test.cpp
