@@ -128,6 +128,8 @@ target_sources(dyret_engine PRIVATE
   store/crash_points.cpp
   store/run_checks.cpp
   store/run_store.cpp
+  store/baseline_store.cpp
+  adaptation/baseline.cpp
 )
 
 # Includes are rooted at the repository: #include "engine/model/robot_model.h".

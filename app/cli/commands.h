@@ -24,6 +24,8 @@ void registerFidelityCommand(CLI::App& app);
 void registerCalibrateCommand(CLI::App& app);
 void registerRunCommands(CLI::App& app);
 void registerCampaignCommands(CLI::App& app);
+/// terrain baseline, terrain model (P6).
+void registerTerrainCommands(CLI::App& app);
 void registerStatisticsCommands(CLI::App& app);
 void registerRobotEmulatorCommand(CLI::App& app);
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   dyret::cli::registerCalibrateCommand(app);
   dyret::cli::registerRunCommands(app);
   dyret::cli::registerCampaignCommands(app);
+  dyret::cli::registerTerrainCommands(app);
   dyret::cli::registerStatisticsCommands(app);
   dyret::cli::registerRobotEmulatorCommand(app);
 

@@ -125,7 +125,9 @@ CotPrediction CellCotModel::predict(double roughness, double hardness) const {
     prediction.sd_mean = prediction.sd_walk = kInfinity;
     return prediction;
   }
-  const bool roughness_only = hardness == 0.0 || with_hardness_ == 0;
+  // Hardness not asked or never sensed, or too few walks to fix the 2-D fit: the roughness-only
+  // model answers (an undetermined degree-2 surface extrapolates wildly).
+  const bool roughness_only = hardness == 0.0 || with_hardness_ == 0 || !fit2d_.determined;
   const Fit& fit = roughness_only ? fit1d_ : fit2d_;
   Eigen::VectorXd x;
   if (roughness_only) {

@@ -43,7 +43,8 @@ struct CotPrediction {
 };
 
 /// One cell's polynomial: cot ~ 1, r, h, r², r·h, h² (the 2-D model) and cot ~ 1, r, r² (the
-/// roughness-only model, its roughness clamped to the range fitted, as the robot's is).
+/// roughness-only model, its roughness clamped to the range fitted, as the robot's is). The
+/// roughness-only model also answers while the 2-D fit has no more walks than coefficients (6).
 class CellCotModel {
  public:
   void add(const CotSample& sample);

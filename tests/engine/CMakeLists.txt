@@ -84,7 +84,12 @@ dyret_add_gtest(engine_terrain_tests SOURCES
   terrain/cot_map_model_test.cpp
   terrain/adaptation_step_test.cpp)
 
+# 75 walks of the robot (about 16 s here).
+dyret_add_gtest(engine_adaptation_tests LABELS slow SOURCES
+  adaptation/baseline_test.cpp)
+
 dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
+  store/baseline_store_test.cpp
   store/reevaluation_test.cpp
   store/run_checks_test.cpp
   store/run_session_test.cpp

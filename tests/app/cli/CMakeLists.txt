@@ -32,3 +32,6 @@ endif()
 # Campaigns of runs: run, status, report, bad input; the kill test and a preset are slow.
 dyret_add_cli_test(cli_campaign_tests SOURCES campaign_commands_test.cpp)
 dyret_add_cli_test(cli_campaign_slow_tests SOURCES campaign_commands_slow_test.cpp LABELS slow)
+# Terrain (P6): bad input; a baseline of two boxes and its map end to end is slow.
+dyret_add_cli_test(cli_terrain_tests SOURCES terrain_commands_test.cpp)
+dyret_add_cli_test(cli_terrain_slow_tests SOURCES terrain_commands_slow_test.cpp LABELS slow)

@@ -39,8 +39,11 @@ TEST(CotMapModel, UncertaintyShrinksWithWalksAndGrowsAwayFromThem) {
   for (int n = 1; n <= 200; ++n) {
     const double r = rough(random), h = hard(random);
     cell.add({r, h, truth(r, h) + noise(random)});
+    if (n == 3) {
+      EXPECT_TRUE(std::isinf(cell.predict(20, 70).sd_mean));  // three walks: nothing is fixed
+    }
     if (n == 6) {
-      EXPECT_TRUE(std::isinf(cell.predict(20, 70).sd_mean));  // six walks, six coefficients
+      EXPECT_TRUE(cell.predict(20, 70).roughness_only);  // six walks, six coefficients
     }
     if (n == 20 || n == 200) {
       sd.push_back(cell.predict(20, 70).sd_mean);
@@ -67,6 +70,21 @@ TEST(CotMapModel, WithoutHardnessTheRoughnessOnlyModelAnswersClamped) {
   EXPECT_NEAR(cell.predict(0.0, 0.0).cot, 1.5, 1e-6);
   // A request with hardness on a cell fitted without any falls back to roughness only.
   EXPECT_TRUE(cell.predict(25.0, 70.0).roughness_only);
+}
+
+TEST(CotMapModel, TooFewWalksForTheSurfaceFitFallBackToRoughnessOnly) {
+  CellCotModel cell;
+  for (double r : {10.0, 20.0, 30.0, 40.0}) {
+    cell.add({r, 100.0 - r, 1.0 + 0.05 * r});  // four walks: 6 coefficients are not fixed
+  }
+  const CotPrediction p = cell.predict(25.0, 75.0);
+  EXPECT_TRUE(p.roughness_only);
+  EXPECT_NEAR(p.cot, 2.25, 1e-6);
+  EXPECT_TRUE(std::isfinite(p.sd_mean));
+  for (double r : {15.0, 25.0, 35.0}) {
+    cell.add({r, 90.0 - r, 1.0 + 0.05 * r});
+  }
+  EXPECT_FALSE(cell.predict(25.0, 75.0).roughness_only);  // seven walks: the surface fit
 }
 
 TEST(CotMapModel, TheMapIsIndexedAsTheRobotsAndRefitsOneCell) {
