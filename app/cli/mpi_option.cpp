@@ -49,6 +49,14 @@ BackendFactory MpiOption::factory(const std::string& config_text, const std::str
 
 #else
 
+}  // namespace dyret::cli
+
+namespace dyret::mpi {
+class Session {};  // never made without MPI; defined so that its unique_ptr can be destroyed
+}  // namespace dyret::mpi
+
+namespace dyret::cli {
+
 bool MpiOption::startIsRankZero(bool wanted) {
   if (wanted) {
     throw ConfigError(
