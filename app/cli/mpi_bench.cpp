@@ -79,10 +79,12 @@ void runMpiBenchmark(int repeats, int evaluations, bool json) {
   const auto local = makeSimulationBackend(p4, model);
   const auto remote = mpi.factory(text, preset.string())(p4, model);
   // The ranks' start-up: their process start to MPI initialised, then the P4 experiment set up.
+  // The part this program decides is everything but OpenMPI's MPI_Init (its wire-up of the job).
   std::vector<double> startup;
-  const std::vector<MpiOption::RankStartup> p4_setup = mpi.lastSetup();
-  for (const MpiOption::RankStartup& s : p4_setup) {
+  double own_max = 0.0;
+  for (const MpiOption::RankStartup& s : mpi.lastSetup()) {
     startup.push_back(s.started_s < 0 ? -1.0 : s.started_s + s.setup_s);
+    own_max = std::max(own_max, s.loaded_s + s.setup_s);
     say("rank " + std::to_string(startup.size()) + " start-up: " + formatFixed(s.loaded_s, 3) +
         " s to main, " + formatFixed(s.started_s - s.loaded_s, 3) + " s in MPI_Init, " +
         formatFixed(s.setup_s, 3) + " s to set up P4");
@@ -138,11 +140,6 @@ void runMpiBenchmark(int repeats, int evaluations, bool json) {
   const double busy_ranks = (1.0 / median(local_rate)) / cost_median;
   const double startup_max =
       startup.empty() ? 0.0 : *std::max_element(startup.begin(), startup.end());
-  // The part this program decides: everything but OpenMPI's MPI_Init (its wire-up of the job).
-  double own_max = 0.0;
-  for (const MpiOption::RankStartup& s : p4_setup) {
-    own_max = std::max(own_max, s.loaded_s + s.setup_s);
-  }
   if (json) {
     nlohmann::ordered_json j;
     j["ranks"] = ranks;

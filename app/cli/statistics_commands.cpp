@@ -28,15 +28,8 @@ namespace {
 /// "a.db,b.db" as run files.
 std::vector<std::filesystem::path> runList(const std::string& list) {
   std::vector<std::filesystem::path> runs;
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t comma = list.find(',', start);
-    runs.emplace_back(
-        list.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) {
-      break;
-    }
-    start = comma + 1;
+  for (const std::string& run : splitOnCommas(list)) {
+    runs.emplace_back(run);
   }
   return runs;
 }

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -23,18 +22,9 @@ namespace dyret::cli {
 
 namespace {
 
-std::vector<std::string> commaSeparated(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    items.push_back(item);
-  }
-  return items;
-}
-
 /// "R,H": roughness (mm²) and hardness (N; 0: not sensed).
 std::pair<double, double> parseQuery(const std::string& text) {
-  const std::vector<std::string> parts = commaSeparated(text);
+  const std::vector<std::string> parts = splitOnCommas(text);
   double r = 0.0, h = 0.0;
   std::size_t used_r = 0, used_h = 0;
   try {
@@ -114,11 +104,8 @@ void registerBaseline(CLI::App& terrain) {
       throw ConfigError("--robot: " + plan.robot.name +
                         "'s legs do not reach the grid's 50 mm femur and 80 mm tibia");
     }
-    for (const std::string& name : commaSeparated(o->surfaces)) {
+    for (const std::string& name : splitOnCommas(o->surfaces)) {
       plan.surfaces.push_back(resolveSurface(name, "surfaces"));
-    }
-    if (plan.surfaces.empty()) {
-      throw ConfigError("surfaces: none given");
     }
     plan.seeds = o->seeds;
     const RobotModel model = loadRobotModel(plan.robot.urdfPath());

@@ -35,4 +35,18 @@ std::string formatFixed(double value, int decimals) {
   return text;
 }
 
+std::vector<std::string> splitOnCommas(const std::string& text) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    fields.push_back(
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) {
+      return fields;
+    }
+    start = comma + 1;
+  }
+}
+
 }  // namespace dyret

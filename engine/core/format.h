@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace dyret {
 
@@ -9,5 +10,8 @@ std::string formatNumber(double value);
 
 /// Fixed-point text with `decimals` digits after the point, for tables people read.
 std::string formatFixed(double value, int decimals);
+
+/// "a,b,,c" as its fields, empty ones kept ("a," is "a" and ""), so a stray comma is seen.
+std::vector<std::string> splitOnCommas(const std::string& text);
 
 }  // namespace dyret

@@ -129,13 +129,11 @@ WalkMeasurement ProtocolRunner::walk(const Candidate& candidate, const GaitPlann
   double phase = 0.0;
   double elapsed = 0.0;
   TerrainSummariser terrain;
-  bool sensed = false;
   for (;;) {
     feet_ = planner.footTargets(phase);
     const RobotReading r = period(candidate.morphology, feet_);
     for (const TerrainReading& t : r.terrain) {
       terrain.add(t);
-      sensed = true;
     }
     phase += planner.frequencyHz() * period_s;
     elapsed += period_s;
@@ -165,7 +163,7 @@ WalkMeasurement ProtocolRunner::walk(const Candidate& candidate, const GaitPlann
     }
   }
   walking_ = false;
-  if (sensed) {
+  if (!terrain.empty()) {
     m.terrain = terrain.summary();
   }
   if (keep_samples_) {

@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "engine/sim/depth_camera.h"
 #include "engine/terrain/plane_fit_roughness.h"
 
 namespace dyret {
@@ -32,9 +33,11 @@ struct TerrainSummary {
 /// Averages the readings of a walk.
 class TerrainSummariser {
  public:
-  static constexpr double kCountedInlierFraction = 30000.0 / (848.0 * 480.0);
+  static constexpr double kCountedInlierFraction = 30000.0 / DepthCameraSpec::kSensorPixels;
   static constexpr int kMinCountedFrames = 30;
   void add(const TerrainReading& reading);
+  /// Nothing was published (the robot senses no terrain).
+  bool empty() const { return frames_ == 0 && hardness_n_ == 0; }
   TerrainSummary summary() const;
 
  private:

@@ -1,12 +1,10 @@
 #include "engine/store/baseline_store.h"
 
-#include <sqlite3.h>
-
 #include <cmath>
-#include <sstream>
 
 #include "engine/core/error.h"
 #include "engine/core/format.h"
+#include "engine/store/sqlite_statement.h"
 
 namespace dyret {
 
@@ -30,13 +28,15 @@ std::string joined(const std::vector<std::string>& items) {
   return text;
 }
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    items.push_back(item);
+/// The file as a connection; `what` (if any) says what could not be done.
+sqlite3* connect(const std::filesystem::path& path, int flags, const std::string& what) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+    const std::string message = db != nullptr ? sqlite3_errmsg(db) : "cannot open";
+    sqlite3_close_v2(db);
+    throw StoreError(path.string() + ": " + (what.empty() ? message : what + " (" + message + ")"));
   }
-  return items;
+  return db;
 }
 
 }  // namespace
@@ -53,43 +53,34 @@ void BaselineStore::fail(const std::string& what) const {
 }
 
 void BaselineStore::execute(const char* sql) const {
-  char* error = nullptr;
-  if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error != nullptr ? error : sqlite3_errmsg(db_);
-    sqlite3_free(error);
-    fail(message);
-  }
+  sqlite::execute(db_, path_, sql);
 }
 
 BaselineManifest BaselineStore::readManifest() const {
   std::map<std::string, std::string> values;
-  sqlite3_stmt* statement = nullptr;
-  if (sqlite3_prepare_v2(db_, "SELECT key, value FROM manifest", -1, &statement, nullptr) !=
-      SQLITE_OK) {
-    fail("not a terrain baseline (" + std::string(sqlite3_errmsg(db_)) + ")");
-  }
-  while (sqlite3_step(statement) == SQLITE_ROW) {
-    const auto* key = sqlite3_column_text(statement, 0);
-    const auto* value = sqlite3_column_text(statement, 1);
-    if (key != nullptr && value != nullptr) {
-      values[reinterpret_cast<const char*>(key)] = reinterpret_cast<const char*>(value);
+  try {
+    sqlite::Statement rows(db_, path_, "SELECT key, value FROM manifest");
+    while (rows.step()) {
+      values[rows.text(0)] = rows.text(1);
     }
+  } catch (const StoreError& e) {
+    fail("not a terrain baseline (" + std::string(e.what()).substr(path_.string().size() + 2) +
+         ")");
   }
-  sqlite3_finalize(statement);
   if (values["format"] != kFormat) {
     fail("not a terrain baseline (format '" + values["format"] + "', expected " + kFormat + ")");
   }
   BaselineManifest m;
   m.robot = values["robot"];
   m.protocol = values["protocol"];
-  m.surfaces = split(values["surfaces"]);
+  m.surfaces = splitOnCommas(values["surfaces"]);
   try {
     m.seeds = std::stoi(values["seeds"]);
     m.frequency_hz = std::stod(values["frequency_hz"]);
   } catch (const std::exception&) {
     fail("manifest: seeds or frequency_hz is not a number");
   }
-  if (m.surfaces.empty() || m.seeds < 1 || !std::isfinite(m.frequency_hz)) {
+  if (values["surfaces"].empty() || m.seeds < 1 || !std::isfinite(m.frequency_hz)) {
     fail("manifest: no surfaces, seeds or frequency");
   }
   return m;
@@ -99,13 +90,8 @@ std::unique_ptr<BaselineStore> BaselineStore::open(const std::filesystem::path& 
   if (!std::filesystem::exists(path)) {
     throw StoreError(path.string() + ": no such baseline file");
   }
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    const std::string message = db != nullptr ? sqlite3_errmsg(db) : "cannot open";
-    sqlite3_close_v2(db);
-    throw StoreError(path.string() + ": " + message);
-  }
-  std::unique_ptr<BaselineStore> store(new BaselineStore(db, path));
+  std::unique_ptr<BaselineStore> store(
+      new BaselineStore(connect(path, SQLITE_OPEN_READONLY, ""), path));
   store->manifest_ = store->readManifest();
   store->walks();  // every row is checked before anyone uses the file
   return store;
@@ -124,13 +110,8 @@ std::unique_ptr<BaselineStore> BaselineStore::createOrResume(const std::filesyst
                        manifest.robot + "): choose another --out");
     }
   }
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
-    const std::string message = db != nullptr ? sqlite3_errmsg(db) : "cannot open";
-    sqlite3_close_v2(db);
-    throw StoreError(path.string() + ": cannot write the baseline (" + message + ")");
-  }
+  sqlite3* db =
+      connect(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, "cannot write the baseline");
   std::unique_ptr<BaselineStore> store(new BaselineStore(db, path));
   store->execute("PRAGMA journal_mode=WAL");
   store->execute("PRAGMA synchronous=NORMAL");
@@ -145,16 +126,10 @@ std::unique_ptr<BaselineStore> BaselineStore::createOrResume(const std::filesyst
         {"seeds", std::to_string(manifest.seeds)},
         {"frequency_hz", formatFixed(manifest.frequency_hz, 6)}};
     for (const auto& [key, value] : values) {
-      sqlite3_stmt* statement = nullptr;
-      sqlite3_prepare_v2(db, "INSERT INTO manifest (key, value) VALUES (?, ?)", -1, &statement,
-                         nullptr);
-      sqlite3_bind_text(statement, 1, key.c_str(), -1, SQLITE_TRANSIENT);
-      sqlite3_bind_text(statement, 2, value.c_str(), -1, SQLITE_TRANSIENT);
-      const int rc = sqlite3_step(statement);
-      sqlite3_finalize(statement);
-      if (rc != SQLITE_DONE) {
-        store->fail(std::string("cannot write the manifest (") + sqlite3_errmsg(db) + ")");
-      }
+      sqlite::Statement(db, store->path_, "INSERT INTO manifest (key, value) VALUES (?, ?)")
+          .bind(1, key)
+          .bind(2, value)
+          .step();
     }
     store->execute("COMMIT");
   }
@@ -163,73 +138,49 @@ std::unique_ptr<BaselineStore> BaselineStore::createOrResume(const std::filesyst
 }
 
 std::vector<BaselineWalk> BaselineStore::walks() const {
-  sqlite3_stmt* statement = nullptr;
-  if (sqlite3_prepare_v2(db_,
+  sqlite::Statement rows(db_, path_,
                          "SELECT cell, surface, seed, status, speed_m_per_min, cost_of_transport, "
-                         "roughness_mse_mm2, hardness FROM walks ORDER BY surface, cell, seed",
-                         -1, &statement, nullptr) != SQLITE_OK) {
-    fail("table walks: " + std::string(sqlite3_errmsg(db_)));
-  }
+                         "roughness_mse_mm2, hardness FROM walks ORDER BY surface, cell, seed");
   std::vector<BaselineWalk> walks;
-  int rc = SQLITE_ROW;
-  while ((rc = sqlite3_step(statement)) == SQLITE_ROW) {
+  while (rows.step()) {
     BaselineWalk w;
-    w.cell = sqlite3_column_int(statement, 0);
-    const auto* surface = sqlite3_column_text(statement, 1);
-    w.surface = surface != nullptr ? reinterpret_cast<const char*>(surface) : "";
-    w.seed = sqlite3_column_int(statement, 2);
-    const auto* status = sqlite3_column_text(statement, 3);
-    w.status = status != nullptr ? reinterpret_cast<const char*>(status) : "";
-    w.speed_m_per_min = sqlite3_column_double(statement, 4);
-    if (sqlite3_column_type(statement, 5) != SQLITE_NULL) {
-      w.cost_of_transport = sqlite3_column_double(statement, 5);
+    w.cell = static_cast<int>(rows.integer(0));
+    w.surface = rows.text(1);
+    w.seed = static_cast<int>(rows.integer(2));
+    w.status = rows.text(3);
+    w.speed_m_per_min = rows.real(4);
+    if (!rows.isNull(5)) {
+      w.cost_of_transport = rows.real(5);
     }
-    w.roughness_mse_mm2 = sqlite3_column_double(statement, 6);
-    w.hardness = sqlite3_column_double(statement, 7);
+    w.roughness_mse_mm2 = rows.real(6);
+    w.hardness = rows.real(7);
     const bool finite = std::isfinite(w.speed_m_per_min) && std::isfinite(w.roughness_mse_mm2) &&
                         std::isfinite(w.hardness) &&
                         (!w.cost_of_transport || std::isfinite(*w.cost_of_transport));
     if (w.cell < 0 || w.cell > 24 || w.surface.empty() || w.seed < 0 || !finite ||
         (w.status != "ok" && w.status != "fell" && w.status != "invalid")) {
-      sqlite3_finalize(statement);
       fail("table walks: a row of cell " + std::to_string(w.cell) + ", surface '" + w.surface +
            "', seed " + std::to_string(w.seed) + " is not a walk");
     }
     walks.push_back(std::move(w));
   }
-  sqlite3_finalize(statement);
-  if (rc != SQLITE_DONE) {
-    fail("table walks: " + std::string(sqlite3_errmsg(db_)));
-  }
   return walks;
 }
 
 void BaselineStore::add(const BaselineWalk& w) {
-  sqlite3_stmt* statement = nullptr;
-  if (sqlite3_prepare_v2(db_,
-                         "INSERT OR REPLACE INTO walks (cell, surface, seed, status, "
-                         "speed_m_per_min, cost_of_transport, roughness_mse_mm2, hardness) "
-                         "VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
-                         -1, &statement, nullptr) != SQLITE_OK) {
-    fail(sqlite3_errmsg(db_));
-  }
-  sqlite3_bind_int(statement, 1, w.cell);
-  sqlite3_bind_text(statement, 2, w.surface.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_int(statement, 3, w.seed);
-  sqlite3_bind_text(statement, 4, w.status.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_double(statement, 5, w.speed_m_per_min);
+  sqlite::Statement insert(db_, path_,
+                           "INSERT OR REPLACE INTO walks (cell, surface, seed, status, "
+                           "speed_m_per_min, cost_of_transport, roughness_mse_mm2, hardness) "
+                           "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  insert.bind(1, w.cell).bind(2, w.surface).bind(3, w.seed).bind(4, w.status);
+  insert.bind(5, w.speed_m_per_min);
   if (w.cost_of_transport) {
-    sqlite3_bind_double(statement, 6, *w.cost_of_transport);
+    insert.bind(6, *w.cost_of_transport);
   } else {
-    sqlite3_bind_null(statement, 6);
+    insert.bindNull(6);
   }
-  sqlite3_bind_double(statement, 7, w.roughness_mse_mm2);
-  sqlite3_bind_double(statement, 8, w.hardness);
-  const int rc = sqlite3_step(statement);
-  sqlite3_finalize(statement);
-  if (rc != SQLITE_DONE) {
-    fail("cannot write a walk (" + std::string(sqlite3_errmsg(db_)) + ")");
-  }
+  insert.bind(7, w.roughness_mse_mm2).bind(8, w.hardness);
+  insert.step();
 }
 
 }  // namespace dyret

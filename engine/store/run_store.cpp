@@ -16,8 +16,11 @@
 #include "engine/core/text_file.h"
 #include "engine/store/crash_points.h"
 #include "engine/store/run_json.h"
+#include "engine/store/sqlite_statement.h"
 
 namespace dyret {
+
+using sqlite::Statement;
 
 namespace {
 
@@ -66,86 +69,6 @@ std::string nowUtc() {
   return buffer;
 }
 
-/// A prepared statement that finalises itself; its errors name the run file.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::filesystem::path& path, const char* sql)
-      : db_(db), path_(path) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
-      fail();
-    }
-  }
-  /// Borrows a statement prepared once (a StatementCache's): reset, not finalised, at the end.
-  Statement(sqlite3* db, const std::filesystem::path& path, sqlite3_stmt* prepared)
-      : db_(db), path_(path), stmt_(prepared), borrowed_(true) {}
-  ~Statement() {
-    if (borrowed_) {
-      sqlite3_reset(stmt_);
-      sqlite3_clear_bindings(stmt_);
-    } else {
-      sqlite3_finalize(stmt_);
-    }
-  }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  Statement& bind(int i, std::int64_t v) { return check(sqlite3_bind_int64(stmt_, i, v)); }
-  Statement& bind(int i, int v) { return check(sqlite3_bind_int64(stmt_, i, v)); }
-  Statement& bind(int i, double v) { return check(sqlite3_bind_double(stmt_, i, v)); }
-  Statement& bindBlob(int i, const void* data, std::size_t bytes) {
-    return check(sqlite3_bind_blob64(stmt_, i, data, bytes, SQLITE_TRANSIENT));
-  }
-  Statement& bind(int i, const std::string& v) {
-    return check(
-        sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
-  }
-  /// true while there is a row.
-  bool step() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) {
-      return true;
-    }
-    if (rc != SQLITE_DONE) {
-      fail();
-    }
-    return false;
-  }
-  std::int64_t integer(int column) const { return sqlite3_column_int64(stmt_, column); }
-  double real(int column) const { return sqlite3_column_double(stmt_, column); }
-  std::string blob(int column) const {
-    const void* p = sqlite3_column_blob(stmt_, column);
-    const int n = sqlite3_column_bytes(stmt_, column);
-    return p == nullptr ? std::string()
-                        : std::string(static_cast<const char*>(p), static_cast<std::size_t>(n));
-  }
-  std::string text(int column) const {
-    const auto* p = sqlite3_column_text(stmt_, column);
-    return p == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(p));
-  }
-
- private:
-  Statement& check(int rc) {
-    if (rc != SQLITE_OK) {
-      fail();
-    }
-    return *this;
-  }
-  [[noreturn]] void fail() const { throw StoreError(path_.string() + ": " + sqlite3_errmsg(db_)); }
-  sqlite3* db_;
-  const std::filesystem::path& path_;
-  sqlite3_stmt* stmt_{nullptr};
-  bool borrowed_{false};
-};
-
-void run(sqlite3* db, const std::filesystem::path& path, const char* sql) {
-  char* error = nullptr;
-  if (sqlite3_exec(db, sql, nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string message = error != nullptr ? error : sqlite3_errmsg(db);
-    sqlite3_free(error);
-    throw StoreError(path.string() + ": " + message);
-  }
-}
-
 }  // namespace
 
 /// The statements of the writes every evaluation makes, each prepared once: parsing them again
@@ -187,7 +110,7 @@ namespace {
 class Transaction {
  public:
   Transaction(sqlite3* db, const std::filesystem::path& path) : db_(db), path_(path) {
-    run(db_, path_, "BEGIN IMMEDIATE");
+    sqlite::execute(db_, path_, "BEGIN IMMEDIATE");
   }
   /// The same with BEGIN and COMMIT from the store's prepared statements.
   explicit Transaction(RunStore::StatementCache& cache, sqlite3* db,
@@ -211,7 +134,7 @@ class Transaction {
     if (cache_ != nullptr) {
       (*cache_)("COMMIT").step();
     } else {
-      run(db_, path_, "COMMIT");
+      sqlite::execute(db_, path_, "COMMIT");
     }
     committed_ = true;
     if (crash_point) {
@@ -359,7 +282,7 @@ void RunStore::fail(const std::string& what) const {
 }
 
 void RunStore::execute(const std::string& sql) const {
-  run(db_, path_, sql.c_str());
+  sqlite::execute(db_, path_, sql.c_str());
 }
 
 sqlite3* RunStore::connect(const std::filesystem::path& path, int flags, bool immutable) {

@@ -84,7 +84,7 @@ dyret_add_gtest(engine_terrain_tests SOURCES
   terrain/cot_map_model_test.cpp
   terrain/adaptation_step_test.cpp)
 
-# 75 walks of the robot (about 16 s here).
+# 75 walks of the robot (18.5 s here, alone).
 dyret_add_gtest(engine_adaptation_tests LABELS slow SOURCES
   adaptation/baseline_test.cpp)
 

@@ -88,6 +88,14 @@ std::filesystem::path experiment(const std::filesystem::path& dir, int generatio
   return path;
 }
 
+/// A campaign of experiment(dir, generations) at seeds 4 and 5; returns the campaign file.
+std::string seedSweep(const std::filesystem::path& dir, int generations) {
+  experiment(dir, generations);
+  std::ofstream(dir / "sweep.yaml") << "format: dyret-campaign/1\nbase: dyret-" << generations
+                                    << ".yaml\ngrid:\n  seed: [4, 5]\n";
+  return (dir / "sweep.yaml").string();
+}
+
 TEST(CliMpi, TheSameRunInOneProcessAndAtTwoAndThreeRanks) {
   const auto dir = test::scratchDir("cli-mpi-ranks");
   const auto config = experiment(dir, 2).string();
@@ -106,10 +114,7 @@ TEST(CliMpi, TheSameRunInOneProcessAndAtTwoAndThreeRanks) {
 // every run file is the one a campaign in one process writes.
 TEST(CliMpi, ACampaignOverMpiWritesTheSameRunsAsOneProcess) {
   const auto dir = test::scratchDir("cli-mpi-campaign");
-  experiment(dir, 2);
-  std::ofstream(dir / "sweep.yaml") << "format: dyret-campaign/1\nbase: dyret-2.yaml\n"
-                                    << "grid:\n  seed: [4, 5]\n";
-  const std::string sweep = (dir / "sweep.yaml").string();
+  const std::string sweep = seedSweep(dir, 2);
   ASSERT_EQ(cli("campaign " + sweep + " --out " + (dir / "one").string() + " --jobs 2").exit_code,
             0);
   ASSERT_EQ(shell(mpirun(3) + " campaign " + sweep + " --out " + (dir / "mpi").string() + " --mpi"),
@@ -204,10 +209,7 @@ TEST(CliMpi, AJobKilledWithItsLauncherResumesToTheSameBits) {
 // run files of a campaign that was never stopped.
 TEST(CliMpi, AKilledCampaignResumesToTheSameBits) {
   const auto dir = test::scratchDir("cli-mpi-campaign-kill");
-  experiment(dir, 4);
-  std::ofstream(dir / "sweep.yaml") << "format: dyret-campaign/1\nbase: dyret-4.yaml\n"
-                                    << "grid:\n  seed: [4, 5]\n";
-  const std::string sweep = (dir / "sweep.yaml").string();
+  const std::string sweep = seedSweep(dir, 4);
   ASSERT_EQ(cli("campaign " + sweep + " --out " + (dir / "whole").string() + " --jobs 2").exit_code,
             0);
   const std::string campaign = "campaign " + sweep + " --out " + (dir / "killed").string();
