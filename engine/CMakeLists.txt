@@ -41,7 +41,10 @@ target_sources(dyret_engine PRIVATE
   io/robot_revision_file.cpp
   io/strict_yaml.cpp
   io/surface_file.cpp
+  io/course_file.cpp
   io/svg_plot.cpp
+  sim/course.cpp
+  sim/course_ground.cpp
   sim/depth_camera.cpp
   sim/imu_model.cpp
   sim/physics_world.cpp
@@ -129,7 +132,10 @@ target_sources(dyret_engine PRIVATE
   store/run_checks.cpp
   store/run_store.cpp
   store/baseline_store.cpp
+  adaptation/adaptation_loop.cpp
   adaptation/baseline.cpp
+  adaptation/course_comparison.cpp
+  adaptation/course_walker.cpp
 )
 
 # Includes are rooted at the repository: #include "engine/model/robot_model.h".

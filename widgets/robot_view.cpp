@@ -93,8 +93,10 @@ void sphere(double radius) {
   }
 }
 
-/// A colour for a surface: brown carpets, grey concrete, blue-white ice, sand, gravel.
+/// A colour for a surface: brown carpets, grey concrete, blue-white ice, sand, gravel, grass.
 QColor surfaceColour(const Surface& s) {
+  if (s.name.find("grass") != std::string::npos)
+    return QColor(105, 150, 85);
   if (s.name.find("ice") != std::string::npos)
     return QColor(200, 225, 240);
   if (s.name.find("sand") != std::string::npos)
@@ -194,34 +196,65 @@ void RobotView::drawGround() {
   const QVector3D centre = camera_.target();
   const float half = 3.0F;
   const float cx = std::round(centre.x() * 10) / 10, cy = std::round(centre.y() * 10) / 10;
+  const std::vector<SceneSnapshot::Patch> no_patches;
+  const auto& patches = scene_ ? scene_->ground_patches : no_patches;
+  // A course's patches each in their surface's colour; one surface in its own.
+  const auto colourAt = [&](double x, double y) {
+    for (const SceneSnapshot::Patch& p : patches) {
+      if (x >= p.x_min_m && x <= p.x_max_m && y >= p.y_min_m && y <= p.y_max_m) {
+        return surfaceColour(p.surface);
+      }
+    }
+    return colour;
+  };
   glColor3f(colour.redF(), colour.greenF(), colour.blueF());
-  if (scene_ && scene_->ground_samples_per_side > 0 && scene_->ground_heights_m) {
+  if (scene_ && scene_->ground_columns > 0 && scene_->ground_heights_m) {
     // Rough ground: the heightfield around the robot, every other sample.
-    const int n = scene_->ground_samples_per_side;
+    const int nx = scene_->ground_columns;
+    const int ny = scene_->ground_rows;
     const double spacing = scene_->ground_spacing_m;
-    const double offset = 0.5 * (n - 1) * spacing;
+    const double ox = scene_->ground_origin_m.x();
+    const double oy = scene_->ground_origin_m.y();
     const int step = 2;
     const auto h = [&](int i, int j) {
-      return (*scene_->ground_heights_m)[static_cast<std::size_t>(j) * n + i];
+      return (*scene_->ground_heights_m)[static_cast<std::size_t>(j) * nx + i];
     };
-    const int i0 = std::max(0, int((cx - half + offset) / spacing)),
-              i1 = std::min(n - 1 - step, int((cx + half + offset) / spacing));
-    const int j0 = std::max(0, int((cy - half + offset) / spacing)),
-              j1 = std::min(n - 1 - step, int((cy + half + offset) / spacing));
+    const int i0 = std::max(0, int((cx - half - ox) / spacing)),
+              i1 = std::min(nx - 1 - step, int((cx + half - ox) / spacing));
+    const int j0 = std::max(0, int((cy - half - oy) / spacing)),
+              j1 = std::min(ny - 1 - step, int((cy + half - oy) / spacing));
     for (int j = j0; j < j1; j += step) {
       glBegin(GL_TRIANGLE_STRIP);
       for (int i = i0; i <= i1; i += step) {
         for (int jj : {j, j + step}) {
           const float dx =
-              float((h(std::min(i + 1, n - 1), jj) - h(std::max(i - 1, 0), jj)) / (2 * spacing));
+              float((h(std::min(i + 1, nx - 1), jj) - h(std::max(i - 1, 0), jj)) / (2 * spacing));
           const float dy =
-              float((h(i, std::min(jj + 1, n - 1)) - h(i, std::max(jj - 1, 0))) / (2 * spacing));
+              float((h(i, std::min(jj + 1, ny - 1)) - h(i, std::max(jj - 1, 0))) / (2 * spacing));
+          const double x = ox + i * spacing;
+          const double y = oy + jj * spacing;
+          if (!patches.empty()) {
+            const QColor c = colourAt(x, y);
+            glColor3f(c.redF(), c.greenF(), c.blueF());
+          }
           glNormal3f(-dx, -dy, 1);
-          glVertex3f(float(i * spacing - offset), float(jj * spacing - offset), h(i, jj));
+          glVertex3f(float(x), float(y), h(i, jj));
         }
       }
       glEnd();
     }
+  } else if (!patches.empty()) {
+    glNormal3f(0, 0, 1);
+    glBegin(GL_QUADS);
+    for (const SceneSnapshot::Patch& p : patches) {
+      const QColor c = surfaceColour(p.surface);
+      glColor3f(c.redF(), c.greenF(), c.blueF());
+      glVertex3f(float(p.x_min_m), float(p.y_min_m), 0);
+      glVertex3f(float(p.x_max_m), float(p.y_min_m), 0);
+      glVertex3f(float(p.x_max_m), float(p.y_max_m), 0);
+      glVertex3f(float(p.x_min_m), float(p.y_max_m), 0);
+    }
+    glEnd();
   } else {
     glNormal3f(0, 0, 1);
     glBegin(GL_QUADS);

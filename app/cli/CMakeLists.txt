@@ -19,6 +19,7 @@ add_executable(dyret-cli
   comparison_output.cpp
   terminal_operator.cpp
   statistics_commands.cpp
+  terrain_adaptation_commands.cpp
   terrain_commands.cpp
   run_plot.cpp
 )

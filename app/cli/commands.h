@@ -24,8 +24,10 @@ void registerFidelityCommand(CLI::App& app);
 void registerCalibrateCommand(CLI::App& app);
 void registerRunCommands(CLI::App& app);
 void registerCampaignCommands(CLI::App& app);
-/// terrain baseline, terrain model (P6).
+/// terrain baseline, terrain model, terrain adapt, terrain compare (P6).
 void registerTerrainCommands(CLI::App& app);
+/// terrain adapt, terrain compare: on the `terrain` subcommand.
+void registerTerrainAdaptation(CLI::App& terrain);
 void registerStatisticsCommands(CLI::App& app);
 void registerRobotEmulatorCommand(CLI::App& app);
 

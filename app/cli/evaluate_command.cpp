@@ -16,6 +16,7 @@
 #include "engine/io/morphology_option.h"
 #include "engine/io/calibration_file.h"
 #include "engine/io/gait_robot.h"
+#include "engine/io/course_file.h"
 #include "engine/io/surface_file.h"
 #include "engine/model/supply_voltage.h"
 #include "engine/model/urdf_loader.h"
@@ -29,6 +30,8 @@ void registerEvaluateCommand(CLI::App& app) {
     std::string calibration;
     std::string morphology;
     std::string surface = "lab-carpet";
+    std::string course;
+    double course_start_m = 0.0;
     double voltage_v = kNominalSupplyV;
     std::string protocol = "p3";
     std::int64_t seed = 1;
@@ -57,6 +60,12 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->add_option("--surface", o->surface,
                   "lab-carpet, soft-carpet, concrete, ice, sand, gravel, garage-concrete, "
                   "winter-footpath, or a surface file");
+  cmd->add_option("--course", o->course,
+                  "walk on a terrain course instead of one surface: a bundled course (mixed, "
+                  "mixed-unseen) or a course file (dyret-course/1)")
+      ->check(nonEmpty());
+  cmd->add_option("--course-start", o->course_start_m,
+                  "where on the course the walk starts (m along it, default 0)");
   cmd->add_option("--voltage", o->voltage_v, fieldHelp(environmentField("voltage_v")));
   cmd->add_option("--protocol", o->protocol, "p1, p3, p4 or final");
   cmd->add_option("--seed", o->seed, "sensor noise seed");
@@ -82,6 +91,11 @@ void registerEvaluateCommand(CLI::App& app) {
       throw ConfigError("--protocol: '" + o->protocol + "' is not p1, p3, p4 or final");
     }
     const Surface surface = resolveSurface(o->surface);
+    checkRange(o->course_start_m, -1000.0, 2000.0, "--course-start", "m");
+    std::shared_ptr<const Course> course;
+    if (!o->course.empty()) {
+      course = std::make_shared<const Course>(resolveCourse(o->course, "--course"));
+    }
     const GaitFile file = loadGaitFile(o->file);
     const RobotRevision robot = robotForGait(file, o->file, o->robot);
     const RobotModel model = loadRobotModel(robot.urdfPath());
@@ -93,6 +107,8 @@ void registerEvaluateCommand(CLI::App& app) {
     EvaluationEnvironment environment;
     robot.applyTo(environment.sim);
     environment.surface = surface;
+    environment.course = course;
+    environment.course_start_m = o->course_start_m;
     environment.voltage_v = o->voltage_v;
     environment.terrain_seed = static_cast<std::uint64_t>(o->terrain_seed);
     environment.sim.time_step_s = o->time_step_s;

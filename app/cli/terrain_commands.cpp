@@ -244,10 +244,13 @@ void registerModel(CLI::App& terrain) {
 
 void registerTerrainCommands(CLI::App& app) {
   CLI::App* terrain = app.add_subcommand(
-      "terrain", "Morphology adaptation to terrain (P6): the baseline walks and their map");
+      "terrain",
+      "Morphology adaptation to terrain (P6): the baseline walks, their map, the adaptation on a "
+      "course and its comparison");
   terrain->require_subcommand(1);
   registerBaseline(*terrain);
   registerModel(*terrain);
+  registerTerrainAdaptation(*terrain);
 }
 
 }  // namespace dyret::cli

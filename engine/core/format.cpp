@@ -1,5 +1,6 @@
 #include "engine/core/format.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +48,20 @@ std::vector<std::string> splitOnCommas(const std::string& text) {
     }
     start = comma + 1;
   }
+}
+
+bool isFileName(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name.front() == '.') {
+    return false;
+  }
+  for (char c : name) {
+    const bool allowed = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ||
+                         c == '+' || c == '_';
+    if (!allowed) {
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace dyret

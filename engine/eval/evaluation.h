@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "engine/model/morphology.h"
 #include "engine/model/robot_model.h"
 #include "engine/model/supply_voltage.h"
+#include "engine/sim/course.h"
 #include "engine/sim/sim_config.h"
 #include "engine/sim/surface.h"
 
@@ -51,6 +53,10 @@ struct EvaluationEnvironment {
   EvaluationNoise noise;
   /// The terrain camera and the foot force sensors: each walk reports roughness and hardness.
   bool sense_terrain{false};
+  /// A course to walk on instead of `surface` (its bumps from `terrain_seed`), and where on it
+  /// the walk starts (m along the course): the robot starts on that spot, facing along it.
+  std::shared_ptr<const Course> course;
+  double course_start_m{0.0};
 };
 
 /// One raw sensor sample of a walk (IMU at 100 Hz with the motion-capture position).

@@ -51,10 +51,24 @@ void Simulation::build(const Eigen::Isometry3d* keep_pose) {
     const double yaw = attitudeOf(keep_pose->linear()).yaw_rad;
     base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   }
-  base.translation().z() =
-      standingBaseHeightM(model_, measured_, angles_, 0.002 + 3 * surface_.roughness_rms_m);
-  world_ =
-      std::make_unique<PhysicsWorld>(model_, measured_, surface_, seed_, config_, base, angles_);
+  if (course_ground_) {
+    // On the ground under the robot, clear of its bumps.
+    const double x = base.translation().x(), y = base.translation().y();
+    double top = 0.0;
+    for (double dx : {-0.4, 0.0, 0.4}) {
+      for (double dy : {-0.4, 0.0, 0.4}) {
+        top = std::max(top, course_ground_->heightAt(x + dx, y + dy));
+      }
+    }
+    base.translation().z() = top + standingBaseHeightM(model_, measured_, angles_, 0.01);
+    world_ =
+        std::make_unique<PhysicsWorld>(model_, measured_, course_ground_, config_, base, angles_);
+  } else {
+    base.translation().z() =
+        standingBaseHeightM(model_, measured_, angles_, 0.002 + 3 * surface_.roughness_rms_m);
+    world_ =
+        std::make_unique<PhysicsWorld>(model_, measured_, surface_, seed_, config_, base, angles_);
+  }
   world_->setJointTargets(angles_);
   sensors_ = std::make_unique<SensorSuite>(config_, seed_);
   phase_ = 0.0;
@@ -92,6 +106,18 @@ void Simulation::setGroundRule(const GroundHeightRule& rule) {
 
 void Simulation::setSurface(const Surface& surface) {
   surface_ = surface;
+  const Eigen::Isometry3d pose = world_->state().base_pose;
+  build(&pose);
+}
+
+void Simulation::setCourse(std::shared_ptr<const Course> course) {
+  course_ground_.reset();
+  if (course) {
+    GroundWindow window;
+    window.y_min_m = -2.0;
+    window.y_max_m = course->lengthM() + 2.0;
+    course_ground_ = makeCourseGround(*course, 0.0, seed_, window);
+  }
   const Eigen::Isometry3d pose = world_->state().base_pose;
   build(&pose);
 }

@@ -31,6 +31,9 @@ class Simulation {
   void setGroundRule(const GroundHeightRule& rule);
   /// Rebuilds the world on the new ground, the robot standing where it was.
   void setSurface(const Surface& surface);
+  /// Rebuilds the world on a course (its start at the origin, the whole course and 2 m around
+  /// it built), the robot standing where it was; nullptr: back to the surface.
+  void setCourse(std::shared_ptr<const Course> course);
   void setVoltage(double voltage_v);
   /// Walk the gait, or stand in the rest pose.
   void setWalking(bool walking);
@@ -63,6 +66,7 @@ class Simulation {
   const RobotModel& model_;
   Candidate candidate_;
   Surface surface_;
+  std::shared_ptr<const CourseGround> course_ground_;
   SimConfig config_;
   std::uint64_t seed_;
   std::unique_ptr<PhysicsWorld> world_;

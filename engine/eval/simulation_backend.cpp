@@ -33,23 +33,44 @@ SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& c
       noise_rng_(noise_seed ^ 0xd1b54a32d192ed03ULL) {
   solveRobotIk(model, candidate.morphology, ProtocolRunner::restFeet(candidate), start_angles_);
   // Standing on the ground, clear of the roughest bumps.
-  const double clearance = 0.002 + 3.0 * environment.surface.roughness_rms_m;
+  double roughness_rms_m = environment.surface.roughness_rms_m;
+  if (environment.course) {
+    roughness_rms_m = 0.0;
+    for (const Surface& s : environment.course->surfaces()) {
+      roughness_rms_m = std::max(roughness_rms_m, s.roughness_rms_m);
+    }
+  }
+  const double clearance = 0.002 + 3.0 * roughness_rms_m;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = standingBaseHeightM(model, candidate.morphology, start_angles_, clearance);
   Surface surface = environment.surface;
+  double friction_factor = 1.0;
+  double stiffness_factor = 1.0;
   if (noise_.enabled) {
     // The draws come in a fixed order, so a seed gives the same walk at any thread count.
-    surface.friction *= std::max(0.1, 1.0 + noise_.friction_rel_sd * normal(noise_rng_));
-    surface.contact_stiffness_n_per_m *=
-        std::max(0.1, 1.0 + noise_.stiffness_rel_sd * normal(noise_rng_));
+    friction_factor = std::max(0.1, 1.0 + noise_.friction_rel_sd * normal(noise_rng_));
+    stiffness_factor = std::max(0.1, 1.0 + noise_.stiffness_rel_sd * normal(noise_rng_));
+    surface.friction *= friction_factor;
+    surface.contact_stiffness_n_per_m *= stiffness_factor;
     base.linear() =
         Eigen::AngleAxisd(noise_.start_yaw_sd_rad * normal(noise_rng_), Eigen::Vector3d::UnitZ())
             .toRotationMatrix();
     base.translation().x() = noise_.start_position_sd_m * normal(noise_rng_);
     base.translation().y() = noise_.start_position_sd_m * normal(noise_rng_);
   }
-  world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, surface,
-                                          environment.terrain_seed, config_, base, start_angles_);
+  if (environment.course) {
+    auto ground = std::make_shared<CourseGround>(*makeCourseGround(
+        *environment.course, environment.course_start_m, environment.terrain_seed));
+    for (GroundPatch& patch : ground->patches) {
+      patch.surface.friction *= friction_factor;
+      patch.surface.contact_stiffness_n_per_m *= stiffness_factor;
+    }
+    world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, std::move(ground), config_,
+                                            base, start_angles_);
+  } else {
+    world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, surface,
+                                            environment.terrain_seed, config_, base, start_angles_);
+  }
   if (environment.sense_terrain) {
     terrain_.emplace(noise_seed ^ 0x8cb92ba72f3d8dd7ULL);  // the depth noise's own stream
   }

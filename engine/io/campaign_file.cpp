@@ -146,18 +146,6 @@ bool nextGridPoint(const std::vector<CampaignAxis>& grid, std::vector<std::size_
   return false;
 }
 
-bool isFileName(const std::string& name) {
-  if (name.empty() || name.size() > 100 || name.front() == '.') {
-    return false;
-  }
-  for (char c : name) {
-    if (!isNameCharacter(c) && c != '_') {
-      return false;
-    }
-  }
-  return true;
-}
-
 CampaignReevaluation readReevaluation(const YAML::Node& node, const std::string& source) {
   MapReader map(node, "reevaluate", source);
   map.allowOnly({"groups", "individuals", "times", "conditions"});

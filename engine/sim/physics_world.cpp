@@ -30,6 +30,12 @@ constexpr int kRobotGroup = 2;
 constexpr int kGroundUserIndex = -100;
 constexpr double kRoughGroundSizeM = 12.0;
 
+/// The surface the robot starts on: the one a world on a course reports as its own.
+const Surface& surfaceAtOrigin(const std::shared_ptr<const CourseGround>& ground) {
+  DYRET_DEMAND(ground != nullptr && !ground->patches.empty());
+  return ground->patchAt(0.0, 0.0).surface;
+}
+
 /// A rigid part of the multibody: the base, or a link behind a moving joint, with every URDF
 /// link rigidly attached to it merged in.
 struct Body {
@@ -159,11 +165,17 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;            // [leg * 3 + joint]
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> extension_motors;  // [leg * 2 + k]
 
-  std::unique_ptr<btCollisionShape> ground_shape;
-  std::unique_ptr<btRigidBody> ground;
-  std::unique_ptr<btDefaultMotionState> ground_motion;
+  /// One static body of the ground: the whole of a surface's, or one patch of a course's.
+  struct GroundBody {
+    std::vector<float> heights;  ///< the patch's own samples (a heightfield keeps a pointer)
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btDefaultMotionState> motion;
+    std::unique_ptr<btRigidBody> body;
+  };
+  std::vector<GroundBody> ground_bodies;
   std::shared_ptr<const Heightfield> heightfield{std::make_shared<const Heightfield>()};
   std::shared_ptr<const std::vector<float>> ground_heights;  ///< the same heights, for snapshots
+  std::shared_ptr<const CourseGround> course_ground;  ///< set when the ground is a course's
 
   std::vector<Body> bodies;
   std::vector<int> body_of_link;
@@ -188,14 +200,35 @@ struct PhysicsWorld::Impl {
   btAlignedObjectArray<btSolverAnalyticsData> analytics;
 
   void buildGround();
+  void buildCourseGround();
+  void addGroundBody(GroundBody body, const Eigen::Isometry3d& pose, const Surface& surface);
   void buildRobot(const Morphology& morphology, const Eigen::Isometry3d& base_pose,
                   const std::array<LegAngles, 4>& angles);
   void readState();
 };
 
+void PhysicsWorld::Impl::addGroundBody(GroundBody body, const Eigen::Isometry3d& pose,
+                                       const Surface& ground_surface) {
+  body.motion = std::make_unique<btDefaultMotionState>(toBt(pose));
+  btRigidBody::btRigidBodyConstructionInfo info(0, body.motion.get(), body.shape.get());
+  body.body = std::make_unique<btRigidBody>(info);
+  body.body->setFriction(btScalar(ground_surface.friction));
+  body.body->setRestitution(btScalar(ground_surface.restitution));
+  body.body->setContactStiffnessAndDamping(btScalar(ground_surface.contact_stiffness_n_per_m),
+                                           btScalar(ground_surface.contact_damping_n_s_per_m));
+  body.body->setUserIndex(kGroundUserIndex);
+  world->addRigidBody(body.body.get(), kGroundGroup, kRobotGroup);
+  ground_bodies.push_back(std::move(body));
+}
+
 void PhysicsWorld::Impl::buildGround() {
+  if (course_ground) {
+    buildCourseGround();
+    return;
+  }
   const bool rough = surface.roughness_rms_m > 0.0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  GroundBody body;
   if (rough) {
     const double spacing = std::clamp(surface.roughness_wavelength_m / 4.0, 0.01, 0.05);
     heightfield = sharedHeightfield(kRoughGroundSizeM, spacing, surface.roughness_rms_m,
@@ -207,21 +240,46 @@ void PhysicsWorld::Impl::buildGround() {
     field->setLocalScaling(btVector3(btScalar(spacing), btScalar(spacing), 1));
     // Bullet centres the field on the middle of its height range.
     pose.translation().z() = 0.5 * (heightfield->min_height_m + heightfield->max_height_m);
-    ground_shape = std::move(field);
+    body.shape = std::move(field);
   } else {
     heightfield = std::make_shared<const Heightfield>();
-    ground_shape = std::make_unique<btBoxShape>(btVector3(50, 50, 0.5));
+    body.shape = std::make_unique<btBoxShape>(btVector3(50, 50, 0.5));
     pose.translation().z() = -0.5;
   }
-  ground_motion = std::make_unique<btDefaultMotionState>(toBt(pose));
-  btRigidBody::btRigidBodyConstructionInfo info(0, ground_motion.get(), ground_shape.get());
-  ground = std::make_unique<btRigidBody>(info);
-  ground->setFriction(btScalar(surface.friction));
-  ground->setRestitution(btScalar(surface.restitution));
-  ground->setContactStiffnessAndDamping(btScalar(surface.contact_stiffness_n_per_m),
-                                        btScalar(surface.contact_damping_n_s_per_m));
-  ground->setUserIndex(kGroundUserIndex);
-  world->addRigidBody(ground.get(), kGroundGroup, kRobotGroup);
+  addGroundBody(std::move(body), pose, surface);
+}
+
+void PhysicsWorld::Impl::buildCourseGround() {
+  const CourseGround& ground = *course_ground;
+  for (const GroundPatch& patch : ground.patches) {
+    GroundBody body;
+    const int columns = patch.last_column - patch.first_column + 1;
+    const int rows = patch.last_row - patch.first_row + 1;
+    for (int j = patch.first_row; j <= patch.last_row; ++j) {
+      for (int i = patch.first_column; i <= patch.last_column; ++i) {
+        body.heights.push_back(ground.heightSample(i, j));
+      }
+    }
+    const auto [lo, hi] = std::minmax_element(body.heights.begin(), body.heights.end());
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation().x() = 0.5 * (patch.x_min_m + patch.x_max_m);
+    pose.translation().y() = 0.5 * (patch.y_min_m + patch.y_max_m);
+    if (*lo == 0.0F && *hi == 0.0F) {
+      // Flat: a slab is cheaper to collide with than a grid of zeros.
+      body.heights.clear();
+      body.shape = std::make_unique<btBoxShape>(btVector3(btScalar(0.5 * (patch.x_max_m - patch.x_min_m)),
+                                                          btScalar(0.5 * (patch.y_max_m - patch.y_min_m)),
+                                                          btScalar(0.5)));
+      pose.translation().z() = -0.5;
+    } else {
+      auto field = std::make_unique<btHeightfieldTerrainShape>(columns, rows, body.heights.data(),
+                                                               *lo, *hi, 2, false);
+      field->setLocalScaling(btVector3(btScalar(ground.spacing_m), btScalar(ground.spacing_m), 1));
+      pose.translation().z() = 0.5 * (double(*lo) + double(*hi));
+      body.shape = std::move(field);
+    }
+    addGroundBody(std::move(body), pose, patch.surface);
+  }
 }
 
 void PhysicsWorld::Impl::buildRobot(const Morphology& morphology,
@@ -370,12 +428,28 @@ PhysicsWorld::PhysicsWorld(const RobotModel& model, const Morphology& morphology
                            const Surface& surface, std::uint64_t terrain_seed,
                            const SimConfig& config, const Eigen::Isometry3d& base_pose,
                            const std::array<LegAngles, 4>& initial_angles)
+    : PhysicsWorld(model, morphology, surface, terrain_seed, nullptr, config, base_pose,
+                   initial_angles) {}
+
+PhysicsWorld::PhysicsWorld(const RobotModel& model, const Morphology& morphology,
+                           std::shared_ptr<const CourseGround> ground, const SimConfig& config,
+                           const Eigen::Isometry3d& base_pose,
+                           const std::array<LegAngles, 4>& initial_angles)
+    : PhysicsWorld(model, morphology, surfaceAtOrigin(ground), 0,
+                   ground, config, base_pose, initial_angles) {}
+
+PhysicsWorld::PhysicsWorld(const RobotModel& model, const Morphology& morphology,
+                           const Surface& surface, std::uint64_t terrain_seed,
+                           std::shared_ptr<const CourseGround> course_ground,
+                           const SimConfig& config, const Eigen::Isometry3d& base_pose,
+                           const std::array<LegAngles, 4>& initial_angles)
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.model = &model;
   d.config = config;
   d.surface = surface;
   d.terrain_seed = terrain_seed;
+  d.course_ground = std::move(course_ground);
   for (auto& leg : d.servo_settings) {
     for (int j = 0; j < 3; ++j)
       leg[std::size_t(j)].p_gain =
@@ -413,7 +487,9 @@ PhysicsWorld::~PhysicsWorld() {
     d.world->removeCollisionObject(collider.get());
   }
   d.world->removeMultiBody(d.multibody.get());
-  d.world->removeRigidBody(d.ground.get());
+  for (auto& ground : d.ground_bodies) {
+    d.world->removeRigidBody(ground.body.get());
+  }
 }
 
 void PhysicsWorld::setJointTargets(const std::array<LegAngles, 4>& targets) {
@@ -631,6 +707,9 @@ std::array<Eigen::Vector3d, 4> PhysicsWorld::footPositions() const {
 }
 
 std::pair<double, double> PhysicsWorld::groundHeightRange() const {
+  if (impl_->course_ground) {
+    return {impl_->course_ground->min_height_m, impl_->course_ground->max_height_m};
+  }
   const Heightfield& field = *impl_->heightfield;
   if (field.samples_per_side == 0) {
     return {0.0, 0.0};
@@ -639,6 +718,9 @@ std::pair<double, double> PhysicsWorld::groundHeightRange() const {
 }
 
 double PhysicsWorld::groundHeightAt(double x_m, double y_m) const {
+  if (impl_->course_ground) {
+    return impl_->course_ground->heightAt(x_m, y_m);
+  }
   const Heightfield& field = *impl_->heightfield;
   if (field.samples_per_side == 0) {
     return 0.0;
@@ -665,9 +747,26 @@ SceneSnapshot PhysicsWorld::snapshot() const {
   scene.time_s = d.state.time_s;
   scene.base_pose = d.state.base_pose;
   scene.surface = d.surface;
-  scene.ground_samples_per_side = d.heightfield->samples_per_side;
-  scene.ground_spacing_m = d.heightfield->spacing_m;
-  scene.ground_heights_m = d.ground_heights;
+  if (d.course_ground) {
+    const CourseGround& ground = *d.course_ground;
+    scene.ground_columns = ground.columns;
+    scene.ground_rows = ground.rows;
+    scene.ground_spacing_m = ground.spacing_m;
+    scene.ground_origin_m = {ground.origin_x_m, ground.origin_y_m};
+    scene.ground_heights_m = ground.heights_m;
+    for (const GroundPatch& patch : ground.patches) {
+      scene.ground_patches.push_back(
+          {patch.x_min_m, patch.x_max_m, patch.y_min_m, patch.y_max_m, patch.surface});
+    }
+  } else if (d.heightfield->samples_per_side > 0) {
+    const int n = d.heightfield->samples_per_side;
+    scene.ground_columns = n;
+    scene.ground_rows = n;
+    scene.ground_spacing_m = d.heightfield->spacing_m;
+    const double half = 0.5 * (n - 1) * d.heightfield->spacing_m;
+    scene.ground_origin_m = {-half, -half};
+    scene.ground_heights_m = d.ground_heights;
+  }
 
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;

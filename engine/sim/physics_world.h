@@ -8,6 +8,7 @@
 #include "engine/kinematics/leg_kinematics.h"
 #include "engine/model/morphology.h"
 #include "engine/model/robot_model.h"
+#include "engine/sim/course_ground.h"
 #include "engine/sim/scene_snapshot.h"
 #include "engine/sim/sim_config.h"
 #include "engine/sim/surface.h"
@@ -68,6 +69,10 @@ class PhysicsWorld {
   PhysicsWorld(const RobotModel& model, const Morphology& morphology, const Surface& surface,
                std::uint64_t terrain_seed, const SimConfig& config,
                const Eigen::Isometry3d& base_pose, const std::array<LegAngles, 4>& initial_angles);
+  /// The same robot on the ground of a course: its patches, their surfaces, its bumps.
+  PhysicsWorld(const RobotModel& model, const Morphology& morphology,
+               std::shared_ptr<const CourseGround> ground, const SimConfig& config,
+               const Eigen::Isometry3d& base_pose, const std::array<LegAngles, 4>& initial_angles);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
@@ -102,6 +107,10 @@ class PhysicsWorld {
   const SimConfig& config() const;
 
  private:
+  PhysicsWorld(const RobotModel& model, const Morphology& morphology, const Surface& surface,
+               std::uint64_t terrain_seed, std::shared_ptr<const CourseGround> course_ground,
+               const SimConfig& config, const Eigen::Isometry3d& base_pose,
+               const std::array<LegAngles, 4>& initial_angles);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

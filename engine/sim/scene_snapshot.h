@@ -27,12 +27,21 @@ struct SceneSnapshot {
   std::vector<Eigen::Vector3d> contact_points;              ///< feet on the ground (world, m)
   std::array<std::vector<Eigen::Vector3d>, 4> foot_traces;  ///< recent foot positions per leg
   Surface surface;
-  /// Ground heights for drawing rough ground: a grid around the origin (empty when flat).
-  int ground_samples_per_side{0};
+  /// Ground heights for drawing rough ground: a grid of columns (x) by rows (y) from
+  /// `ground_origin_m` (world x, y of the first sample); empty when flat.
+  int ground_columns{0};
+  int ground_rows{0};
   double ground_spacing_m{0.0};
+  Eigen::Vector2d ground_origin_m{Eigen::Vector2d::Zero()};
   /// Shared, not copied: the grid never changes during a world's life and a snapshot is made
   /// 30 times a second for the GUI (a rough ground holds about 360 000 heights).
   std::shared_ptr<const std::vector<float>> ground_heights_m;
+  /// A course's ground: rectangles of one surface each (world, m); empty on one surface.
+  struct Patch {
+    double x_min_m, x_max_m, y_min_m, y_max_m;
+    Surface surface;
+  };
+  std::vector<Patch> ground_patches;
 };
 
 }  // namespace dyret

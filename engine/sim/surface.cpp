@@ -15,6 +15,8 @@ const std::vector<Surface>& surfacePresets() {
       // grip than the lab carpet; a winter footpath of compacted snow, ice and gravel.
       {"garage-concrete", 0.45, 1.0e6, 5.0e3, 0.05, 0.0005, 0.05},
       {"winter-footpath", 0.3, 5.0e4, 2.0e3, 0.0, 0.01, 0.08},
+      // Grass-like soft ground: softer than sand, bumpier than gravel's bumps are wide.
+      {"grass", 0.8, 4.0e3, 1.2e3, 0.0, 0.008, 0.25},
   };
   return kPresets;
 }

@@ -20,7 +20,7 @@ struct Surface {
 };
 
 /// The built-in surfaces: lab-carpet, soft-carpet, concrete, ice, sand, gravel, garage-concrete,
-/// winter-footpath.
+/// winter-footpath, grass.
 const std::vector<Surface>& surfacePresets();
 std::optional<Surface> findSurfacePreset(const std::string& name);
 

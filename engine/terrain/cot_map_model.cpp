@@ -135,7 +135,10 @@ CotPrediction CellCotModel::predict(double roughness, double hardness) const {
     x = terms1d((std::clamp(roughness, r_min_, r_max_) - r_mean_) / r_scale_);
     prediction.samples = static_cast<int>(samples_.size());
   } else {
-    x = terms2d((roughness - r_mean_) / r_scale_, (hardness - h_mean_) / h_scale_);
+    // Clamped to the features fitted as well: the robot's 2-D model extrapolated, but a
+    // degree-2 surface fitted to a few terrains predicts nonsense (even below zero) outside them.
+    x = terms2d((std::clamp(roughness, r_min_, r_max_) - r_mean_) / r_scale_,
+                (std::clamp(hardness, h_min_, h_max_) - h_mean_) / h_scale_);
     prediction.samples = with_hardness_;
     prediction.extrapolated =
         roughness < r_min_ || roughness > r_max_ || hardness < h_min_ || hardness > h_max_;

@@ -41,6 +41,8 @@ dyret_add_gtest(engine_sim_tests SOURCES
   sim/servo_model_test.cpp
   sim/surface_test.cpp
   sim/depth_camera_test.cpp
+  sim/course_test.cpp
+  sim/course_ground_test.cpp
   sim/terrain_test.cpp)
 
 dyret_add_gtest(engine_eval_tests SOURCES
@@ -63,6 +65,7 @@ dyret_add_gtest(engine_gait_pose_tests SOURCES
   gait/start_pose_adjuster_test.cpp)
 
 dyret_add_gtest(engine_io_surface_tests SOURCES
+  io/course_file_test.cpp
   io/surface_file_test.cpp)
 
 dyret_add_gtest(engine_evo_tests SOURCES
@@ -83,6 +86,10 @@ dyret_add_gtest(engine_terrain_tests SOURCES
   terrain/force_hardness_test.cpp
   terrain/cot_map_model_test.cpp
   terrain/adaptation_step_test.cpp)
+
+dyret_add_gtest(engine_adaptation_loop_tests SOURCES
+  adaptation/adaptation_loop_test.cpp
+  adaptation/course_comparison_test.cpp)
 
 # 75 walks of the robot (18.5 s here, alone).
 dyret_add_gtest(engine_adaptation_tests LABELS slow SOURCES

@@ -1,5 +1,5 @@
-// terrain baseline and terrain model through the real dyret-cli: bad input (a baseline walked
-// end to end is in terrain_commands_slow_test.cpp).
+// terrain baseline, model, adapt and compare through the real dyret-cli: bad input (a baseline
+// walked end to end, adapted on and compared is in terrain_commands_slow_test.cpp).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -44,6 +44,42 @@ TEST(CliTerrain, BadInputIsNamedAndExits2WithoutWriting) {
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "never.db"));
   EXPECT_EQ(test::slurp(dir / "text.db"), "not a database\n");
+}
+
+TEST(CliTerrain, BadAdaptationInputIsNamedAndExits2) {
+  const auto dir = test::scratchDir("cli-terrain-adapt-bad");
+  std::ofstream(dir / "text.db") << "not a database\n";
+  std::ofstream(dir / "bad.yaml") << "format: dyret-course/1\nname: bad\nstrips:\n"
+                                     "  - {surface: sand, length_m: -2}\n";
+  const std::string text_db = " --model " + (dir / "text.db").string();
+  const std::string gait = test::gaitPreset("p2-base").string();
+  const struct {
+    std::string arguments;
+    std::string says;
+  } cases[] = {
+      {"terrain adapt moon" + text_db, "course: 'moon' is neither a bundled course (mixed"},
+      {"terrain adapt " + (dir / "bad.yaml").string() + text_db,
+       "bad.yaml:4: strips.length_m: -2 is outside"},
+      {"terrain adapt mixed" + text_db, "text.db: not a terrain baseline"},
+      {"terrain adapt mixed --model " + (dir / "none.db").string(), "no such baseline file"},
+      {"terrain adapt mixed --policy lazy" + text_db, "--policy: 'lazy'"},
+      {"terrain adapt mixed --start 10,20" + text_db, "--start: '10,20' is not FEMUR,TIBIA"},
+      {"terrain adapt mixed --start 25" + text_db, "--start: '25'"},
+      {"terrain adapt mixed --start 25,x" + text_db, "--start: '25,x'"},
+      {"terrain adapt mixed --seed 0" + text_db, "--seed"},
+      {"terrain adapt mixed --max-iterations 0" + text_db, "--max-iterations"},
+      {"terrain compare mixed,moon" + text_db, "courses: 'moon'"},
+      {"terrain compare mixed --seeds 1" + text_db, "--seeds"},
+      {"terrain compare mixed --threads 0" + text_db, "--threads"},
+      {"terrain compare mixed" + text_db, "text.db: not a terrain baseline"},
+      {"evaluate " + gait + " --course moon", "--course: 'moon'"},
+      {"evaluate " + gait + " --course mixed --course-start 1e9", "--course-start"},
+  };
+  for (const auto& c : cases) {
+    const CliRun run = cli(c.arguments);
+    EXPECT_EQ(run.exit_code, 2) << c.arguments << "\n" << run.err;
+    EXPECT_NE(run.err.find(c.says), std::string::npos) << c.arguments << "\n" << run.err;
+  }
 }
 
 }  // namespace

@@ -68,6 +68,45 @@ TEST(PhysicsWorld, StandsTenSecondsInTheRestPoseWithoutDrifting) {
   }
 }
 
+TEST(PhysicsWorld, StandsOnACoursesPatchesAndReportsItsGround) {
+  Course course;
+  course.strips = {{*findSurfacePreset("concrete"), 0.6}, {*findSurfacePreset("gravel"), 5.0}};
+  const auto ground = makeCourseGround(course, 0.5, 2);  // gravel from 0.1 m ahead of the body
+  const Morphology morphology;
+  const auto angles = restAngles(morphology);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = standingBaseHeightM(dyretModel(), morphology, angles, 0.04);
+  PhysicsWorld world(dyretModel(), morphology, ground, SimConfig{}, base, angles);
+  world.setJointTargets(angles);
+  for (int i = 0; i < 500; ++i) {
+    world.step();
+  }
+  const PhysicsState& s = world.state();
+  EXPECT_LT(tiltOf(s.base_pose.linear()), 0.05);
+  EXPECT_FALSE(s.body_on_ground);
+  double vertical = 0.0;
+  for (const FootReading& foot : s.feet) {
+    EXPECT_TRUE(foot.in_contact);
+    vertical += foot.force_n.z();
+  }
+  EXPECT_NEAR(vertical, dyretModel().totalMassKg() * 9.81,
+              0.1 * dyretModel().totalMassKg() * 9.81);
+  // The front feet stand on the gravel's bumps, the rear ones on flat concrete.
+  const auto feet = world.footPositions();
+  EXPECT_EQ(ground->patchAt(feet[0].x(), feet[0].y()).surface.name, "gravel");
+  EXPECT_EQ(ground->patchAt(feet[3].x(), feet[3].y()).surface.name, "concrete");
+  for (double y : {-1.0, 0.1, 0.35, 2.0}) {
+    EXPECT_EQ(world.groundHeightAt(0.1, y), ground->heightAt(0.1, y)) << y;
+  }
+  EXPECT_EQ(world.groundHeightRange().second, ground->max_height_m);
+  const SceneSnapshot scene = world.snapshot();
+  EXPECT_EQ(scene.surface.name, "concrete");  // under the robot's start
+  ASSERT_EQ(scene.ground_patches.size(), 2U);
+  EXPECT_EQ(scene.ground_patches[1].surface.name, "gravel");
+  EXPECT_EQ(scene.ground_columns, ground->columns);
+  EXPECT_EQ(scene.ground_heights_m, ground->heights_m);
+}
+
 TEST(PhysicsWorld, ServoTorquesStayWithinTheTorqueSpeedLineAtEveryStep) {
   for (double voltage : {14.8, 11.0}) {
     SimConfig config;

@@ -28,6 +28,9 @@ TEST(CotMapModel, ADegreeTwoPolynomialIsFoundExactly) {
     EXPECT_EQ(p.samples, 12);
   }
   EXPECT_TRUE(cell.predict(60.0, 50.0).extrapolated);
+  // Outside the features fitted (5-45, 40-100) the fit answers at the nearest fitted ones.
+  EXPECT_NEAR(cell.predict(60.0, 50.0).cot, truth(45.0, 50.0), 1e-6);
+  EXPECT_NEAR(cell.predict(20.0, 10.0).cot, truth(20.0, 40.0), 1e-6);
 }
 
 TEST(CotMapModel, UncertaintyShrinksWithWalksAndGrowsAwayFromThem) {
