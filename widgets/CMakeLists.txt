@@ -11,6 +11,7 @@ set_target_properties(Qwt::Qwt PROPERTIES IMPORTED_LOCATION "${QWT_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${QWT_INCLUDE_DIR}")
 
 add_library(dyret_widgets STATIC
+  cot_heat_map.cpp
   feasibility_panel.cpp
   pareto_plot.cpp
   pareto_plot_data.cpp
@@ -21,12 +22,13 @@ add_library(dyret_widgets STATIC
   robot_view.cpp
   spline_editor.cpp
   supervisor_panel.cpp
+  terrain_features_plot.cpp
 )
 add_library(dyret::widgets ALIAS dyret_widgets)
 dyret_configure_target(dyret_widgets)
 set_target_properties(dyret_widgets PROPERTIES AUTOMOC ON)
-# Qwt 6.1's headers are not valid C++20 (a template-id destructor): the one file that includes
-# them is compiled as C++17.
-set_source_files_properties(pareto_plot.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# Qwt 6.1's headers are not valid C++20 (a template-id destructor): the files that include
+# them are compiled as C++17.
+set_source_files_properties(pareto_plot.cpp terrain_features_plot.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_link_libraries(dyret_widgets PUBLIC dyret::engine Qt5::Widgets Qt5::OpenGL Qt5::Svg OpenGL::GL
                       PRIVATE Qwt::Qwt)

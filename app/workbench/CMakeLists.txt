@@ -31,6 +31,10 @@ add_library(dyret_workbench_app STATIC
   run_file_summary.h
   simulation_worker.cpp
   simulation_worker.h
+  terrain_dock.cpp
+  terrain_dock.h
+  terrain_worker.cpp
+  terrain_worker.h
 )
 dyret_configure_target(dyret_workbench_app)
 set_target_properties(dyret_workbench_app PROPERTIES AUTOMOC ON)

@@ -14,6 +14,7 @@
 #include "engine/core/resource_paths.h"
 #include "engine/campaign/campaign_folder.h"
 #include "engine/io/calibration_file.h"
+#include "engine/io/course_file.h"
 #include "engine/io/robot_revision_file.h"
 
 int main(int argc, char** argv) {
@@ -67,6 +68,17 @@ int main(int argc, char** argv) {
       "N");
   parser.addOption(load_option);
   QCommandLineOption gait_option("gait", "Open a gait file in the editor.", "FILE");
+  QCommandLineOption course_option(
+      "course", "Walk a terrain course in the live simulation (mixed, mixed-unseen or a file).",
+      "COURSE");
+  parser.addOption(course_option);
+  QCommandLineOption baseline_option(
+      "baseline", "Open a terrain baseline (from dyret-cli terrain baseline) in the Terrain dock.",
+      "FILE");
+  parser.addOption(baseline_option);
+  QCommandLineOption adapt_option(
+      "adapt", "With --baseline: adapt the legs on this course at once (seed 1).", "COURSE");
+  parser.addOption(adapt_option);
   QCommandLineOption calibration_option(
       "calibration",
       "Simulate with a calibration file (from dyret-cli calibrate); runs started here keep it.",
@@ -169,6 +181,35 @@ int main(int argc, char** argv) {
       return 2;
     }
     window.openCampaign(parser.value(campaign_option));
+  }
+  for (const QCommandLineOption* option : {&course_option, &adapt_option}) {
+    if (!parser.isSet(*option)) {
+      continue;
+    }
+    try {
+      dyret::resolveCourse(parser.value(*option).toStdString(),
+                           "--" + option->names()[0].toStdString());
+    } catch (const dyret::Error& e) {
+      std::cerr << "dyret-workbench: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (parser.isSet(course_option)) {
+    window.walkCourse(parser.value(course_option));
+  }
+  if (parser.isSet(adapt_option) && !parser.isSet(baseline_option)) {
+    std::cerr << "dyret-workbench: --adapt needs --baseline\n";
+    return 2;
+  }
+  if (parser.isSet(baseline_option)) {
+    if (!window.openBaseline(parser.value(baseline_option))) {
+      std::cerr << "dyret-workbench: --baseline: "
+                << window.statusBar()->currentMessage().toStdString() << "\n";
+      return 2;
+    }
+    if (parser.isSet(adapt_option)) {
+      window.startAdaptation(parser.value(adapt_option));
+    }
   }
   window.show();
   if (parser.isSet(screenshot_option)) {

@@ -20,9 +20,11 @@
 #include "app/workbench/editor_edit_command.h"
 #include "app/workbench/robot_dock.h"
 #include "app/workbench/simulation_worker.h"
+#include "app/workbench/terrain_dock.h"
 #include "engine/core/build_info.h"
 #include "engine/core/error.h"
 #include "engine/gait/gait_fields.h"
+#include "engine/io/course_file.h"
 #include "engine/io/gait_file.h"
 #include "engine/io/gait_robot.h"
 #include "engine/io/robot_revision_file.h"
@@ -320,6 +322,16 @@ void MainWindow::buildDocks() {
   campaign_ = new CampaignDock;
   campaign_dock_ = dock(tr("Campaign"), campaign_, Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(evolution_dock, campaign_dock_);
+  terrain_ = new TerrainDock;
+  terrain_dock_ = dock(tr("Terrain"), terrain_, Qt::BottomDockWidgetArea, false);
+  tabifyDockWidget(evolution_dock, terrain_dock_);
+  connect(terrain_, &TerrainDock::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text); });
+  connect(terrain_, &TerrainDock::candidateRequested, this,
+          [this](const GaitParams& gait, const Morphology& morphology, const QString& label) {
+            loadCandidate(gait, morphology);
+            statusBar()->showMessage(tr("Playing %1").arg(label));
+          });
   evolution_dock_ = evolution_dock;
   evolution_dock->raise();
   connect(campaign_, &CampaignDock::openRunRequested, this, [this](const QString& path) {
@@ -438,8 +450,15 @@ void MainWindow::buildToolBar() {
   bar->addWidget(new QLabel(tr(" Speed "), bar));
   bar->addWidget(speed);
   surface_ = new QComboBox(bar);
+  surface_->setObjectName("surface");
   for (const Surface& s : surfacePresets()) {
     surface_->addItem(QString::fromStdString(s.name));
+  }
+  // The bundled terrain courses after the surfaces: strips and boxes of several surfaces.
+  surface_->insertSeparator(surface_->count());
+  for (const std::string& name : bundledCourseNames()) {
+    surface_->addItem(tr("course: %1").arg(QString::fromStdString(name)),
+                      QString::fromStdString(name));
   }
   bar->addWidget(new QLabel(tr(" Surface "), bar));
   bar->addWidget(surface_);
@@ -501,6 +520,11 @@ void MainWindow::buildToolBar() {
     onSimulation([factor](SimulationWorker& w) { w.setSpeedFactor(factor); });
   });
   connect(surface_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    if (const QString course = surface_->itemData(index).toString(); !course.isEmpty()) {
+      onSimulation([course](SimulationWorker& w) { w.setCourse(course); });
+      statusBar()->showMessage(tr("Course: %1").arg(course));
+      return;
+    }
     const Surface surface = surfacePresets()[static_cast<std::size_t>(index)];
     onSimulation([surface](SimulationWorker& w) { w.setSurface(surface); });
     statusBar()->showMessage(tr("Surface: %1").arg(QString::fromStdString(surface.name)));
@@ -589,6 +613,33 @@ void MainWindow::openCampaign(const QString& dir) {
   campaign_dock_->show();
   campaign_dock_->raise();
   statusBar()->showMessage(tr("Campaign %1").arg(dir));
+}
+
+void MainWindow::showTerrainDock() {
+  // After the window's saved layout is restored and shown, or another tab stays in front.
+  QTimer::singleShot(0, this, [this] {
+    terrain_dock_->show();
+    terrain_dock_->raise();
+  });
+}
+
+bool MainWindow::openBaseline(const QString& path) {
+  showTerrainDock();
+  return terrain_->openBaseline(path);
+}
+
+void MainWindow::startAdaptation(const QString& course) {
+  showTerrainDock();
+  terrain_->startAdaptation(course, AdaptationPolicy::kAdaptive, 1);
+}
+
+void MainWindow::walkCourse(const QString& course) {
+  const int index = surface_->findData(course);
+  if (index >= 0) {
+    surface_->setCurrentIndex(index);
+  }
+  onSimulation([course](SimulationWorker& w) { w.setCourse(course); });
+  statusBar()->showMessage(tr("Course: %1").arg(course));
 }
 
 void MainWindow::openRun(const QString& path) {

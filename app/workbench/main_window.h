@@ -30,6 +30,7 @@ class FeasibilityPanel;
 class SplineEditor;
 class EvolutionDock;
 class CampaignDock;
+class TerrainDock;
 class RobotDock;
 class SimulationWorker;
 struct GaitFile;
@@ -56,11 +57,20 @@ class MainWindow : public QMainWindow {
   EvolutionDock* evolutionDock() const { return evolution_; }
   CampaignDock* campaignDock() const { return campaign_; }
   RobotDock* robotDock() const { return robot_supervisor_; }
+  TerrainDock* terrainDock() const { return terrain_; }
   /// Shows a run file in the evolution dock (and keeps refreshing it).
   void openRun(const QString& path);
   /// Shows a campaign folder (made by `dyret-cli campaign`) in the campaign dock; double-clicking
   /// one of its runs opens that run in the evolution dock.
   void openCampaign(const QString& dir);
+  /// Opens a P6 baseline file in the terrain dock (false and a status message when bad).
+  bool openBaseline(const QString& path);
+  /// Adapts the legs on a course in the terrain dock, from the open baseline.
+  void startAdaptation(const QString& course);
+  /// Walks a terrain course (a bundled name or a file) in the live simulation.
+  void walkCourse(const QString& course);
+  /// Brings the terrain dock to the front.
+  void showTerrainDock();
   /// Writes what the editor shows as a gait file (by the extension: .yaml, .json, .ros.yaml):
   /// an unedited individual of a run with its provenance, as `dyret-cli export` writes it.
   bool exportGait(const QString& path);
@@ -114,6 +124,8 @@ class MainWindow : public QMainWindow {
   EvolutionDock* evolution_{nullptr};
   CampaignDock* campaign_{nullptr};
   QDockWidget* campaign_dock_{nullptr};
+  TerrainDock* terrain_{nullptr};
+  QDockWidget* terrain_dock_{nullptr};
   QDockWidget* evolution_dock_{nullptr};
   RobotDock* robot_supervisor_{nullptr};
   bool showing_robot_{false};

@@ -11,6 +11,7 @@ void registerWorkbenchMetaTypes() {
   qRegisterMetaType<PlotData>();
   qRegisterMetaType<RunFileSummary>();
   qRegisterMetaType<CampaignSnapshot>();
+  qRegisterMetaType<AdaptationIteration>();
 }
 
 }  // namespace dyret

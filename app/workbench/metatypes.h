@@ -7,6 +7,7 @@
 
 #include "app/workbench/campaign_snapshot.h"
 #include "app/workbench/run_file_summary.h"
+#include "engine/adaptation/adaptation_loop.h"
 #include "engine/eval/live_readout.h"
 #include "engine/gait/gait_params.h"
 #include "engine/model/morphology.h"
@@ -22,6 +23,7 @@ Q_DECLARE_METATYPE(dyret::Surface)
 Q_DECLARE_METATYPE(dyret::PlotData)
 Q_DECLARE_METATYPE(dyret::RunFileSummary)
 Q_DECLARE_METATYPE(dyret::CampaignSnapshot)
+Q_DECLARE_METATYPE(dyret::AdaptationIteration)
 
 namespace dyret {
 /// Registers every type above (idempotent).

@@ -1,5 +1,7 @@
 #include "app/workbench/simulation_worker.h"
 
+#include "engine/io/course_file.h"
+
 namespace dyret {
 
 SimulationWorker::SimulationWorker(const RobotModel& model, const Candidate& candidate,
@@ -77,8 +79,23 @@ void SimulationWorker::setMorphology(const Morphology& morphology) {
 void SimulationWorker::setSurface(const Surface& surface) {
   guard([&] {
     surface_ = surface;
+    const bool on_course = course_ != nullptr;
+    course_.reset();
     if (simulation_) {
+      if (on_course) {
+        simulation_->setCourse(nullptr);
+      }
       simulation_->setSurface(simulatedSurface());
+      publish();
+    }
+  });
+}
+
+void SimulationWorker::setCourse(const QString& name_or_path) {
+  guard([&] {
+    course_ = std::make_shared<const Course>(resolveCourse(name_or_path.toStdString(), "course"));
+    if (simulation_) {
+      simulation_->setCourse(course_);
       publish();
     }
   });
@@ -189,6 +206,9 @@ void SimulationWorker::restart() {
   simulation_ = std::make_unique<Simulation>(model_, candidate_, simulatedSurface(),
                                                simulatedConfig());
   simulation_->setVoltage(voltage_v_);
+  if (course_) {
+    simulation_->setCourse(course_);
+  }
   simulation_->setPaused(paused);
   simulation_->setSpeedFactor(speed);
   publish();

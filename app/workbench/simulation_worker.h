@@ -28,7 +28,10 @@ class SimulationWorker : public QObject {
   void start();
   void setGait(const dyret::GaitParams& gait);
   void setMorphology(const dyret::Morphology& morphology);
+  /// One surface everywhere (leaves any course).
   void setSurface(const dyret::Surface& surface);
+  /// A terrain course (a bundled name or a course file), its start at the origin.
+  void setCourse(const QString& name_or_path);
   void setVoltage(double voltage_v);
   void setPaused(bool paused);
   void setSpeedFactor(double factor);
@@ -63,6 +66,7 @@ class SimulationWorker : public QObject {
   Candidate candidate_;
   SimConfig config_;
   Surface surface_{*findSurfacePreset("lab-carpet")};
+  std::shared_ptr<const Course> course_;  ///< walked instead of surface_ when set
   std::optional<Calibration> calibration_;
   double voltage_v_{kNominalSupplyV};
   std::unique_ptr<Simulation> simulation_;

@@ -3,6 +3,7 @@ dyret_add_qtest(new_run_dialog_test SOURCES new_run_dialog_test.cpp LIBS dyret_w
 dyret_add_qtest(evolution_dock_test SOURCES evolution_dock_test.cpp LIBS dyret_workbench_app SQLite::SQLite3)
 dyret_add_qtest(robot_dock_test SOURCES robot_dock_test.cpp LIBS dyret_workbench_app)
 dyret_add_qtest(campaign_dock_test SOURCES campaign_dock_test.cpp LIBS dyret_workbench_app)
+dyret_add_qtest(terrain_dock_test SOURCES terrain_dock_test.cpp LIBS dyret_workbench_app)
 
 # The real executable starts, shows the bundled robot and closes by itself with exit code 0.
 add_test(NAME workbench_starts_and_quits
@@ -34,3 +35,12 @@ add_test(NAME workbench_rejects_a_folder_that_is_no_campaign
          COMMAND sh -c "out=$(\"$1\" --campaign /nonexistent --screenshot x.png 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -- '--campaign: /nonexistent: no such campaign folder'"
                  sh $<TARGET_FILE:dyret-workbench>)
 set_tests_properties(workbench_rejects_a_folder_that_is_no_campaign PROPERTIES TIMEOUT 60)
+# An unknown course, or a baseline that is no baseline: exit code 2 and a message that names it.
+add_test(NAME workbench_rejects_an_unknown_course
+         COMMAND sh -c "out=$(\"$1\" --course moon --screenshot x.png 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -- \"--course: 'moon' is neither a bundled course\""
+                 sh $<TARGET_FILE:dyret-workbench>)
+set_tests_properties(workbench_rejects_an_unknown_course PROPERTIES TIMEOUT 60)
+add_test(NAME workbench_rejects_a_bad_baseline
+         COMMAND sh -c "out=$(\"$1\" --baseline /nonexistent.db --screenshot x.png 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 && echo \"$out\" | grep -q -- '--baseline: .*/nonexistent.db'"
+                 sh $<TARGET_FILE:dyret-workbench>)
+set_tests_properties(workbench_rejects_a_bad_baseline PROPERTIES TIMEOUT 60)

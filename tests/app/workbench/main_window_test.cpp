@@ -72,6 +72,29 @@ class MainWindowTest : public QObject {
     QVERIFY(window.robotView()->readout().extensions[3].tibia_mm > 1.0);
   }
 
+  void aCourseChosenInTheToolbarIsWalkedAndDrawn() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene() != nullptr, 10000);
+    auto* surface = window.findChild<QComboBox*>("surface");
+    const int mixed = surface->findData(QString("mixed"));
+    QVERIFY(mixed >= 0);
+    QVERIFY(surface->itemText(mixed).startsWith("course: "));
+    surface->setCurrentIndex(mixed);
+    emit surface->activated(mixed);
+    // The next frames are of the course: its patches, the first strip's surface underfoot.
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene()->ground_patches.size() == 3, 10000);
+    QCOMPARE(window.robotView()->scene()->surface.name, std::string("concrete"));
+    QCOMPARE(window.robotView()->scene()->ground_patches[2].surface.name, std::string("gravel"));
+    QVERIFY(window.robotView()->scene()->ground_columns > 0);  // the sand's and gravel's bumps
+    // Back to one surface.
+    surface->setCurrentIndex(0);
+    emit surface->activated(0);
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene()->ground_patches.empty(), 10000);
+    QVERIFY(window.close());
+  }
+
   void gaitSliderReachesTheFeasibilityPanel() {
     dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
     window.show();
