@@ -59,7 +59,7 @@ void registerEvaluateCommand(CLI::App& app) {
       ->check(nonEmpty());
   cmd->add_option("--surface", o->surface,
                   "lab-carpet, soft-carpet, concrete, ice, sand, gravel, garage-concrete, "
-                  "winter-footpath, or a surface file");
+                  "winter-footpath, grass, or a surface file");
   cmd->add_option("--course", o->course,
                   "walk on a terrain course instead of one surface: a bundled course (mixed, "
                   "mixed-unseen) or a course file (dyret-course/1)")

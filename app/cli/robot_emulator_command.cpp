@@ -62,7 +62,7 @@ void registerRobotEmulatorCommand(CLI::App& app) {
   cmd->add_option("--urdf", o->urdf, "robot description (default: the bundled DyRET)");
   cmd->add_option("--surface", o->surface,
                   "lab-carpet, soft-carpet, concrete, ice, sand, gravel, garage-concrete, "
-                  "winter-footpath, or a surface file");
+                  "winter-footpath, grass, or a surface file");
   cmd->add_option("--voltage", o->voltage_v, fieldHelp(environmentField("voltage_v")));
   cmd->add_option("--actuator-speed", o->actuator_speed,
                   "leg-length actuator speed (mm/s, 0.1..100; the robot's is about 1)");
