@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -16,36 +17,11 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/io/course_file.h"
-#include "engine/io/robot_revision_file.h"
 #include "engine/model/urdf_loader.h"
 
 namespace dyret::cli {
 
 namespace {
-
-/// The baseline's robot, protocol and gait, as the plan that made it.
-BaselinePlan planOfBaseline(const BaselineStore& store, const std::string& file) {
-  const BaselineManifest& m = store.manifest();
-  BaselinePlan plan;
-  plan.robot = resolveRobotRevision(m.robot);
-  const auto protocol = findProtocol(m.protocol);
-  if (!protocol) {
-    throw ConfigError(file + ": manifest: protocol '" + m.protocol + "' is not known");
-  }
-  plan.protocol = *protocol;
-  plan.seeds = m.seeds;
-  plan.frequency_hz = m.frequency_hz;
-  return plan;
-}
-
-AdaptationSettings settingsFor(const BaselinePlan& plan, int max_iterations) {
-  AdaptationSettings settings;
-  settings.measured_walk = plan.protocol;
-  settings.frequency_hz = plan.frequency_hz;
-  settings.max_iterations = max_iterations;
-  settings.limits = plan.robot.limits;
-  return settings;
-}
 
 /// "F,T" in mm, a cell of the grid (femur 0..50 by 12.5, tibia 0..80 by 20).
 GridCell parseCell(const std::string& text) {
@@ -107,6 +83,15 @@ nlohmann::ordered_json runJson(const AdaptationRun& run, std::uint64_t seed) {
           {"cot", optionalJson(run.cost_of_transport)},
           {"overall_cot", optionalJson(run.overall_cost_of_transport)},
           {"iterations", iterations}};
+}
+
+/// Refuses an --out whose folder does not exist before any walk is made.
+void checkOutPath(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code error;
+  if (!parent.empty() && !std::filesystem::is_directory(parent, error)) {
+    throw ConfigError("--out: " + path + ": no such folder " + parent.string());
+  }
 }
 
 void writeJsonFile(const std::string& path, const nlohmann::ordered_json& json) {
@@ -186,10 +171,13 @@ void registerAdapt(CLI::App& terrain) {
     if (!o->start.empty()) {
       start = parseCell(o->start);
     }
+    if (!o->out.empty()) {
+      checkOutPath(o->out);
+    }
     const auto course = std::make_shared<const Course>(resolveCourse(o->course, "course"));
     const auto store = BaselineStore::open(o->model);
     const std::vector<BaselineWalk> walks = store->walks();
-    const BaselinePlan plan = planOfBaseline(*store, o->model);
+    const BaselinePlan plan = planOfBaseline(store->manifest(), o->model);
     if (!start) {
       start = bestStaticCell(walks);
       if (!start) {
@@ -210,7 +198,7 @@ void registerAdapt(CLI::App& terrain) {
         std::fprintf(stderr, "\n");
       }
     }
-    AdaptationSettings settings = settingsFor(plan, o->max_iterations);
+    AdaptationSettings settings = adaptationSettingsFor(plan, o->max_iterations);
     settings.course_length_m = course->lengthM();
     SimulatedCourseWalker walker(model, plan.robot, course, static_cast<std::uint64_t>(o->seed));
     if (!o->json) {
@@ -292,15 +280,18 @@ void registerCompare(CLI::App& terrain) {
     checkRange(o->seeds, 2, 100, "--seeds", "");
     checkRange(o->threads, 1, 256, "--threads", "");
     checkRange(o->max_iterations, 1, 1000, "--max-iterations", "");
+    if (!o->out.empty()) {
+      checkOutPath(o->out);
+    }
     ComparisonPlan plan;
     for (const std::string& name : splitOnCommas(o->courses)) {
       plan.courses.push_back(std::make_shared<const Course>(resolveCourse(name, "courses")));
     }
     const auto store = BaselineStore::open(o->model);
     const std::vector<BaselineWalk> walks = store->walks();
-    plan.baseline = planOfBaseline(*store, o->model);
+    plan.baseline = planOfBaseline(store->manifest(), o->model);
     plan.seeds = o->seeds;
-    plan.settings = settingsFor(plan.baseline, o->max_iterations);
+    plan.settings = adaptationSettingsFor(plan.baseline, o->max_iterations);
     const RobotModel model = loadRobotModel(plan.baseline.robot.urdfPath());
     const auto begun = std::chrono::steady_clock::now();
     const ComparisonReport report = compareAdaptation(

@@ -287,11 +287,11 @@ void TerrainDock::showSurfaceMeans(int index) {
     return;
   }
   const SurfaceMeans& m = surface_means_[static_cast<std::size_t>(index)];
-  CotHeatMapData data = heat_map_->data();
-  data.predictions = baseline_map_.predict(m.roughness, m.hardness);
-  data.caption = tr("Predicted COT ± sd of the mean on %1's terrain (the baseline's map)")
+  CotHeatMapData shown = heat_map_->data();
+  shown.predictions = baseline_map_.predict(m.roughness, m.hardness);
+  shown.caption = tr("Predicted COT ± sd of the mean on %1's terrain (the baseline's map)")
                      .arg(QString::fromStdString(m.surface));
-  heat_map_->setData(data);
+  heat_map_->setData(shown);
 }
 
 void TerrainDock::startAdaptation(const QString& course, AdaptationPolicy policy, qint64 seed) {
@@ -358,23 +358,23 @@ void TerrainDock::showWalk(int index) {
     }
   }
   const AdaptationIteration& it = iterations_[static_cast<std::size_t>(index)];
-  CotHeatMapData data;
+  CotHeatMapData shown;
   const double roughness = it.measured.roughness_mse_mm2.value_or(0.0);
   const double hardness = it.measured.hardness.value_or(0.0);
-  data.predictions = map.predict(roughness, hardness);
-  data.current = it.cell;
-  data.next = it.next;
+  shown.predictions = map.predict(roughness, hardness);
+  shown.current = it.cell;
+  shown.next = it.next;
   for (int k = 0; k <= index; ++k) {
-    data.path.push_back(iterations_[static_cast<std::size_t>(k)].cell);
+    shown.path.push_back(iterations_[static_cast<std::size_t>(k)].cell);
   }
-  data.path.push_back(it.next);
-  data.caption = tr("Walk %1 on %2: roughness %3 mm², hardness %4 N, measured COT %5")
+  shown.path.push_back(it.next);
+  shown.caption = tr("Walk %1 on %2: roughness %3 mm², hardness %4 N, measured COT %5")
                      .arg(it.iteration)
                      .arg(QString::fromStdString(it.surface))
                      .arg(roughness, 0, 'f', 1)
                      .arg(hardness, 0, 'f', 0)
                      .arg(optionalText(it.measured.cost_of_transport, 2));
-  heat_map_->setData(data);
+  heat_map_->setData(shown);
   features_->setFeatures(features, static_cast<std::size_t>(index));
 }
 

@@ -44,12 +44,7 @@ void TerrainWorker::adapt(const QString& baseline, const QString& course_name, i
         std::make_shared<const Course>(resolveCourse(course_name.toStdString(), "course"));
     const auto store = BaselineStore::open(baseline.toStdString());
     const std::vector<BaselineWalk> walks = store->walks();
-    const BaselineManifest& manifest = store->manifest();
-    BaselinePlan plan;
-    plan.robot = resolveRobotRevision(manifest.robot);
-    plan.protocol = *findProtocol(manifest.protocol);
-    plan.seeds = manifest.seeds;
-    plan.frequency_hz = manifest.frequency_hz;
+    const BaselinePlan plan = planOfBaseline(store->manifest(), baseline.toStdString());
     const auto start = bestStaticCell(walks);
     if (!start) {
       throw Error(baseline.toStdString() + ": no cell walked every surface upright");
@@ -60,11 +55,8 @@ void TerrainWorker::adapt(const QString& baseline, const QString& course_name, i
     if (chosen == AdaptationPolicy::kOracle) {
       oracle = oracleCells(model, plan, walks, course->surfaces(), 1);
     }
-    AdaptationSettings settings;
-    settings.measured_walk = plan.protocol;
-    settings.frequency_hz = plan.frequency_hz;
+    AdaptationSettings settings = adaptationSettingsFor(plan);
     settings.course_length_m = course->lengthM();
-    settings.limits = plan.robot.limits;
     emit adaptationStarted(QString::fromStdString(course->name), course->lengthM(), start->index());
     SimulatedCourseWalker walker(model, plan.robot, course, static_cast<std::uint64_t>(seed));
     const AdaptationRun run = runAdaptation(

@@ -45,6 +45,15 @@ void walkWhileLegsMove(CourseWalker& walker, GridCell from, GridCell to,
 
 }  // namespace
 
+AdaptationSettings adaptationSettingsFor(const BaselinePlan& plan, int max_iterations) {
+  AdaptationSettings settings;
+  settings.measured_walk = plan.protocol;
+  settings.frequency_hz = plan.frequency_hz;
+  settings.max_iterations = max_iterations;
+  settings.limits = plan.robot.limits;
+  return settings;
+}
+
 std::string_view policyName(AdaptationPolicy policy) {
   switch (policy) {
     case AdaptationPolicy::kAdaptive:

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/adaptation/baseline.h"
 #include "engine/adaptation/course_walker.h"
 #include "engine/terrain/adaptation_step.h"
 #include "engine/terrain/cot_map_model.h"
@@ -31,6 +32,10 @@ struct AdaptationSettings {
   double course_length_m{0.0};  ///< stop once this far along (0: never, only max_iterations)
   MorphologyLimits limits;      ///< the robot revision's
 };
+
+/// The settings that walk a course as the baseline was walked: its protocol for the measured
+/// walks, its gait frequency, its robot's leg ranges.
+AdaptationSettings adaptationSettingsFor(const BaselinePlan& plan, int max_iterations = 96);
 
 /// One iteration: the measured walk on a cell, the map's answer, and the walks while the legs
 /// moved to the next cell.

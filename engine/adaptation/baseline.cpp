@@ -4,9 +4,11 @@
 #include <set>
 #include <tuple>
 
+#include "engine/core/error.h"
 #include "engine/core/parallel_for.h"
 #include "engine/eval/evaluation.h"
 #include "engine/gait/conservative_individual.h"
+#include "engine/io/robot_revision_file.h"
 
 namespace dyret {
 
@@ -20,6 +22,19 @@ BaselineManifest baselineManifest(const BaselinePlan& plan) {
   m.seeds = plan.seeds;
   m.frequency_hz = plan.frequency_hz;
   return m;
+}
+
+BaselinePlan planOfBaseline(const BaselineManifest& manifest, const std::string& source) {
+  BaselinePlan plan;
+  plan.robot = resolveRobotRevision(manifest.robot, source + ": manifest: robot");
+  const auto protocol = findProtocol(manifest.protocol);
+  if (!protocol) {
+    throw ConfigError(source + ": manifest: protocol '" + manifest.protocol + "' is not known");
+  }
+  plan.protocol = *protocol;
+  plan.seeds = manifest.seeds;
+  plan.frequency_hz = manifest.frequency_hz;
+  return plan;
 }
 
 BaselineWalk walkBaselineCell(const RobotModel& model, const BaselinePlan& plan, GridCell cell,

@@ -26,6 +26,10 @@ struct BaselinePlan {
 /// The manifest a plan writes (and must find to resume).
 BaselineManifest baselineManifest(const BaselinePlan& plan);
 
+/// The plan a baseline file was walked by (its robot, protocol, seeds and gait frequency; no
+/// surfaces), to walk more on the same terms. @throws ConfigError naming `source`
+BaselinePlan planOfBaseline(const BaselineManifest& manifest, const std::string& source);
+
 /// One walk of the baseline: the conservative individual for the cell's leg lengths on the
 /// surface, the seed as both the terrain's and the noise's.
 BaselineWalk walkBaselineCell(const RobotModel& model, const BaselinePlan& plan, GridCell cell,

@@ -121,7 +121,8 @@ std::shared_ptr<const CourseGround> makeCourseGround(const Course& course, doubl
   // The samples lie on the course's own grid (multiples of the spacing along it), so grounds
   // made at different places along the course share their samples.
   ground->origin_x_m = std::floor(window.x_min_m / spacing) * spacing;
-  ground->origin_y_m = std::floor((window.y_min_m + start_m) / spacing) * spacing - start_m;
+  const double first_row_on_course_m = std::floor((window.y_min_m + start_m) / spacing) * spacing;
+  ground->origin_y_m = first_row_on_course_m - start_m;
   ground->columns =
       static_cast<int>(std::ceil((window.x_max_m - ground->origin_x_m) / spacing - 1e-9)) + 1;
   ground->rows =
@@ -178,7 +179,8 @@ std::shared_ptr<const CourseGround> makeCourseGround(const Course& course, doubl
     const int cy = intervalOf(row_cuts, j);
     for (int i = 0; i < ground->columns; ++i) {
       const int cx = intervalOf(column_cuts, i);
-      const GroundPatch& here = *cell(cx, cy);
+      const std::size_t index = static_cast<std::size_t>(cy) * cells_x + cx;
+      const GroundPatch& here = ground->patches[index];
       if (here.surface.roughness_rms_m <= 0.0) {
         continue;
       }
@@ -196,9 +198,9 @@ std::shared_ptr<const CourseGround> makeCourseGround(const Course& course, doubl
       const double taper =
           course.transition_m > 0.0 ? std::min(1.0, distance / course.transition_m) : 1.0;
       const double x = worldX(i);
-      const double y = std::floor((window.y_min_m + start_m) / spacing) * spacing + j * spacing;
-      (*heights)[static_cast<std::size_t>(j) * ground->columns + i] = static_cast<float>(
-          taper * bumps[static_cast<std::size_t>(&here - &ground->patches[0])].at(x, y));
+      const double y = first_row_on_course_m + j * spacing;  // on the course
+      (*heights)[static_cast<std::size_t>(j) * ground->columns + i] =
+          static_cast<float>(taper * bumps[index].at(x, y));
     }
   }
   const auto [lo, hi] = std::minmax_element(heights->begin(), heights->end());

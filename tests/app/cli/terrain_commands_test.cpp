@@ -72,6 +72,10 @@ TEST(CliTerrain, BadAdaptationInputIsNamedAndExits2) {
       {"terrain compare mixed --seeds 1" + text_db, "--seeds"},
       {"terrain compare mixed --threads 0" + text_db, "--threads"},
       {"terrain compare mixed" + text_db, "text.db: not a terrain baseline"},
+      {"terrain adapt mixed --out /nonexistent/run.json" + text_db,
+       "--out: /nonexistent/run.json: no such folder"},
+      {"terrain compare mixed --out /nonexistent/c.json" + text_db,
+       "--out: /nonexistent/c.json: no such folder"},
       {"evaluate " + gait + " --course moon", "--course: 'moon'"},
       {"evaluate " + gait + " --course mixed --course-start 1e9", "--course-start"},
   };
