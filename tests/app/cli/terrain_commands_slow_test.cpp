@@ -91,6 +91,11 @@ TEST(CliTerrain, ABaselineOfTwoBoxesResumesAndItsMapAnswers) {
   for (const auto& t : report["tests"]) {
     EXPECT_GE(t["holm_p"].get<double>(), t["p"].get<double>());
   }
+  // The same runs on one thread: the same bits.
+  const CliRun one_thread = cli("terrain compare " + course.string() + " --model " + base +
+                                " --seeds 2 --threads 1 --max-iterations 4 --json");
+  ASSERT_EQ(one_thread.exit_code, 0) << one_thread.err;
+  EXPECT_EQ(nlohmann::json::parse(one_thread.out), report);
   const CliRun table = cli("terrain compare " + course.string() + " --model " + base +
                            " --seeds 2 --threads 2 --max-iterations 2");
   ASSERT_EQ(table.exit_code, 0) << table.err;
