@@ -172,9 +172,12 @@ TerrainDock::TerrainDock(QWidget* parent) : QWidget(parent) {
           [this](int row, int, int, int) { showWalk(row); });
   connect(heat_map_, &CotHeatMap::cellClicked, this, [this](int index) {
     const GridCell cell = GridCell::ofIndex(index);
-    const MorphologyLimits limits{{0.0, 50.0}, {0.0, 95.0}};
+    // The baseline's gait frequency and robot (before one is open: the robot of P6's walks).
+    const double frequency_hz = baseline_plan_ ? baseline_plan_->frequency_hz : 0.25;
+    const MorphologyLimits limits =
+        baseline_plan_ ? baseline_plan_->robot.limits : MorphologyLimits{{0.0, 50.0}, {0.0, 95.0}};
     emit candidateRequested(
-        conservativeIndividualFor(cell.femurExtensionMm(), cell.tibiaExtensionMm(), 0.25),
+        conservativeIndividualFor(cell.femurExtensionMm(), cell.tibiaExtensionMm(), frequency_hz),
         Morphology::uniform(cell.femurExtensionMm(), cell.tibiaExtensionMm(), limits),
         tr("the conservative individual on femur/tibia %1 mm").arg(cellText(cell)));
   });
@@ -241,6 +244,7 @@ bool TerrainDock::openBaseline(const QString& path) {
   try {
     const auto store = BaselineStore::open(path.toStdString());
     baseline_walks_ = store->walks();
+    baseline_plan_ = planOfBaseline(store->manifest(), path.toStdString());
   } catch (const std::exception& e) {
     status_->setText(QString::fromStdString(e.what()));
     emit message(QString::fromStdString(e.what()));

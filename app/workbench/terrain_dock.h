@@ -3,6 +3,7 @@
 #include <QString>
 #include <QThread>
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 #include "engine/adaptation/adaptation_loop.h"
@@ -84,6 +85,7 @@ class TerrainDock : public QWidget {
 
   QString baseline_path_;
   std::vector<BaselineWalk> baseline_walks_;
+  std::optional<BaselinePlan> baseline_plan_;  ///< the open baseline's robot, protocol, gait
   CotMapModel baseline_map_;
   struct SurfaceMeans {
     std::string surface;

@@ -23,11 +23,7 @@ Surface readSurface(MapReader& map, const std::filesystem::path& directory) {
   const std::filesystem::path file = directory / name;
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
-    std::string names;
-    for (const Surface& s : surfacePresets()) {
-      names += (names.empty() ? "" : ", ") + s.name;
-    }
-    map.fail("surface", "'" + excerpt(name) + "' is neither a surface (" + names +
+    map.fail("surface", "'" + excerpt(name) + "' is neither a surface (" + surfacePresetNames() +
                             ") nor a surface file beside the course");
   }
   return loadSurfaceFile(file);

@@ -67,12 +67,8 @@ Surface resolveSurface(const std::string& name_or_path, const std::string& optio
   if (std::filesystem::is_regular_file(name_or_path, error)) {
     return loadSurfaceFile(name_or_path);
   }
-  std::string names;
-  for (const Surface& s : surfacePresets()) {
-    names += (names.empty() ? "" : ", ") + s.name;
-  }
-  throw ConfigError(option_name + ": '" + excerpt(name_or_path) + "' is neither a surface (" + names +
-                    ") nor a surface file");
+  throw ConfigError(option_name + ": '" + excerpt(name_or_path) + "' is neither a surface (" +
+                    surfacePresetNames() + ") nor a surface file");
 }
 
 }  // namespace dyret

@@ -21,6 +21,14 @@ const std::vector<Surface>& surfacePresets() {
   return kPresets;
 }
 
+std::string surfacePresetNames() {
+  std::string names;
+  for (const Surface& s : surfacePresets()) {
+    names += (names.empty() ? "" : ", ") + s.name;
+  }
+  return names;
+}
+
 std::optional<Surface> findSurfacePreset(const std::string& name) {
   for (const Surface& surface : surfacePresets()) {
     if (surface.name == name) {

@@ -23,5 +23,7 @@ struct Surface {
 /// winter-footpath, grass.
 const std::vector<Surface>& surfacePresets();
 std::optional<Surface> findSurfacePreset(const std::string& name);
+/// The presets' names, comma-separated (for messages).
+std::string surfacePresetNames();
 
 }  // namespace dyret
