@@ -37,6 +37,22 @@ find_package(NLopt 2.7 REQUIRED)
 # OpenMPI (Debian's libopenmpi-dev) for evaluations on a cluster; without it `--mpi` says so.
 find_package(MPI COMPONENTS CXX QUIET)
 option(DYRET_WITH_MPI "Evaluations over MPI (evolve --mpi)" ${MPI_CXX_FOUND})
+# MuJoCo (Debian's libmujoco-dev) as the second physics engine (--physics mujoco).
+# Found by its header and library: Debian's CMake config for it names a qhull include folder
+# that libmujoco-dev does not pull in.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  set(mujoco_FOUND ON)
+  file(STRINGS "${MUJOCO_INCLUDE_DIR}/mujoco/mujoco.h" mujoco_version_line REGEX "define mjVERSION_HEADER")
+  string(REGEX REPLACE ".*mjVERSION_HEADER[ ]+([0-9]+).*" "\\1" mujoco_VERSION "${mujoco_version_line}")
+  add_library(dyret_mujoco INTERFACE)
+  target_include_directories(dyret_mujoco SYSTEM INTERFACE "${MUJOCO_INCLUDE_DIR}")
+  target_link_libraries(dyret_mujoco INTERFACE "${MUJOCO_LIBRARY}")
+else()
+  set(mujoco_FOUND OFF)
+endif()
+option(DYRET_WITH_MUJOCO "MuJoCo as a second physics engine" ${mujoco_FOUND})
 
 # Recorded in every run's manifest.
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
@@ -46,6 +62,9 @@ if(NOT DYRET_GIT_COMMIT)
 endif()
 pkg_check_modules(URDFDOM_PC QUIET urdfdom)
 set(DYRET_LIBRARY_VERSIONS "bullet ${BULLET_VERSION}, yaml-cpp ${yaml-cpp_VERSION}, urdfdom ${URDFDOM_PC_VERSION}, sqlite ${SQLite3_VERSION}, eigen ${Eigen3_VERSION}")
+if(DYRET_WITH_MUJOCO)
+  string(APPEND DYRET_LIBRARY_VERSIONS ", mujoco ${mujoco_VERSION}")
+endif()
 
 if(DYRET_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Svg Test)

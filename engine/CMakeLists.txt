@@ -47,7 +47,12 @@ target_sources(dyret_engine PRIVATE
   sim/course_ground.cpp
   sim/depth_camera.cpp
   sim/imu_model.cpp
+  sim/bullet_world.cpp
+  sim/physics_engine.cpp
   sim/physics_world.cpp
+  sim/rigid_bodies.cpp
+  sim/servo_loop.cpp
+  sim/world_ground.cpp
   sim/sensor_suite.cpp
   sim/servo_model.cpp
   sim/sim_fields.cpp
@@ -72,6 +77,9 @@ target_sources(dyret_engine PRIVATE
   eval/simulation_benchmark.cpp
   eval/step_convergence.cpp
   eval/physics_settings_comparison.cpp
+  eval/physics_factory.cpp
+  eval/cross_engine.cpp
+  eval/engine_benchmark.cpp
   mpi/evaluation_messages.cpp
   evo/dyret_genome.cpp
   evo/evaluation_backend.cpp
@@ -151,6 +159,13 @@ target_compile_definitions(dyret_engine PRIVATE
   DYRET_VERSION="${PROJECT_VERSION}"
   DYRET_GIT_COMMIT="${DYRET_GIT_COMMIT}"
   DYRET_LIBRARY_VERSIONS="${DYRET_LIBRARY_VERSIONS}")
+
+# MuJoCo, the second physics engine (engine/mujoco), where the build has it.
+if(DYRET_WITH_MUJOCO)
+  target_sources(dyret_engine PRIVATE mujoco/mjcf_writer.cpp mujoco/mujoco_world.cpp)
+  target_link_libraries(dyret_engine PRIVATE dyret_mujoco)
+  target_compile_definitions(dyret_engine PUBLIC DYRET_WITH_MUJOCO=1)
+endif()
 
 # dyret_engine_mpi: rank 0's MPI backend and the evaluating ranks' loop (needs OpenMPI).
 if(DYRET_WITH_MPI)

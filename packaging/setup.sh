@@ -28,6 +28,7 @@ packages=(
   libeigen3-dev libbullet-dev liburdfdom-dev libyaml-cpp-dev libsqlite3-dev libcli11-dev nlohmann-json3-dev librsvg2-dev
   libnlopt-dev
   libopenmpi-dev openmpi-bin
+  libmujoco-dev
 )
 if [[ "$build_gui" == "ON" ]]; then
   packages+=(

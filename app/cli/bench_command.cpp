@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/mpi_bench.h"
 #include "app/cli/physics_settings_report.h"
+#include "engine/eval/engine_benchmark.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
 #include "engine/eval/evaluation.h"
@@ -96,6 +97,54 @@ nlohmann::ordered_json convergenceJson(const StepConvergence& c) {
 
 }  // namespace
 
+namespace {
+
+/// The engine comparison as a table or JSON.
+void printEngineBenchmark(const EngineBenchmark& b, bool json) {
+  if (json) {
+    nlohmann::ordered_json out;
+    out["repeats"] = b.repeats;
+    out["speedup_median"] = b.speedup_median;
+    out["speedup_min"] = b.speedup_min;
+    for (const EngineBenchmarkRow& r : b.rows) {
+      nlohmann::ordered_json row;
+      row["engine"] = physicsEngineName(r.engine);
+      row["evaluation_s_median"] = r.evaluation_s_median;
+      row["evaluation_s_min"] = r.evaluation_s_min;
+      row["steps_per_s_median"] = r.steps_per_s_median;
+      row["steps_per_s_min"] = r.steps_per_s_min;
+      row["speed_m_per_min"] = r.speed_m_per_min;
+      row["fine_speed_m_per_min"] = r.fine_speed_m_per_min;
+      row["speed_rel_err"] = r.speed_rel_err;
+      row["stability"] = r.stability;
+      row["fine_stability"] = r.fine_stability;
+      row["stability_rel_err"] = r.stability_rel_err;
+      out["engines"].push_back(row);
+    }
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  std::printf("physics engines on the P2 base gait (dyret-2018, p3, lab-carpet, 14.8 V), %d "
+              "interleaved rounds\n", b.repeats);
+  std::printf("  %-8s %16s %16s %12s %12s %7s %10s %10s %7s\n", "engine", "evaluation s",
+              "steps/s", "speed m/min", "reference", "error", "stability", "reference", "error");
+  for (const EngineBenchmarkRow& r : b.rows) {
+    std::printf("  %-8s %7s (min %s) %7s (min %s) %12s %12s %6s%% %10s %10s %6s%%\n",
+                physicsEngineName(r.engine).c_str(), formatFixed(r.evaluation_s_median, 3).c_str(),
+                formatFixed(r.evaluation_s_min, 3).c_str(),
+                formatFixed(r.steps_per_s_median, 0).c_str(),
+                formatFixed(r.steps_per_s_min, 0).c_str(), formatFixed(r.speed_m_per_min, 3).c_str(),
+                formatFixed(r.fine_speed_m_per_min, 3).c_str(),
+                formatFixed(100 * r.speed_rel_err, 1).c_str(), formatFixed(r.stability, 4).c_str(),
+                formatFixed(r.fine_stability, 4).c_str(),
+                formatFixed(100 * r.stability_rel_err, 1).c_str());
+  }
+  std::printf("MuJoCo evaluates x%s faster (median; min x%s) (target >= 3)\n",
+              formatFixed(b.speedup_median, 2).c_str(), formatFixed(b.speedup_min, 2).c_str());
+}
+
+}  // namespace
+
 void registerBenchCommand(CLI::App& app) {
   struct Options {
     bool json = false;
@@ -105,6 +154,8 @@ void registerBenchCommand(CLI::App& app) {
     bool mpi = false;
     int mpi_evaluations = 16;
     int settings_seeds = 2;
+    std::string physics = "bullet";
+    bool engines = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -126,6 +177,10 @@ void registerBenchCommand(CLI::App& app) {
                 "rounds)");
   cmd->add_option("--settings-seeds", o->settings_seeds,
                   "noise seeds per cell with --physics-settings (1..20)");
+  cmd->add_option("--physics", o->physics, kPhysicsHelp);
+  cmd->add_flag("--engines", o->engines,
+                "instead: Bullet against MuJoCo on the P2 base gait (P3 walk), timed in "
+                "interleaved rounds (--repeats), each against its own 1/1000 s reference");
   cmd->add_flag("--mpi", o->mpi,
                 "instead, under mpirun -np N: parallel efficiency of ranks 1..N-1 against one core, "
                 "and rank 0's own cost per evaluation (--repeats rounds)");
@@ -140,6 +195,14 @@ void registerBenchCommand(CLI::App& app) {
     }
     checkRange(o->bench.repeats, 1, 100, "--repeats", "");
     checkRange(o->settings_seeds, 1, 20, "--settings-seeds", "");
+    o->bench.physics = requirePhysicsOption(o->physics, "--physics");
+    if (o->engines) {
+      const EngineBenchmark table = compareEngineSpeed(
+          loadRobotModel(bundledRobotUrdf()), resolveRobotRevision("dyret-2018"), o->bench.repeats,
+          [](const std::string& line) { std::cerr << "bench: engines: " << line << "\n"; });
+      printEngineBenchmark(table, o->json);
+      return;
+    }
     if (o->physics_settings) {
       const RobotModel model = loadRobotModel(bundledRobotUrdf());
       const RobotRevision p2_robot = resolveRobotRevision("dyret-2018");

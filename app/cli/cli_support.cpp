@@ -7,6 +7,7 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
+#include "engine/eval/physics_factory.h"
 
 namespace dyret::cli {
 
@@ -62,6 +63,15 @@ GaitFormat requireGaitFormat(const std::string& text) {
     throw ConfigError("--to: '" + excerpt(text) + "' is not yaml, json or dyret-ros");
   }
   return *format;
+}
+
+PhysicsEngine requirePhysicsOption(const std::string& text, const std::string& option_name) {
+  const auto engine = parsePhysicsEngine(text);
+  if (!engine) {
+    throw ConfigError(option_name + ": '" + excerpt(text) + "' is not bullet or mujoco");
+  }
+  requirePhysicsEngine(*engine, option_name);
+  return *engine;
 }
 
 StoredIndividual requireIndividual(const RunStore& store, const std::string& run, std::int64_t id) {

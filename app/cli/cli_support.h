@@ -9,6 +9,7 @@
 #include "engine/core/format.h"
 #include "engine/io/gait_file.h"
 #include "engine/model/morphology.h"
+#include "engine/sim/physics_engine.h"
 #include "engine/store/run_store.h"
 
 namespace dyret::cli {
@@ -40,6 +41,13 @@ MorphologyLimits dyretLimits();
 
 /// A --to value: yaml, json or dyret-ros. @throws ConfigError naming --to.
 GaitFormat requireGaitFormat(const std::string& text);
+
+/// Help for --physics.
+inline constexpr const char* kPhysicsHelp =
+    "physics engine: bullet (the default) or mujoco (where the build has it)";
+/// A --physics value. @throws ConfigError naming the option when it is no engine or one this
+/// build has not.
+PhysicsEngine requirePhysicsOption(const std::string& text, const std::string& option_name);
 
 /// An individual of a run. @throws ConfigError naming --individual when the run has none.
 StoredIndividual requireIndividual(const RunStore& store, const std::string& run, std::int64_t id);

@@ -10,7 +10,9 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
+#include "engine/eval/cross_engine.h"
 #include "engine/eval/evaluation.h"
+#include "engine/eval/physics_factory.h"
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
 #include "engine/io/morphology_option.h"
@@ -22,6 +24,39 @@
 #include "engine/model/urdf_loader.h"
 
 namespace dyret::cli {
+
+namespace {
+
+/// Both engines' walks side by side and how far they disagree.
+void printEngineAgreement(const EngineAgreement& a, const std::string& robot, bool json) {
+  if (json) {
+    std::cout << "{\"bullet\":" << evaluationResultJson(a.bullet)
+              << ",\"mujoco\":" << evaluationResultJson(a.mujoco)
+              << ",\"speed_difference\":" << formatNumber(a.speed_difference)
+              << ",\"stability_difference\":" << formatNumber(a.stability_difference)
+              << ",\"disagreement\":" << formatNumber(a.disagreement) << "}\n";
+    return;
+  }
+  std::printf("robot              %s\n", robot.c_str());
+  std::printf("                   %-12s %-12s %s\n", "bullet", "mujoco", "difference");
+  std::printf("status             %-12s %-12s\n", std::string(statusName(a.bullet.status)).c_str(),
+              std::string(statusName(a.mujoco.status)).c_str());
+  std::printf("speed (m/min)      %-12s %-12s %s %%\n", formatFixed(a.bullet.speed_m_per_min, 3).c_str(),
+              formatFixed(a.mujoco.speed_m_per_min, 3).c_str(),
+              formatFixed(100.0 * a.speed_difference, 1).c_str());
+  std::printf("stability          %-12s %-12s %s %%\n", formatFixed(a.bullet.stability, 4).c_str(),
+              formatFixed(a.mujoco.stability, 4).c_str(),
+              formatFixed(100.0 * a.stability_difference, 1).c_str());
+  const auto cot = [](const EvaluationResult& r) {
+    return r.cost_of_transport ? formatFixed(*r.cost_of_transport, 3) : std::string("-");
+  };
+  std::printf("cost of transport  %-12s %-12s\n", cot(a.bullet).c_str(), cot(a.mujoco).c_str());
+  std::printf("simulated          %-12s %-12s (s of wall time)\n", formatFixed(a.bullet.wall_s, 3).c_str(),
+              formatFixed(a.mujoco.wall_s, 3).c_str());
+  std::printf("disagreement       %s %%\n", formatFixed(100.0 * a.disagreement, 1).c_str());
+}
+
+}  // namespace
 
 void registerEvaluateCommand(CLI::App& app) {
   struct Options {
@@ -41,6 +76,7 @@ void registerEvaluateCommand(CLI::App& app) {
     bool strict_reach = false;
     bool deterministic = false;
     bool sense_terrain = false;
+    std::string physics = "bullet";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -71,6 +107,9 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "sensor noise seed");
   cmd->add_option("--terrain-seed", o->terrain_seed, fieldHelp(environmentField("terrain_seed")));
   cmd->add_option("--time-step", o->time_step_s, fieldHelp(*findField(simFields(), "time_step_s")));
+  cmd->add_option("--physics", o->physics,
+                  "physics engine: bullet (the default), mujoco, or both (each engine's walk and "
+                  "how far they disagree)");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_flag("--deterministic", o->deterministic,
                 "no evaluation noise (friction, start pose, servo position; the IMU's noise "
@@ -90,6 +129,10 @@ void registerEvaluateCommand(CLI::App& app) {
     if (!protocol) {
       throw ConfigError("--protocol: '" + o->protocol + "' is not p1, p3, p4 or final");
     }
+    const bool both_engines = o->physics == "both";
+    const PhysicsEngine physics =
+        both_engines ? PhysicsEngine::kMujoco : requirePhysicsOption(o->physics, "--physics");
+    requirePhysicsEngine(physics, "--physics");
     const Surface surface = resolveSurface(o->surface);
     checkRange(o->course_start_m, -1000.0, 2000.0, "--course-start", "m");
     std::shared_ptr<const Course> course;
@@ -112,6 +155,7 @@ void registerEvaluateCommand(CLI::App& app) {
     environment.voltage_v = o->voltage_v;
     environment.terrain_seed = static_cast<std::uint64_t>(o->terrain_seed);
     environment.sim.time_step_s = o->time_step_s;
+    environment.sim.physics = physics;
     environment.strict_reachability = o->strict_reach;
     environment.noise.enabled = !o->deterministic;
     environment.sense_terrain = o->sense_terrain;
@@ -120,6 +164,12 @@ void registerEvaluateCommand(CLI::App& app) {
       checkCalibrationRobot(calibration, robot.name, o->calibration);
       applyCalibration(calibration, environment);
     }
+    if (both_engines) {
+      const EngineAgreement agreement = evaluateInBothEngines(
+          model, candidate, *protocol, environment, static_cast<std::uint64_t>(o->seed));
+      printEngineAgreement(agreement, robot.name, o->json);
+      return;
+    }
     const EvaluationResult result = evaluateInSimulation(model, candidate, *protocol, environment,
                                                          static_cast<std::uint64_t>(o->seed));
     if (o->json) {
@@ -127,6 +177,7 @@ void registerEvaluateCommand(CLI::App& app) {
       return;
     }
     std::printf("robot              %s\n", robot.name.c_str());
+    std::printf("physics            %s\n", physicsEngineName(physics).c_str());
     std::printf("status             %s%s%s\n", std::string(statusName(result.status)).c_str(),
                 result.reason.empty() ? "" : ": ", result.reason.c_str());
     std::printf("ended by           %s\n", std::string(walkEndName(result.ended_by)).c_str());

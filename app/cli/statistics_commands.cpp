@@ -47,6 +47,7 @@ void registerStatisticsCommands(CLI::App& app) {
     std::string protocol;
     bool deterministic = false;
     std::string calibration;
+    std::string physics;
   };
   auto o = std::make_shared<ReevaluateOptions>();
   CLI::App* reevaluate = app.add_subcommand(
@@ -66,8 +67,15 @@ void registerStatisticsCommands(CLI::App& app) {
       ->add_option("--calibration", o->calibration,
                    "calibration file to walk with instead of the run's own (if it has one)")
       ->check(nonEmpty());
+  reevaluate->add_option("--physics", o->physics,
+                          "physics engine to walk in: bullet or mujoco (default: the run's)")
+      ->check(nonEmpty());
   reevaluate->callback([o] {
     checkRange(o->times, 1, 1000, "--times", "");
+    std::optional<PhysicsEngine> physics;
+    if (!o->physics.empty()) {
+      physics = requirePhysicsOption(o->physics, "--physics");
+    }
     const auto store = RunStore::open(o->run, RunAccess::kAnnotate);
     ReevaluationRequest request;
     request.individual = o->individual;
@@ -80,6 +88,7 @@ void registerStatisticsCommands(CLI::App& app) {
       request.voltage_v = o->voltage_v;
     }
     request.protocol = o->protocol;
+    request.physics = physics;
     if (!o->calibration.empty()) {
       request.calibration = loadCalibration(o->calibration);
     }
@@ -93,10 +102,10 @@ void registerStatisticsCommands(CLI::App& app) {
                                                    ? std::string()
                                                    : " on " + result.calibration->fitted_on)
                            : std::string();
-    std::printf("individual %lld, %d re-evaluations (%s, %s V, %s%s)\n",
+    std::printf("individual %lld, %d re-evaluations (%s, %s V, %s, %s%s)\n",
                 static_cast<long long>(o->individual), o->times, environment.surface.name.c_str(),
                 formatNumber(environment.voltage_v).c_str(), protocol_name.c_str(),
-                calibrated.c_str());
+                physicsEngineName(environment.sim.physics).c_str(), calibrated.c_str());
     for (std::size_t k = 0; k < specs.size(); ++k) {
       const SampleSummary s = summarize(samples[k]);
       std::printf("  %-18s mean %s  sd %s  min %s  median %s  max %s\n", specs[k].name.c_str(),

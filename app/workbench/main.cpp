@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
       "Simulate with a calibration file (from dyret-cli calibrate); runs started here keep it.",
       "FILE");
   parser.addOption(calibration_option);
+  QCommandLineOption physics_option(
+      "physics", "Physics engine of the live simulation: bullet (default) or mujoco.", "ENGINE");
+  parser.addOption(physics_option);
   QCommandLineOption screenshot_option("screenshot",
                                        "Save a picture of the whole window, then exit.", "PNG");
   QCommandLineOption after_option("after-ms", "Wait this long before --screenshot (default 2000).",
@@ -119,6 +122,19 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  auto physics = dyret::PhysicsEngine::kBullet;
+  if (parser.isSet(physics_option)) {
+    const std::string name = parser.value(physics_option).toStdString();
+    const auto engine = dyret::parsePhysicsEngine(name);
+    if (!engine || !dyret::physicsEngineBuilt(*engine)) {
+      std::cerr << "dyret-workbench: --physics: '" << name << "' is not "
+                << (engine ? "in this build (install libmujoco-dev and build again)"
+                           : "bullet or mujoco")
+                << "\n";
+      return 2;
+    }
+    physics = *engine;
+  }
   bool ok = true;
   const int quit_after_ms = parser.isSet(quit_option) ? parser.value(quit_option).toInt(&ok) : -1;
   if (!ok || (parser.isSet(quit_option) && quit_after_ms < 0)) {
@@ -142,6 +158,9 @@ int main(int argc, char** argv) {
   dyret::MainWindow window(urdf, robot);
   if (calibration) {
     window.setCalibration(calibration, QFileInfo(parser.value(calibration_option)).fileName());
+  }
+  if (physics != dyret::PhysicsEngine::kBullet) {
+    window.setPhysics(physics);
   }
   if (parser.isSet(gait_option) && !window.openGaitFile(parser.value(gait_option))) {
     std::cerr << "dyret-workbench: " << window.statusBar()->currentMessage().toStdString() << "\n";

@@ -220,6 +220,7 @@ void MainWindow::setRobotRevision(const RobotRevision& revision) {
       revision_.candidate(gait_panel_->gait(), morphology_panel_->morphology());
   SimConfig config;
   revision_.applyTo(config);
+  config.physics = livePhysics();
   onSimulation([candidate, config](SimulationWorker& w) { w.setRobot(candidate, config); });
   pushCalibration();  // it fits this robot or not
   editorChanged();
@@ -493,6 +494,23 @@ void MainWindow::buildToolBar() {
       statusBar()->showMessage(QString::fromStdString(e.what()));
     }
   });
+  // The physics engine the live robot walks in (the engines this build has).
+  physics_ = new QComboBox(bar);
+  physics_->setObjectName("physics");
+  physics_->setToolTip(tr("Physics engine of the live simulation"));
+  for (PhysicsEngine engine : {PhysicsEngine::kBullet, PhysicsEngine::kMujoco}) {
+    if (physicsEngineBuilt(engine)) {
+      physics_->addItem(QString::fromStdString(physicsEngineName(engine)), int(engine));
+    }
+  }
+  bar->addWidget(new QLabel(tr(" Physics "), bar));
+  bar->addWidget(physics_);
+  connect(physics_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    const auto engine = static_cast<PhysicsEngine>(physics_->itemData(index).toInt());
+    onSimulation([engine](SimulationWorker& w) { w.setPhysics(engine); });
+    statusBar()->showMessage(
+        tr("Physics: %1").arg(QString::fromStdString(physicsEngineName(engine))));
+  });
   bar->addSeparator();
   QAction* follow = bar->addAction(tr("Follow"));
   follow->setCheckable(true);
@@ -531,11 +549,24 @@ void MainWindow::buildToolBar() {
   });
 }
 
+PhysicsEngine MainWindow::livePhysics() const {
+  return physics_ != nullptr ? static_cast<PhysicsEngine>(physics_->currentData().toInt())
+                             : PhysicsEngine::kBullet;
+}
+
+void MainWindow::setPhysics(PhysicsEngine engine) {
+  const int index = physics_->findData(int(engine));
+  if (index < 0) return;
+  physics_->setCurrentIndex(index);
+  onSimulation([engine](SimulationWorker& w) { w.setPhysics(engine); });
+}
+
 void MainWindow::startSimulation() {
   const Candidate candidate =
       revision_.candidate(gait_panel_->gait(), morphology_panel_->morphology());
   SimConfig config;
   revision_.applyTo(config);
+  config.physics = livePhysics();
   worker_ = new SimulationWorker(*robot_, candidate, config);
   worker_->moveToThread(&simulation_thread_);
   connect(&simulation_thread_, &QThread::started, worker_, &SimulationWorker::start);

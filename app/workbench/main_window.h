@@ -68,6 +68,8 @@ class MainWindow : public QMainWindow {
   /// Adapts the legs on a course in the terrain dock, from the open baseline.
   void startAdaptation(const QString& course);
   /// Walks a terrain course (a bundled name or a file) in the live simulation.
+  /// The live robot walks in this engine (the toolbar's Physics).
+  void setPhysics(PhysicsEngine engine);
   void walkCourse(const QString& course);
   /// Brings the terrain dock to the front.
   void showTerrainDock();
@@ -142,6 +144,8 @@ class MainWindow : public QMainWindow {
   QByteArray default_layout_;
   QAction* play_{nullptr};
   QComboBox* surface_{nullptr};
+  QComboBox* physics_{nullptr};  ///< the engine the live robot walks in
+  PhysicsEngine livePhysics() const;
   QDoubleSpinBox* voltage_{nullptr};
   QThread simulation_thread_;
   SimulationWorker* worker_{nullptr};

@@ -183,6 +183,15 @@ void SimulationWorker::setCalibration(const std::optional<Calibration>& calibrat
   });
 }
 
+void SimulationWorker::setPhysics(PhysicsEngine engine) {
+  guard([&] {
+    config_.physics = engine;
+    if (simulation_) {
+      restart();
+    }
+  });
+}
+
 Surface SimulationWorker::simulatedSurface() const {
   Surface surface = surface_;
   if (calibration_) {

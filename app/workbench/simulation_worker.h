@@ -46,6 +46,8 @@ class SimulationWorker : public QObject {
   /// Simulates with fitted parameters on top of the surface and the config (none: as they are);
   /// restarts the walk.
   void setCalibration(const std::optional<dyret::Calibration>& calibration);
+  /// The engine the robot walks in: a fresh robot in it, at once.
+  void setPhysics(dyret::PhysicsEngine engine);
 
  signals:
   void frame(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);

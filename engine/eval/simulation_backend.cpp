@@ -1,5 +1,7 @@
 #include "engine/eval/simulation_backend.h"
 
+#include "engine/eval/physics_factory.h"
+
 #include <cmath>
 
 #include "engine/eval/protocol_runner.h"
@@ -65,10 +67,10 @@ SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& c
       patch.surface.friction *= friction_factor;
       patch.surface.contact_stiffness_n_per_m *= stiffness_factor;
     }
-    world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, std::move(ground), config_,
+    world_ = makePhysicsWorld(model, candidate.morphology, std::move(ground), config_,
                                             base, start_angles_);
   } else {
-    world_ = std::make_unique<PhysicsWorld>(model, candidate.morphology, surface,
+    world_ = makePhysicsWorld(model, candidate.morphology, surface,
                                             environment.terrain_seed, config_, base, start_angles_);
   }
   if (environment.sense_terrain) {

@@ -41,6 +41,7 @@ SimulationBenchmark runSimulationBenchmark(
   };
   SimulationBenchmark bench;
   EvaluationEnvironment environment;
+  environment.sim.physics = options.physics;
   bench.physics_step_s = environment.sim.time_step_s;
   const Candidate base_gait{HighLevelGait{}, Morphology{}, GroundHeightRule{}};
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "engine/model/robot_model.h"
+#include "engine/sim/physics_engine.h"
 
 namespace dyret {
 
@@ -11,6 +12,7 @@ struct SimulationBenchmarkOptions {
   int repeats{5};              ///< runs of the 10 s walk (min and median are reported)
   int batch_evaluations{8};    ///< evaluations per batch for the thread-scaling figures
   int memory_evaluations{60};  ///< short evaluations for the memory-growth figure
+  PhysicsEngine physics{PhysicsEngine::kBullet};
 };
 
 /// Throughput and fidelity of the simulation on this machine, measured in one run.

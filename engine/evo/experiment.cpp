@@ -14,6 +14,7 @@ EvaluationEnvironment environmentOf(const ExperimentConfig& config) {
   environment.strict_reachability = config.strict_reachability;
   environment.noise.enabled = !config.deterministic;
   config.robot.applyTo(environment.sim);
+  environment.sim.physics = config.physics;
   if (config.calibration) {
     applyCalibration(*config.calibration, environment);
   }

@@ -12,6 +12,7 @@
 #include "engine/evo/dyret_genome.h"
 #include "engine/evo/nsga2.h"
 #include "engine/model/supply_voltage.h"
+#include "engine/sim/physics_engine.h"
 #include "engine/sim/surface.h"
 
 namespace dyret {
@@ -50,6 +51,8 @@ struct ExperimentConfig {
   bool sense_terrain{false};  ///< the terrain camera and foot force sensors (P6)
   bool strict_reachability{false};  ///< see EvaluationEnvironment::strict_reachability
   bool deterministic{false};        ///< no evaluation noise (EvaluationNoise): every walk alike
+  /// The physics engine every simulated evaluation steps in (config key `physics`).
+  PhysicsEngine physics{PhysicsEngine::kBullet};
   /// Fitted simulation parameters applied to every evaluation (`evolve --calibration`; the run's
   /// manifest keeps them, so a resume and a re-evaluation walk the same simulated robot).
   std::optional<Calibration> calibration;

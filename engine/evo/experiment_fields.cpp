@@ -53,6 +53,9 @@ const ConfigFields<ExperimentConfig>& experimentFields() {
       flagField("deterministic", "No evaluation noise", &Experiment::deterministic),
       flagField("sense_terrain", "Sense the terrain (roughness, hardness)",
                 &Experiment::sense_terrain),
+      choiceField("physics", "Physics engine", &Experiment::physics,
+                  {{PhysicsEngine::kBullet, physicsEngineName(PhysicsEngine::kBullet)},
+                   {PhysicsEngine::kMujoco, physicsEngineName(PhysicsEngine::kMujoco)}}),
   };
   return fields;
 }

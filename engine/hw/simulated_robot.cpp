@@ -1,5 +1,7 @@
 #include "engine/hw/simulated_robot.h"
 
+#include "engine/eval/physics_factory.h"
+
 #include <cmath>
 
 #include "engine/core/error.h"
@@ -46,7 +48,7 @@ void SimulatedRobot::place(const std::array<LegAngles, 4>& angles) {
   }
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = standingBaseHeightM(model_, current, angles, 0.002);
-  world_ = std::make_unique<PhysicsWorld>(model_, current, surface_, 1, config_, base, angles);
+  world_ = makePhysicsWorld(model_, current, surface_, 1, config_, base, angles);
   world_->setExtensionTargets(goal_lengths_);
   world_->setTorqueEnabled(torque_on_);
   for (int l = 0; l < 4; ++l) {

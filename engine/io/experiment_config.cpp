@@ -62,6 +62,10 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   for (std::size_t i = 1; i < experimentFields().size(); ++i) {
     io_detail::readField(root, experimentFields()[i], c);
   }
+  if (!physicsEngineBuilt(c.physics)) {
+    root.fail("physics", "this build has no " + physicsEngineName(c.physics) +
+                             " (install libmujoco-dev and build again)");
+  }
   if (c.isTestProblem() && c.genes != 0 && c.genes < (c.problem == "dtlz2" ? 3 : 2)) {
     root.fail("genes", "too few variables for " + c.problem);
   }

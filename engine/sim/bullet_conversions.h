@@ -1,6 +1,6 @@
 #pragma once
 
-// Eigen <-> Bullet conversions; with physics_world.cpp the only place that includes Bullet.
+// Eigen <-> Bullet conversions; with bullet_world.cpp the only place that includes Bullet.
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Geometry>

@@ -4,14 +4,17 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <utility>
 
 #include "engine/kinematics/leg_kinematics.h"
 #include "engine/model/morphology.h"
 #include "engine/model/robot_model.h"
 #include "engine/sim/course_ground.h"
 #include "engine/sim/scene_snapshot.h"
+#include "engine/sim/servo_loop.h"
 #include "engine/sim/sim_config.h"
 #include "engine/sim/surface.h"
+#include "engine/sim/world_ground.h"
 
 namespace dyret {
 
@@ -23,17 +26,6 @@ struct JointReading {
   double max_torque_nm{0.0};  ///< its limit for that step: its motor at the loop's duty and speed
   double duty{0.0};           ///< the position loop's PWM duty cycle for that step (-1..1)
   double trajectory_rad{0.0};  ///< the goal the loop followed: the profile's setpoint
-};
-
-/// One servo's own settings as its control table holds them (the emulator's servos, which the
-/// host configures one by one); by default every servo runs on SimConfig's gains.
-struct ServoSettings {
-  bool torque_on{true};
-  double p_gain{850.0};  ///< Position P/I/D Gain (84/82/80), control-table units
-  double i_gain{0.0};
-  double d_gain{0.0};
-  /// Profile Velocity (112) in rad/s: the setpoint moves to the goal no faster; 0: a step.
-  double profile_velocity_rad_per_s{0.0};
 };
 
 struct FootReading {
@@ -58,61 +50,48 @@ struct PhysicsState {
   int solver_iterations{0};
 };
 
-/// A Bullet Featherstone world with one robot built from a RobotModel and a Morphology and a
-/// ground of a Surface. Fixed time step, fixed solver settings: the same inputs give the same
-/// trajectory bit for bit. Each revolute joint is a position servo whose torque is limited at
-/// every step by its servo's torque-speed line at the supply voltage.
+/// A physics world with one robot built from a RobotModel and a Morphology on a ground: the
+/// engine-neutral face of the Bullet world (BulletWorld) and the MuJoCo one (engine/mujoco).
+/// Fixed time step, fixed solver settings: the same inputs give the same trajectory bit for bit.
+/// Each revolute joint is a Dynamixel position servo (ServoModel) at the supply voltage.
 class PhysicsWorld {
  public:
-  /// @param base_pose where the body plate frame starts (world, m)
-  /// @param initial_angles joint angles to start from (controller convention)
-  PhysicsWorld(const RobotModel& model, const Morphology& morphology, const Surface& surface,
-               std::uint64_t terrain_seed, const SimConfig& config,
-               const Eigen::Isometry3d& base_pose, const std::array<LegAngles, 4>& initial_angles);
-  /// The same robot on the ground of a course: its patches, their surfaces, its bumps.
-  PhysicsWorld(const RobotModel& model, const Morphology& morphology,
-               std::shared_ptr<const CourseGround> ground, const SimConfig& config,
-               const Eigen::Isometry3d& base_pose, const std::array<LegAngles, 4>& initial_angles);
-  ~PhysicsWorld();
+  virtual ~PhysicsWorld() = default;
+  PhysicsWorld() = default;
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
   /// Position targets for the 12 servos (controller convention), held until changed.
-  void setJointTargets(const std::array<LegAngles, 4>& targets);
+  virtual void setJointTargets(const std::array<LegAngles, 4>& targets) = 0;
   /// Leg lengths to move to at the actuators' speed (only with SimConfig::extensions_as_joints).
-  void setExtensionTargets(const Morphology& morphology);
-  void setVoltage(double voltage_v);
+  virtual void setExtensionTargets(const Morphology& morphology) = 0;
+  virtual void setVoltage(double voltage_v) = 0;
   /// Turns every servo off (limp) or on again.
-  void setTorqueEnabled(bool enabled);
+  virtual void setTorqueEnabled(bool enabled) = 0;
   /// One servo's torque, gains and profile (a servo drives only when both it and
   /// setTorqueEnabled are on).
-  void setServoSettings(int leg, int joint, const ServoSettings& settings);
+  virtual void setServoSettings(int leg, int joint, const ServoSettings& settings) = 0;
   /// Holds the body where it is (a stand, or the operator's hands) or lets it go.
-  void setBaseHeld(bool held);
+  virtual void setBaseHeld(bool held) = 0;
   /// An external force on the body (world frame, N), applied every step until changed: a shove
   /// (the emulator's scripted falls).
-  void setBasePush(const Eigen::Vector3d& force_n);
+  virtual void setBasePush(const Eigen::Vector3d& force_n) = 0;
 
   /// Advances one fixed time step.
-  void step();
-  const PhysicsState& state() const;
-  /// Centres of the four foot spheres (world, m), from the colliders Bullet updated this step.
-  std::array<Eigen::Vector3d, 4> footPositions() const;
+  virtual void step() = 0;
+  virtual const PhysicsState& state() const = 0;
+  /// Centres of the four foot spheres (world, m) after the last step.
+  virtual std::array<Eigen::Vector3d, 4> footPositions() const = 0;
   /// Shapes of the robot and the ground, in world coordinates.
-  SceneSnapshot snapshot() const;
-  /// Height of the ground surface under (x, y) (m).
-  double groundHeightAt(double x_m, double y_m) const;
-  /// The lowest and the highest ground (m): (0, 0) on flat ground.
-  std::pair<double, double> groundHeightRange() const;
-  const SimConfig& config() const;
+  virtual SceneSnapshot snapshot() const = 0;
+  virtual const SimConfig& config() const = 0;
+  /// What the world stands on.
+  virtual const WorldGround& ground() const = 0;
 
- private:
-  PhysicsWorld(const RobotModel& model, const Morphology& morphology, const Surface& surface,
-               std::uint64_t terrain_seed, std::shared_ptr<const CourseGround> course_ground,
-               const SimConfig& config, const Eigen::Isometry3d& base_pose,
-               const std::array<LegAngles, 4>& initial_angles);
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  /// Height of the ground surface under (x, y) (m).
+  double groundHeightAt(double x_m, double y_m) const { return ground().heightAt(x_m, y_m); }
+  /// The lowest and the highest ground (m): (0, 0) on flat ground.
+  std::pair<double, double> groundHeightRange() const { return ground().heightRange(); }
 };
 
 /// Height of the body plate frame above flat ground for the robot to stand with its feet at the

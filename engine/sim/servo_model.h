@@ -1,7 +1,4 @@
-// engine/sim: the Bullet world built from a RobotModel and a Morphology, the servo, power, IMU
-// and thermal models, surfaces, fixed-step deterministic stepping and the renderer-neutral
-// SceneSnapshot. Bullet is included only in physics_world.cpp and bullet_conversions.h.
-// Depends on core/, model/, kinematics/, gait/ and Eigen.
+// The servo and thermal models both physics engines drive their joints with.
 #pragma once
 
 #include <array>

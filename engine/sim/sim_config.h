@@ -3,11 +3,14 @@
 #include "engine/model/dyret_servo_gains.h"
 #include "engine/model/servo_spec.h"
 #include "engine/model/supply_voltage.h"
+#include "engine/sim/physics_engine.h"
 
 namespace dyret {
 
 /// Physics and servo settings of a simulation. Plain values with in-class defaults.
 struct SimConfig {
+  /// The engine that steps the world: Bullet (the default) or MuJoCo, where the build has it.
+  PhysicsEngine physics{PhysicsEngine::kBullet};
   /// Fixed physics step (s): 250 Hz, the measured choice (speed and stability within 0.5 % of a
   /// 4x finer step, see the README), five steps per 50 Hz control tick.
   double time_step_s{1.0 / 250.0};

@@ -5,6 +5,9 @@ namespace dyret {
 const ConfigFields<SimConfig>& simFields() {
   using S = SimConfig;
   static const ConfigFields<SimConfig> fields = {
+      choiceField("physics", "Physics engine", &S::physics,
+                  {{PhysicsEngine::kBullet, physicsEngineName(PhysicsEngine::kBullet)},
+                   {PhysicsEngine::kMujoco, physicsEngineName(PhysicsEngine::kMujoco)}}),
       numberField("time_step_s", "Physics time step", "s", 1e-4, 0.01, 5, &S::time_step_s),
       integerField("solver_iterations", "Solver iterations", 1, 1000, &S::solver_iterations),
       numberField("solver_residual_threshold", "Solver residual for an early stop", "", 0.0, 1.0,

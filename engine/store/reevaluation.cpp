@@ -48,6 +48,7 @@ Reevaluation describe(const RunStore& store, const ReevaluationRequest& request,
   }
   result.environment.surface = request.surface.value_or(config.surface);
   result.environment.voltage_v = request.voltage_v.value_or(config.voltage_v);
+  result.environment.sim.physics = request.physics.value_or(config.physics);
   if (const auto& calibration = request.calibration ? request.calibration : config.calibration) {
     checkCalibrationRobot(*calibration, config.robot.name, "--calibration");
     applyCalibration(*calibration, result.environment);

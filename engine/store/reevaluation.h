@@ -25,6 +25,7 @@ struct ReevaluationRequest {
   std::string protocol;             ///< the run's when empty
   bool deterministic{false};        ///< no evaluation noise (the run's own setting otherwise)
   std::optional<Calibration> calibration;  ///< the run's when empty
+  std::optional<PhysicsEngine> physics;    ///< the run's when empty
 };
 
 struct Reevaluation {

@@ -25,6 +25,12 @@ dyret_add_gtest(engine_gait_tests SOURCES
   gait/looping_spline_test.cpp
   gait/wag_test.cpp)
 
+if(DYRET_WITH_MUJOCO)
+  dyret_add_gtest(engine_mujoco_tests SOURCES
+    mujoco/mujoco_world_test.cpp)
+  target_link_libraries(engine_mujoco_tests PRIVATE dyret_mujoco)
+endif()
+
 dyret_add_gtest(engine_io_tests SOURCES
   io/dyret_ros_format_test.cpp
   io/gait_file_test.cpp
@@ -56,7 +62,8 @@ dyret_add_gtest(engine_eval_tests SOURCES
   eval/physics_settings_comparison_test.cpp
   eval/fidelity_test.cpp
   eval/calibration_fit_test.cpp
-  eval/protocol_test.cpp)
+  eval/protocol_test.cpp
+  eval/cross_engine_test.cpp)
 
 dyret_add_gtest(engine_eval_memory_tests LABELS slow SOURCES
   eval/evaluation_memory_test.cpp)

@@ -197,6 +197,23 @@ TEST(CliEvaluate, PrintsTheJsonKeys) {
   EXPECT_EQ(first, again);
 }
 
+// Both engines' walks side by side: the P2 base gait agrees within 10 % in speed.
+TEST(CliEvaluate, PhysicsBothPrintsEachEnginesWalkAndTheirDifference) {
+  const CliRun probe = cli("evaluate " + preset("p2-base") + " --physics mujoco --protocol p4");
+  if (probe.err.find("this build has no mujoco") != std::string::npos) {
+    GTEST_SKIP() << "no MuJoCo in this build";
+  }
+  ASSERT_EQ(probe.exit_code, 0) << probe.err;
+  EXPECT_NE(probe.out.find("physics            mujoco"), std::string::npos) << probe.out;
+  const CliRun run = cli("evaluate " + preset("p2-base") + " --physics both --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["bullet"]["status"], "ok");
+  EXPECT_EQ(json["mujoco"]["status"], "ok");
+  EXPECT_NE(json["bullet"]["speed_m_per_min"], json["mujoco"]["speed_m_per_min"]);
+  EXPECT_LT(json["speed_difference"].get<double>(), 0.10);
+}
+
 TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
   const auto dir = test::scratchDir("cli-surface");
   std::ofstream(dir / "bad.yaml") << "format: dyret-surface/1\nname: x\nfriction: 9\n";
@@ -219,6 +236,8 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
        "bad.yaml:3: friction"},
       {"evaluate " + preset("p2-base") + " --voltage 30", "--voltage"},
       {"evaluate " + preset("p2-base") + " --protocol p9", "--protocol"},
+      {"evaluate " + preset("p2-base") + " --physics ode", "--physics: 'ode' is not bullet or mujoco"},
+      {"bench --physics havok", "--physics: 'havok' is not bullet or mujoco"},
       {"evaluate " + preset("p2-base") + " --morphology 99,0", "--morphology"},
       {"evaluate " + preset("p2-base") + " --seed -1", "--seed"},
       {"evaluate /nonexistent.yaml", "no such file"},

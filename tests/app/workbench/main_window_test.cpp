@@ -95,6 +95,33 @@ class MainWindowTest : public QObject {
     QVERIFY(window.close());
   }
 
+  // The toolbar's Physics lists the engines of the build; a fresh robot walks in the one chosen.
+  void theRobotWalksInThePhysicsEngineChosen() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene() != nullptr, 10000);
+    auto* physics = window.findChild<QComboBox*>("physics");
+    QVERIFY(physics != nullptr);
+    QCOMPARE(physics->currentText(), QString("bullet"));
+    const int mujoco = physics->findText("mujoco");
+    if (!dyret::physicsEngineBuilt(dyret::PhysicsEngine::kMujoco)) {
+      QCOMPARE(mujoco, -1);
+      QSKIP("no MuJoCo in this build");
+    }
+    QVERIFY(mujoco >= 0);
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene()->time_s > 1.0, 10000);
+    physics->setCurrentIndex(mujoco);
+    emit physics->activated(mujoco);
+    // A fresh robot (its clock starts again), and it walks forward.
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene()->time_s < 1.0, 10000);
+    const double start_y = window.robotView()->scene()->base_pose.translation().y();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window.robotView()->scene()->base_pose.translation().y() > start_y + 0.05, 20000);
+    QVERIFY(window.statusBar()->currentMessage().contains("mujoco"));
+    QVERIFY(window.close());
+  }
+
   void gaitSliderReachesTheFeasibilityPanel() {
     dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
     window.show();

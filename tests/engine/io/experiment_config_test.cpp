@@ -23,6 +23,20 @@ TEST(ExperimentConfig, DefaultsForDyret) {
   EXPECT_EQ(c.resolvedObjectives()[0].name, "speed");
   EXPECT_EQ(c.resolvedReference(), (std::vector<double>{0.0, -1.0}));
   EXPECT_EQ(c.geneCount(), 10);
+  EXPECT_EQ(c.physics, PhysicsEngine::kBullet);
+}
+
+TEST(ExperimentConfig, PhysicsNamesTheEngineEveryEvaluationStepsIn) {
+  if (physicsEngineBuilt(PhysicsEngine::kMujoco)) {
+    const ExperimentConfig c =
+        parseExperimentConfig("format: dyret-experiment/1\nphysics: mujoco\n", "e.yaml");
+    EXPECT_EQ(c.physics, PhysicsEngine::kMujoco);
+    EXPECT_EQ(environmentOf(c).sim.physics, PhysicsEngine::kMujoco);
+  } else {
+    EXPECT_THROW(
+        parseExperimentConfig("format: dyret-experiment/1\nphysics: mujoco\n", "e.yaml"),
+        ConfigError);
+  }
 }
 
 TEST(ExperimentConfig, TheIssueExampleAndBudgets) {
@@ -78,6 +92,7 @@ TEST(ExperimentConfig, BadConfigsNameTheLineAndKey) {
       {head + "policy: {then: panic}\n", "e.yaml:2: policy.then:"},
       {head + "reference: [0]\n", "e.yaml:2: reference: expected 2 numbers"},
       {head + "voltage: 48\n", "e.yaml:2: voltage: 48 is outside"},
+      {head + "physics: ode\n", "e.yaml:2: physics: 'ode' is not one of"},
       {head + "colour: red\n", "e.yaml:2: colour: unknown key"},
       {"problem: zdt1\n", "e.yaml:1: format: missing"},
   };

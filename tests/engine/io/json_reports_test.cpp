@@ -3,6 +3,8 @@
 #include "engine/io/json_reports.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "engine/eval/environment_fields.h"
@@ -41,6 +43,10 @@ TEST(EnvironmentFields, TheDefaultsLieInTheirRanges) {
   }
   const SimConfig s;
   for (const auto& f : simFields()) {
+    if (f.kind == ConfigField<SimConfig>::Kind::kChoice) {
+      EXPECT_NE(std::find(f.choices.begin(), f.choices.end(), f.choice(s)), f.choices.end());
+      continue;
+    }
     EXPECT_GE(f.number(s), f.min) << f.key;
     EXPECT_LE(f.number(s), f.max) << f.key;
   }

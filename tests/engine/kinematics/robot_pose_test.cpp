@@ -7,6 +7,7 @@
 
 #include <map>
 
+#include "engine/sim/bullet_world.h"
 #include "engine/sim/physics_world.h"
 #include "tests/support/evaluation_fixtures.h"
 
@@ -35,7 +36,7 @@ TEST(RobotPose, EveryShapeIsWhereBulletPutsIt) {
   };
   for (const Pose& p : poses) {
     SimConfig config;
-    const PhysicsWorld world(model, p.morphology, Surface{}, 1, config, p.base, p.angles);
+    const BulletWorld world(model, p.morphology, Surface{}, 1, config, p.base, p.angles);
     const SceneSnapshot bullet = world.snapshot();
     const std::vector<Eigen::Isometry3d> links = linkPoses(model, p.morphology, p.angles, p.base);
     std::map<int, int> next_visual;  // shapes of one link come in the link's order

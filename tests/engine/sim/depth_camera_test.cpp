@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/model/urdf_loader.h"
+#include "engine/sim/bullet_world.h"
 #include "engine/sim/surface.h"
 #include "tests/support/test_paths.h"
 
@@ -15,7 +16,7 @@ std::unique_ptr<PhysicsWorld> worldOn(const std::string& surface) {
   static const RobotModel model = loadRobotModel(test::bundledUrdf());
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = 0.5;  // never stepped: only the ground is looked at
-  return std::make_unique<PhysicsWorld>(model, Morphology{}, *findSurfacePreset(surface), 1,
+  return std::make_unique<BulletWorld>(model, Morphology{}, *findSurfacePreset(surface), 1,
                                         SimConfig{}, base, std::array<LegAngles, 4>{});
 }
 

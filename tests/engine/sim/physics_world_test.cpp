@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/eval/physics_factory.h"
 #include "engine/gait/gait_planner.h"
 #include "engine/kinematics/robot_ik.h"
 #include "engine/model/urdf_loader.h"
@@ -28,20 +29,45 @@ std::array<LegAngles, 4> restAngles(const Morphology& morphology) {
 }
 
 std::unique_ptr<PhysicsWorld> standingWorld(const Morphology& morphology,
-                                            const SimConfig& config = {}) {
+                                            const SimConfig& config) {
   const auto angles = restAngles(morphology);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = standingBaseHeightM(dyretModel(), morphology, angles);
-  auto world = std::make_unique<PhysicsWorld>(
-      dyretModel(), morphology, *findSurfacePreset("lab-carpet"), 1, config, base, angles);
+  auto world = makePhysicsWorld(dyretModel(), morphology, *findSurfacePreset("lab-carpet"), 1,
+                                config, base, angles);
   world->setJointTargets(angles);
   return world;
 }
 
-TEST(PhysicsWorld, StandsTenSecondsInTheRestPoseWithoutDrifting) {
+std::vector<PhysicsEngine> builtEngines() {
+  std::vector<PhysicsEngine> engines;
+  for (PhysicsEngine engine : {PhysicsEngine::kBullet, PhysicsEngine::kMujoco}) {
+    if (physicsEngineBuilt(engine)) engines.push_back(engine);
+  }
+  return engines;
+}
+
+}  // namespace
+
+// Test names and failures show the engine's name.
+void PrintTo(PhysicsEngine engine, std::ostream* os) { *os << physicsEngineName(engine); }
+
+namespace {
+
+/// Every test runs in each engine the build has: the world's contract is the engines' shared one.
+class PhysicsWorldOnEachEngine : public ::testing::TestWithParam<PhysicsEngine> {
+ protected:
+  SimConfig engineConfig() const {
+    SimConfig config{};
+    config.physics = GetParam();
+    return config;
+  }
+};
+
+TEST_P(PhysicsWorldOnEachEngine, StandsTenSecondsInTheRestPoseWithoutDrifting) {
   for (const Morphology& morphology :
        {Morphology{}, Morphology::fractionOfRange(0.8, MorphologyLimits{})}) {
-    auto world = standingWorld(morphology);
+    auto world = standingWorld(morphology, engineConfig());
     const double steps_per_s = 1.0 / world->config().time_step_s;
     for (int i = 0; i < steps_per_s * 0.5; ++i) {
       world->step();
@@ -68,7 +94,7 @@ TEST(PhysicsWorld, StandsTenSecondsInTheRestPoseWithoutDrifting) {
   }
 }
 
-TEST(PhysicsWorld, StandsOnACoursesPatchesAndReportsItsGround) {
+TEST_P(PhysicsWorldOnEachEngine, StandsOnACoursesPatchesAndReportsItsGround) {
   Course course;
   course.strips = {{*findSurfacePreset("concrete"), 0.6}, {*findSurfacePreset("gravel"), 5.0}};
   const auto ground = makeCourseGround(course, 0.5, 2);  // gravel from 0.1 m ahead of the body
@@ -76,7 +102,8 @@ TEST(PhysicsWorld, StandsOnACoursesPatchesAndReportsItsGround) {
   const auto angles = restAngles(morphology);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = standingBaseHeightM(dyretModel(), morphology, angles, 0.04);
-  PhysicsWorld world(dyretModel(), morphology, ground, SimConfig{}, base, angles);
+  const auto world_in_engine = makePhysicsWorld(dyretModel(), morphology, ground, engineConfig(), base, angles);
+  PhysicsWorld& world = *world_in_engine;
   world.setJointTargets(angles);
   for (int i = 0; i < 500; ++i) {
     world.step();
@@ -107,9 +134,9 @@ TEST(PhysicsWorld, StandsOnACoursesPatchesAndReportsItsGround) {
   EXPECT_EQ(scene.ground_heights_m, ground->heights_m);
 }
 
-TEST(PhysicsWorld, ServoTorquesStayWithinTheTorqueSpeedLineAtEveryStep) {
+TEST_P(PhysicsWorldOnEachEngine, ServoTorquesStayWithinTheTorqueSpeedLineAtEveryStep) {
   for (double voltage : {14.8, 11.0}) {
-    SimConfig config;
+    SimConfig config = engineConfig();
     config.voltage_v = voltage;
     auto world = standingWorld(Morphology{}, config);
     auto targets = restAngles(Morphology{});
@@ -133,9 +160,9 @@ TEST(PhysicsWorld, ServoTorquesStayWithinTheTorqueSpeedLineAtEveryStep) {
 
 // A servo's own settings (what the emulator's control tables hold) change how it moves: a
 // Profile Velocity makes the setpoint creep, a lower P gain gives a softer servo, torque off none.
-TEST(PhysicsWorld, EachServosGainsProfileAndTorqueChangeItsMotion) {
-  const auto coxaAfter = [](const ServoSettings& fl_coxa, double seconds) {
-    auto world = standingWorld(Morphology{});
+TEST_P(PhysicsWorldOnEachEngine, EachServosGainsProfileAndTorqueChangeItsMotion) {
+  const auto coxaAfter = [this](const ServoSettings& fl_coxa, double seconds) {
+    auto world = standingWorld(Morphology{}, engineConfig());
     world->setServoSettings(0, 0, fl_coxa);
     std::array<LegAngles, 4> targets = restAngles(Morphology{});
     const double start = world->state().joints[0][0].position_rad;
@@ -163,9 +190,9 @@ TEST(PhysicsWorld, EachServosGainsProfileAndTorqueChangeItsMotion) {
   EXPECT_LT(coxaAfter(soft, 0.5).first, moved - 0.02);
 }
 
-TEST(PhysicsWorld, TheSameInputsGiveTheSameTrajectoryBitForBit) {
-  auto a = standingWorld(Morphology{});
-  auto b = standingWorld(Morphology{});
+TEST_P(PhysicsWorldOnEachEngine, TheSameInputsGiveTheSameTrajectoryBitForBit) {
+  auto a = standingWorld(Morphology{}, engineConfig());
+  auto b = standingWorld(Morphology{}, engineConfig());
   auto targets = restAngles(Morphology{});
   targets[0].femur_rad += 0.3;
   a->setJointTargets(targets);
@@ -178,8 +205,8 @@ TEST(PhysicsWorld, TheSameInputsGiveTheSameTrajectoryBitForBit) {
   EXPECT_EQ(a->state().joints[0][1].position_rad, b->state().joints[0][1].position_rad);
 }
 
-TEST(PhysicsWorld, LegLengthsChangeAtTheActuatorSpeedWhenTheyAreJoints) {
-  SimConfig config;
+TEST_P(PhysicsWorldOnEachEngine, LegLengthsChangeAtTheActuatorSpeedWhenTheyAreJoints) {
+  SimConfig config = engineConfig();
   config.extensions_as_joints = true;
   auto world = standingWorld(Morphology{}, config);
   world->setExtensionTargets(Morphology::uniform(10, 10, MorphologyLimits{}));
@@ -192,8 +219,8 @@ TEST(PhysicsWorld, LegLengthsChangeAtTheActuatorSpeedWhenTheyAreJoints) {
   EXPECT_NEAR(world->state().extensions[3].tibia_mm, 2.0, 0.5);
 }
 
-TEST(PhysicsWorld, SnapshotHasTheRobotsShapesAndContacts) {
-  auto world = standingWorld(Morphology{});
+TEST_P(PhysicsWorldOnEachEngine, SnapshotHasTheRobotsShapesAndContacts) {
+  auto world = standingWorld(Morphology{}, engineConfig());
   for (int i = 0; i < 100; ++i) {
     world->step();
   }
@@ -214,6 +241,11 @@ TEST(PhysicsWorld, SnapshotHasTheRobotsShapesAndContacts) {
   }
   EXPECT_EQ(feet, 4);
 }
+
+INSTANTIATE_TEST_SUITE_P(Engines, PhysicsWorldOnEachEngine, ::testing::ValuesIn(builtEngines()),
+                         [](const ::testing::TestParamInfo<PhysicsEngine>& engine) {
+                           return physicsEngineName(engine.param);
+                         });
 
 }  // namespace
 }  // namespace dyret

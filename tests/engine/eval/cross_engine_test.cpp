@@ -1,0 +1,58 @@
+#include "engine/eval/cross_engine.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/io/robot_revision_file.h"
+#include "engine/sim/physics_engine.h"
+#include "tests/support/evaluation_fixtures.h"
+
+namespace dyret {
+namespace {
+
+using test::dyretModel;
+using test::labCarpet;
+using test::preset;
+
+TEST(CrossEngine, RelativeDifferenceIsScaledByTheLargerValueOrTheFloor) {
+  EXPECT_DOUBLE_EQ(relativeDifference(4.0, 3.0, 0.1), 0.25);
+  EXPECT_DOUBLE_EQ(relativeDifference(-2.0, -1.0, 0.1), 0.5);
+  EXPECT_DOUBLE_EQ(relativeDifference(0.0, 0.05, 0.1), 0.5);
+  EXPECT_DOUBLE_EQ(relativeDifference(0.0, 0.0, 0.1), 0.0);
+}
+
+// The hand-designed P2 gaits walk alike in both engines (measured: 1.5 to 5.7 % apart in speed);
+// a very fast gait of tiny, quick steps (1.5 Hz, 120 mm, a 10 % lift) does not (62 %): it lives
+// on contact details that differ between the simulators, so it is flagged.
+TEST(CrossEngine, TheP2GaitsAgreeAndAFastTinyStepGaitIsFlagged) {
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
+    GTEST_SKIP() << "no MuJoCo in this build";
+  constexpr double kTolerance = 0.10;
+  // On the robot of P2.
+  const RobotRevision robot = resolveRobotRevision("dyret-2018");
+  EvaluationEnvironment environment = labCarpet();
+  robot.applyTo(environment.sim);
+  for (const char* name : {"p2-base", "p2-base-tall", "p2-extended"}) {
+    const Candidate p2 = preset(name);
+    const EngineAgreement a = evaluateInBothEngines(
+        dyretModel(), robot.candidate(p2.gait, p2.morphology), *findProtocol("p3"), environment, 1);
+    ASSERT_EQ(a.bullet.status, EvaluationStatus::kOk) << name;
+    ASSERT_EQ(a.mujoco.status, EvaluationStatus::kOk) << name;
+    EXPECT_LT(a.disagreement, kTolerance) << name << ": bullet " << a.bullet.speed_m_per_min
+                                          << ", mujoco " << a.mujoco.speed_m_per_min;
+  }
+  HighLevelGait gait;
+  gait.step_length_mm = 120;
+  gait.step_height_mm = 40;
+  gait.step_smoothing_mm = 20;
+  gait.frequency_hz = 1.5;
+  gait.lift_duration = 0.1;
+  gait.wag_amplitude_x_mm = 0;
+  gait.wag_amplitude_y_mm = 0;
+  const EngineAgreement a = evaluateInBothEngines(dyretModel(), robot.candidate(gait, Morphology{}),
+                                                  *findProtocol("p3"), environment, 1);
+  EXPECT_GT(a.disagreement, 3 * kTolerance)
+      << "bullet " << a.bullet.speed_m_per_min << ", mujoco " << a.mujoco.speed_m_per_min;
+}
+
+}  // namespace
+}  // namespace dyret
