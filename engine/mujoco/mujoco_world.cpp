@@ -128,6 +128,15 @@ struct MujocoWorld::Impl {
              const std::array<LegAngles, 4>& angles);
   void setHeightfields();
   void readState();
+  /// Bodies' poses at the present joint angles: mj_step leaves those of the step's start, and
+  /// only the feet and a snapshot need them, so they are brought up to date when asked.
+  void updateKinematics() {
+    if (!kinematics_current) {
+      mj_kinematics(m.get(), d.get());
+      kinematics_current = true;
+    }
+  }
+  bool kinematics_current{true};
   bool isGround(int geom) const { return m->geom_bodyid[geom] == 0; }
 };
 
@@ -365,7 +374,7 @@ void MujocoWorld::step() {
   if (d->warning[mjWARN_BADQACC].number > 0) {
     w.unstable = true;
   }
-  mj_kinematics(m, d);
+  w.kinematics_current = false;
   w.state.time_s += dt;
   w.readState();
 }
@@ -380,10 +389,14 @@ void MujocoWorld::Impl::readState() {
     return;
   }
   const mjData* data = d.get();
-  const int base = mj_body[0];
-  state.base_pose = bodyPose(data, base);
-  state.base_com_m =
-      Eigen::Vector3d(data->xipos[3 * base], data->xipos[3 * base + 1], data->xipos[3 * base + 2]);
+  // The base from its free joint (the body's frame is the joint's), at the new positions.
+  state.base_pose = Eigen::Isometry3d::Identity();
+  state.base_pose.translation() = Eigen::Vector3d(data->qpos[0], data->qpos[1], data->qpos[2]);
+  state.base_pose.linear() =
+      Eigen::Quaterniond(data->qpos[3], data->qpos[4], data->qpos[5], data->qpos[6])
+          .normalized()
+          .toRotationMatrix();
+  state.base_com_m = state.base_pose * bodies[0].com_m;
   // The free joint's velocity: linear at the body's origin (world), angular in the body frame.
   const Eigen::Vector3d omega =
       state.base_pose.linear() * Eigen::Vector3d(data->qvel[3], data->qvel[4], data->qvel[5]);
@@ -460,7 +473,8 @@ const std::string& MujocoWorld::mjcf() const {
 }
 
 std::array<Eigen::Vector3d, 4> MujocoWorld::footPositions() const {
-  const Impl& w = *impl_;
+  Impl& w = *impl_;
+  w.updateKinematics();
   std::array<Eigen::Vector3d, 4> feet;
   for (int l = 0; l < 4; ++l) {
     const int b = w.foot_body[l];
@@ -475,7 +489,8 @@ std::array<Eigen::Vector3d, 4> MujocoWorld::footPositions() const {
 }
 
 SceneSnapshot MujocoWorld::snapshot() const {
-  const Impl& w = *impl_;
+  Impl& w = *impl_;
+  w.updateKinematics();
   SceneSnapshot scene;
   scene.time_s = w.state.time_s;
   scene.base_pose = w.state.base_pose;

@@ -4,6 +4,7 @@
 
 #include "engine/io/json_reports.h"
 #include "engine/model/urdf_loader.h"
+#include "tests/support/physics_engines.h"
 #include "tests/support/test_paths.h"
 
 namespace dyret {
@@ -15,7 +16,9 @@ std::string withoutWallTime(std::string json) {
   return json.erase(at, end - at);
 }
 
-TEST(BatchEvaluator, ResultsAreIdenticalAtOneAndTwoThreads) {
+class BatchEvaluatorOnEachEngine : public ::testing::TestWithParam<PhysicsEngine> {};
+
+TEST_P(BatchEvaluatorOnEachEngine, ResultsAreIdenticalAtOneAndTwoThreads) {
   const RobotModel model = loadRobotModel(test::bundledUrdf());
   std::vector<BatchItem> items;
   for (int i = 0; i < 4; ++i) {
@@ -27,6 +30,7 @@ TEST(BatchEvaluator, ResultsAreIdenticalAtOneAndTwoThreads) {
          static_cast<std::uint64_t>(100 + i)});
   }
   EvaluationEnvironment environment;
+  environment.sim.physics = GetParam();
   const auto protocol = *findProtocol("p4");
   const auto one = evaluateBatch(model, items, protocol, environment, 1);
   const auto two = evaluateBatch(model, items, protocol, environment, 2);
@@ -42,6 +46,10 @@ TEST(BatchEvaluator, ResultsAreIdenticalAtOneAndTwoThreads) {
   EXPECT_EQ(withoutWallTime(evaluationResultJson(single)),
             withoutWallTime(evaluationResultJson(two[2])));
 }
+
+INSTANTIATE_TEST_SUITE_P(Engines, BatchEvaluatorOnEachEngine,
+                         ::testing::ValuesIn(test::builtPhysicsEngines()),
+                         test::physicsEngineTestName);
 
 }  // namespace
 }  // namespace dyret

@@ -9,6 +9,7 @@
 #include "engine/io/gait_file.h"
 #include "engine/model/urdf_loader.h"
 #include "tests/support/evaluation_fixtures.h"
+#include "tests/support/physics_engines.h"
 #include "tests/support/test_paths.h"
 
 namespace dyret {
@@ -17,6 +18,18 @@ namespace {
 using test::dyretModel;
 using test::labCarpet;
 using test::preset;
+
+/// Each test walks in each engine the build has: the protocol, the fall rule, the reach rule,
+/// the noise and the thread independence are the engines' shared contract.
+class EvaluationOnEachEngine : public ::testing::TestWithParam<PhysicsEngine> {
+ protected:
+  /// The environment in this test's engine.
+  EvaluationEnvironment in(EvaluationEnvironment environment) const {
+    environment.sim.physics = GetParam();
+    return environment;
+  }
+  EvaluationEnvironment onCarpet() const { return in(labCarpet()); }
+};
 
 void expectFinite(const EvaluationResult& r) {
   for (double v :
@@ -31,10 +44,10 @@ void expectFinite(const EvaluationResult& r) {
 // The P2 base gait walks on both morphologies. Its theoretical speed (step length x frequency)
 // is 3.05 m/min; the feet move backwards at step length / stance time during the stance, 25 %
 // faster (3.82 m/min), and that is what the simulated robot does.
-TEST(Evaluation, BaseGaitWalksForwardOnShortAndTallLegs) {
+TEST_P(EvaluationOnEachEngine, BaseGaitWalksForwardOnShortAndTallLegs) {
   for (const char* name : {"p2-base", "p2-base-tall"}) {
     const EvaluationResult r =
-        evaluateInSimulation(dyretModel(), preset(name), *findProtocol("p3"), labCarpet(), 1);
+        evaluateInSimulation(dyretModel(), preset(name), *findProtocol("p3"), onCarpet(), 1);
     ASSERT_EQ(r.status, EvaluationStatus::kOk) << name << ": " << r.reason;
     expectFinite(r);
     ASSERT_EQ(r.walks.size(), 2U);
@@ -53,18 +66,18 @@ TEST(Evaluation, BaseGaitWalksForwardOnShortAndTallLegs) {
   }
 }
 
-TEST(Evaluation, ForwardAxisProtocolMeasuresForwardProgress) {
+TEST_P(EvaluationOnEachEngine, ForwardAxisProtocolMeasuresForwardProgress) {
   const EvaluationResult r =
-      evaluateInSimulation(dyretModel(), preset("p2-base"), *findProtocol("p4"), labCarpet(), 1);
+      evaluateInSimulation(dyretModel(), preset("p2-base"), *findProtocol("p4"), onCarpet(), 1);
   ASSERT_EQ(r.status, EvaluationStatus::kOk) << r.reason;
   ASSERT_EQ(r.walks.size(), 1U);
   EXPECT_GT(r.walks[0].distance_m, 0.3);  // forward, not sideways or backwards
   EXPECT_LE(r.duration_s, 10.0 + 1e-9);
 }
 
-TEST(Evaluation, AGaitThatCannotBeFollowedFallsOrIsInvalidNeverNaN) {
-  const EvaluationResult r = evaluateInSimulation(dyretModel(), test::unfollowableGait(),
-                                                  *findProtocol("p3"), test::weakRobotAt10V(), 1);
+TEST_P(EvaluationOnEachEngine, AGaitThatCannotBeFollowedFallsOrIsInvalidNeverNaN) {
+  const EvaluationResult r = evaluateInSimulation(dyretModel(), test::unfollowableGait(60.0),
+                                                  *findProtocol("p3"), in(test::weakRobotAt10V()), 1);
   EXPECT_NE(r.status, EvaluationStatus::kOk) << r.reason;
   EXPECT_FALSE(r.reason.empty());
   expectFinite(r);
@@ -74,7 +87,7 @@ TEST(Evaluation, AGaitThatCannotBeFollowedFallsOrIsInvalidNeverNaN) {
   // A rest pose below the legs' reach is invalid before anything is simulated.
   const EvaluationResult deep = evaluateInSimulation(
       dyretModel(), Candidate{HighLevelGait{}, Morphology{}, GroundHeightRule::fixed(-700)},
-      *findProtocol("p3"), labCarpet(), 1);
+      *findProtocol("p3"), onCarpet(), 1);
   EXPECT_EQ(deep.status, EvaluationStatus::kInvalid);
   EXPECT_NE(deep.reason.find("out of reach"), std::string::npos) << deep.reason;
   EXPECT_EQ(deep.sim_steps, 0);
@@ -82,16 +95,16 @@ TEST(Evaluation, AGaitThatCannotBeFollowedFallsOrIsInvalidNeverNaN) {
 
 // As the robot's controller: a control period whose pose is out of reach is skipped (the servos
 // keep their goals) and the walk goes on; the strict rule refuses the gait before walking it.
-TEST(Evaluation, OutOfReachPeriodsAreSkippedAndCountedOrTheStrictRuleRefusesTheGait) {
+TEST_P(EvaluationOnEachEngine, OutOfReachPeriodsAreSkippedAndCountedOrTheStrictRuleRefusesTheGait) {
   Candidate c = preset("p2-base");
   std::get<HighLevelGait>(c.gait).step_length_mm = 300;
   c.ground = GroundHeightRule::fixed(-470);  // the stance ends reach past the legs
   const EvaluationResult walked =
-      evaluateInSimulation(dyretModel(), c, *findProtocol("final"), labCarpet(), 1);
+      evaluateInSimulation(dyretModel(), c, *findProtocol("final"), onCarpet(), 1);
   EXPECT_EQ(walked.status, EvaluationStatus::kOk) << walked.reason;
   EXPECT_GT(walked.skipped_periods, 0);
   EXPECT_GT(walked.speed_m_per_min, 1.0);
-  EvaluationEnvironment strict = labCarpet();
+  EvaluationEnvironment strict = onCarpet();
   strict.strict_reachability = true;
   const EvaluationResult refused =
       evaluateInSimulation(dyretModel(), c, *findProtocol("final"), strict, 1);
@@ -100,17 +113,17 @@ TEST(Evaluation, OutOfReachPeriodsAreSkippedAndCountedOrTheStrictRuleRefusesTheG
   EXPECT_EQ(refused.sim_steps, 0);
   // A reachable gait skips nothing.
   EXPECT_EQ(evaluateInSimulation(dyretModel(), preset("p2-base"), *findProtocol("final"),
-                                 labCarpet(), 1)
+                                 onCarpet(), 1)
                 .skipped_periods,
             0);
 }
 
-TEST(Evaluation, NoiseSeedChangesStabilityButNotTheTrajectory) {
+TEST_P(EvaluationOnEachEngine, NoiseSeedChangesStabilityButNotTheTrajectory) {
   const Candidate c = preset("p2-base");
   const auto protocol = *findProtocol("final");
-  const EvaluationResult a = evaluateInSimulation(dyretModel(), c, protocol, labCarpet(), 1);
-  const EvaluationResult b = evaluateInSimulation(dyretModel(), c, protocol, labCarpet(), 1);
-  const EvaluationResult other = evaluateInSimulation(dyretModel(), c, protocol, labCarpet(), 2);
+  const EvaluationResult a = evaluateInSimulation(dyretModel(), c, protocol, onCarpet(), 1);
+  const EvaluationResult b = evaluateInSimulation(dyretModel(), c, protocol, onCarpet(), 1);
+  const EvaluationResult other = evaluateInSimulation(dyretModel(), c, protocol, onCarpet(), 2);
   EXPECT_EQ(a.speed_m_per_min, b.speed_m_per_min);
   EXPECT_EQ(a.stability, b.stability);
   EXPECT_EQ(a.energy_j, b.energy_j);
@@ -122,10 +135,10 @@ TEST(Evaluation, NoiseSeedChangesStabilityButNotTheTrajectory) {
 // The evaluation noise (friction, contact, start pose, servo position) spreads repeated walks of
 // one gait as the robot's spread, from the noise seed alone: the same seed gives the same bits on
 // any thread, and it is off unless asked for.
-TEST(Evaluation, EvaluationNoiseSpreadsTheWalksBySeedAndRepeatsExactly) {
+TEST_P(EvaluationOnEachEngine, EvaluationNoiseSpreadsTheWalksBySeedAndRepeatsExactly) {
   const Candidate c = preset("p2-base");
   const auto protocol = *findProtocol("final");
-  EvaluationEnvironment noisy = labCarpet();
+  EvaluationEnvironment noisy = onCarpet();
   noisy.noise.enabled = true;
   std::vector<BatchItem> batch;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
@@ -148,23 +161,27 @@ TEST(Evaluation, EvaluationNoiseSpreadsTheWalksBySeedAndRepeatsExactly) {
   EXPECT_FALSE(labCarpet().noise.enabled);
 }
 
-TEST(Evaluation, SurfacesAndVoltageChangeTheOutcome) {
+TEST_P(EvaluationOnEachEngine, SurfacesAndVoltageChangeTheOutcome) {
   const Candidate c = preset("p2-base");
   const auto protocol = *findProtocol("final");
-  const EvaluationResult carpet = evaluateInSimulation(dyretModel(), c, protocol, labCarpet(), 1);
-  EvaluationEnvironment ice = labCarpet();
+  const EvaluationResult carpet = evaluateInSimulation(dyretModel(), c, protocol, onCarpet(), 1);
+  EvaluationEnvironment ice = onCarpet();
   ice.surface = *findSurfacePreset("ice");
   const EvaluationResult on_ice = evaluateInSimulation(dyretModel(), c, protocol, ice, 1);
   EXPECT_NE(carpet.distance_m, on_ice.distance_m);
-  EvaluationEnvironment gravel = labCarpet();
+  EvaluationEnvironment gravel = onCarpet();
   gravel.surface = *findSurfacePreset("gravel");
   const EvaluationResult on_gravel = evaluateInSimulation(dyretModel(), c, protocol, gravel, 1);
   expectFinite(on_gravel);
-  EvaluationEnvironment low = labCarpet();
+  EvaluationEnvironment low = onCarpet();
   low.voltage_v = 10.0;
   const EvaluationResult low_voltage = evaluateInSimulation(dyretModel(), c, protocol, low, 1);
   EXPECT_NE(carpet.energy_j, low_voltage.energy_j);
 }
+
+INSTANTIATE_TEST_SUITE_P(Engines, EvaluationOnEachEngine,
+                         ::testing::ValuesIn(test::builtPhysicsEngines()),
+                         test::physicsEngineTestName);
 
 }  // namespace
 }  // namespace dyret

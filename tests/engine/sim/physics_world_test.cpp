@@ -7,6 +7,7 @@
 #include "engine/kinematics/robot_ik.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/sim/imu_model.h"
+#include "tests/support/physics_engines.h"
 #include "tests/support/test_paths.h"
 
 namespace dyret {
@@ -38,21 +39,6 @@ std::unique_ptr<PhysicsWorld> standingWorld(const Morphology& morphology,
   world->setJointTargets(angles);
   return world;
 }
-
-std::vector<PhysicsEngine> builtEngines() {
-  std::vector<PhysicsEngine> engines;
-  for (PhysicsEngine engine : {PhysicsEngine::kBullet, PhysicsEngine::kMujoco}) {
-    if (physicsEngineBuilt(engine)) engines.push_back(engine);
-  }
-  return engines;
-}
-
-}  // namespace
-
-// Test names and failures show the engine's name.
-void PrintTo(PhysicsEngine engine, std::ostream* os) { *os << physicsEngineName(engine); }
-
-namespace {
 
 /// Every test runs in each engine the build has: the world's contract is the engines' shared one.
 class PhysicsWorldOnEachEngine : public ::testing::TestWithParam<PhysicsEngine> {
@@ -242,10 +228,8 @@ TEST_P(PhysicsWorldOnEachEngine, SnapshotHasTheRobotsShapesAndContacts) {
   EXPECT_EQ(feet, 4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, PhysicsWorldOnEachEngine, ::testing::ValuesIn(builtEngines()),
-                         [](const ::testing::TestParamInfo<PhysicsEngine>& engine) {
-                           return physicsEngineName(engine.param);
-                         });
+INSTANTIATE_TEST_SUITE_P(Engines, PhysicsWorldOnEachEngine, ::testing::ValuesIn(test::builtPhysicsEngines()),
+                         test::physicsEngineTestName);
 
 }  // namespace
 }  // namespace dyret
