@@ -133,6 +133,7 @@ target_sources(dyret_engine PRIVATE
   campaign/campaign_runner.cpp
   campaign/campaign_status.cpp
   store/reevaluation.cpp
+  store/engine_transfer.cpp
   store/run_comparison.cpp
   store/run_report_builder.cpp
   store/run_session.cpp

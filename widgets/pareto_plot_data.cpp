@@ -42,6 +42,8 @@ std::string objectiveTitle(const std::string& name) {
     return "stability";
   if (name == "cost_of_transport")
     return "cost of transport (E / m g d)";
+  if (name == "engine_disagreement")
+    return "engine disagreement (relative speed)";
   return name;
 }
 

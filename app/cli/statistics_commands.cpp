@@ -18,6 +18,7 @@
 #include "engine/io/surface_file.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/stats/nonparametric.h"
+#include "engine/store/engine_transfer.h"
 #include "engine/store/reevaluation.h"
 #include "engine/store/run_comparison.h"
 
@@ -113,6 +114,70 @@ void registerStatisticsCommands(CLI::App& app) {
                   formatFixed(s.min, 4).c_str(), formatFixed(s.median, 4).c_str(),
                   formatFixed(s.max, 4).c_str());
     }
+  });
+
+  // transfer
+  struct TransferOptions {
+    std::string run;
+    bool all = false;
+    int times = 3;
+    double tolerance = 0.1;
+    bool json = false;
+  };
+  auto t = std::make_shared<TransferOptions>();
+  CLI::App* transfer = app.add_subcommand(
+      "transfer",
+      "Walk a run's front (or every individual) in both physics engines, the same noise seeds in "
+      "each, and flag the gaits whose speed the engines disagree on (the walks are stored with "
+      "the individuals as re-evaluations)");
+  transfer->add_option("run", t->run, "run file")->required();
+  transfer->add_flag("--all", t->all, "every individual, not only the front of all evaluations");
+  transfer->add_option("--times", t->times, "walks per individual and engine (1..100)");
+  transfer->add_option("--tolerance", t->tolerance,
+                       "relative speed difference beyond which a gait is flagged (0..1)");
+  transfer->add_flag("--json", t->json, "print JSON");
+  transfer->callback([t] {
+    checkRange(t->times, 1, 100, "--times", "");
+    checkRange(t->tolerance, 0.0, 1.0, "--tolerance", "");
+    const auto store = RunStore::open(t->run, RunAccess::kAnnotate);
+    const TransferCheck check = checkTransfer(
+        *store, t->all, t->times, t->tolerance, [&](const TransferRow& row) {
+          std::cerr << "transfer: individual " << row.individual << ": "
+                    << formatFixed(100 * row.disagreement, 1) << " %\n";
+        });
+    const std::string run_engine = physicsEngineName(check.run_engine);
+    const std::string other_engine = physicsEngineName(check.other_engine);
+    if (t->json) {
+      nlohmann::ordered_json out;
+      out["run_engine"] = run_engine;
+      out["other_engine"] = other_engine;
+      out["times"] = check.times;
+      out["tolerance"] = check.tolerance;
+      out["flagged"] = check.flagged;
+      out["individuals"] = nlohmann::ordered_json::array();
+      for (const TransferRow& row : check.rows) {
+        out["individuals"].push_back({{"individual", row.individual},
+                                      {"speed_run_engine", row.speed_run_engine},
+                                      {"speed_other_engine", row.speed_other_engine},
+                                      {"disagreement", row.disagreement},
+                                      {"flagged", row.flagged}});
+      }
+      std::cout << out.dump(2) << "\n";
+      return;
+    }
+    std::printf("%zu individuals, %d walks each in %s (the run's) and %s\n", check.rows.size(),
+                check.times, run_engine.c_str(), other_engine.c_str());
+    std::printf("  %10s %14s %14s %12s\n", "individual", (run_engine + " m/min").c_str(),
+                (other_engine + " m/min").c_str(), "difference");
+    for (const TransferRow& row : check.rows) {
+      std::printf("  %10lld %14s %14s %11s%%%s\n", static_cast<long long>(row.individual),
+                  formatFixed(row.speed_run_engine, 3).c_str(),
+                  formatFixed(row.speed_other_engine, 3).c_str(),
+                  formatFixed(100 * row.disagreement, 1).c_str(),
+                  row.flagged ? "  flagged" : "");
+    }
+    std::printf("%d of %zu beyond %s %%: gaits the engines disagree on\n", check.flagged,
+                check.rows.size(), formatFixed(100 * check.tolerance, 0).c_str());
   });
 
   // compare

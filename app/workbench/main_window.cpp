@@ -559,6 +559,8 @@ void MainWindow::setPhysics(PhysicsEngine engine) {
   if (index < 0) return;
   physics_->setCurrentIndex(index);
   onSimulation([engine](SimulationWorker& w) { w.setPhysics(engine); });
+  statusBar()->showMessage(
+      tr("Physics: %1").arg(QString::fromStdString(physicsEngineName(engine))));
 }
 
 void MainWindow::startSimulation() {

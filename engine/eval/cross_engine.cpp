@@ -19,6 +19,11 @@ double relativeDifference(double a, double b, double floor) {
   return std::abs(a - b) / scale;
 }
 
+double engineDisagreement(const EvaluationResult& a, const EvaluationResult& b) {
+  if (a.status != b.status) return 1.0;
+  return relativeDifference(a.speed_m_per_min, b.speed_m_per_min, kSpeedFloorMPerMin);
+}
+
 EngineAgreement evaluateInBothEngines(const RobotModel& model, const Candidate& candidate,
                                       const EvaluationProtocol& protocol,
                                       const EvaluationEnvironment& environment,
@@ -34,10 +39,7 @@ EngineAgreement evaluateInBothEngines(const RobotModel& model, const Candidate& 
       agreement.bullet.speed_m_per_min, agreement.mujoco.speed_m_per_min, kSpeedFloorMPerMin);
   agreement.stability_difference =
       relativeDifference(agreement.bullet.stability, agreement.mujoco.stability, kStabilityFloor);
-  agreement.disagreement = agreement.speed_difference;
-  if (agreement.bullet.status != agreement.mujoco.status) {
-    agreement.disagreement = 1.0;
-  }
+  agreement.disagreement = engineDisagreement(agreement.bullet, agreement.mujoco);
   return agreement;
 }
 

@@ -27,6 +27,10 @@ struct EngineAgreement {
 /// The relative difference |a - b| / max(|a|, |b|, floor).
 double relativeDifference(double a, double b, double floor);
 
+/// How far apart two walks of one gait are: their relative speed difference (below 0.1 m/min
+/// counts as 0.1), or 1 when one is invalid or fell and the other not.
+double engineDisagreement(const EvaluationResult& a, const EvaluationResult& b);
+
 /// Walks the candidate in Bullet and in MuJoCo.
 /// @throws ConfigError when this build has no MuJoCo
 EngineAgreement evaluateInBothEngines(const RobotModel& model, const Candidate& candidate,

@@ -102,6 +102,9 @@ struct EvaluationResult {
   double max_tilt_rad{0.0};
   std::int64_t sim_steps{0};
   std::int64_t solver_iterations{0};  ///< over all steps (a measure of the physics' work)
+  /// How far the other physics engine's walk of the same gait and seed was (EngineAgreement's
+  /// disagreement), when the evaluation walked in both.
+  std::optional<double> engine_disagreement;
   /// Control periods whose pose was not sent: a foot target out of reach (the robot's
   /// controller skips such a period and walks on).
   int skipped_periods{0};

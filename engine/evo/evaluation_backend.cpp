@@ -6,7 +6,9 @@
 #include <mutex>
 
 #include "engine/core/error.h"
+#include "engine/core/format.h"
 #include "engine/core/parallel_for.h"
+#include "engine/eval/cross_engine.h"
 #include "engine/evo/test_problems.h"
 
 namespace dyret {
@@ -21,6 +23,8 @@ std::vector<double> dyretObjectives(const EvaluationResult& result,
       values.push_back(result.speed_m_per_min);
     } else if (specs[i].name == "stability") {
       values.push_back(result.stability);
+    } else if (specs[i].name == "engine_disagreement") {
+      values.push_back(result.engine_disagreement.value_or(worst[i]));
     } else {
       values.push_back(result.cost_of_transport.value_or(worst[i]));
     }
@@ -50,6 +54,9 @@ EvaluationOutcome dyretOutcome(const EvaluationResult& result, const ExperimentC
   }
   if (result.terrain_hardness) {
     outcome.measurements["terrain_hardness"] = *result.terrain_hardness;
+  }
+  if (result.engine_disagreement) {
+    outcome.measurements["engine_disagreement"] = *result.engine_disagreement;
   }
   return outcome;
 }
@@ -107,6 +114,31 @@ class SimulationBackend : public EvaluationBackend {
     protocol_ = *protocol;
     environment_ = environmentOf(config);
   }
+  /// The walk, and where the experiment asks for it the same walk in the other engine: its
+  /// disagreement is an objective, and beyond max_engine_disagreement the gait is invalid.
+  EvaluationResult walk(const Candidate& candidate, std::uint64_t noise_seed) const {
+    EvaluationResult result =
+        evaluateInSimulation(model_, candidate, protocol_, environment_, noise_seed);
+    if (!config_.walksInBothEngines() || result.status == EvaluationStatus::kInvalid) {
+      return result;
+    }
+    EvaluationEnvironment other = environment_;
+    other.sim.physics = environment_.sim.physics == PhysicsEngine::kBullet
+                            ? PhysicsEngine::kMujoco
+                            : PhysicsEngine::kBullet;
+    const EvaluationResult there =
+        evaluateInSimulation(model_, candidate, protocol_, other, noise_seed);
+    const double disagreement = engineDisagreement(result, there);
+    result.engine_disagreement = disagreement;
+    result.wall_s += there.wall_s;
+    if (disagreement > config_.max_engine_disagreement) {
+      result.status = EvaluationStatus::kInvalid;
+      result.reason = "the physics engines disagree: " + formatFixed(100 * disagreement, 1) +
+                      " % apart in speed (at most " +
+                      formatFixed(100 * config_.max_engine_disagreement, 1) + " %)";
+    }
+    return result;
+  }
   std::string name() const override { return "simulation"; }
   void evaluate(const std::vector<EvaluationRequest>& requests,
                 const EvaluationDone& done) override {
@@ -114,8 +146,7 @@ class SimulationBackend : public EvaluationBackend {
         requests.size(), config_.threads,
         [&](std::size_t i) {
           const Candidate candidate = config_.genome.decode(requests[i].genes);
-          const EvaluationResult result = evaluateInSimulation(
-              model_, candidate, protocol_, environment_, requests[i].noise_seed);
+          const EvaluationResult result = walk(candidate, requests[i].noise_seed);
           EvaluationOutcome outcome = dyretOutcome(result, config_);
           outcome.wall_s = result.wall_s;
           outcome.samples = result.samples;

@@ -28,6 +28,8 @@ std::optional<ObjectiveSpec> dyretObjective(const std::string& name) {
     return ObjectiveSpec{"stability", true};
   if (name == "cost_of_transport")
     return ObjectiveSpec{"cost_of_transport", false};
+  if (name == "engine_disagreement")
+    return ObjectiveSpec{"engine_disagreement", false};
   return std::nullopt;
 }
 
@@ -41,6 +43,14 @@ std::vector<ObjectiveSpec> ExperimentConfig::resolvedObjectives() const {
   return {*dyretObjective("speed"), *dyretObjective("stability")};
 }
 
+bool ExperimentConfig::walksInBothEngines() const {
+  if (isTestProblem()) return false;
+  for (const ObjectiveSpec& objective : objectives) {
+    if (objective.name == "engine_disagreement") return true;
+  }
+  return max_engine_disagreement < 1.0;
+}
+
 std::vector<double> ExperimentConfig::resolvedReference() const {
   if (!reference.empty()) {
     return reference;
@@ -50,7 +60,10 @@ std::vector<double> ExperimentConfig::resolvedReference() const {
   }
   std::vector<double> ref;
   for (const auto& objective : resolvedObjectives()) {
-    ref.push_back(objective.name == "stability" ? -1.0 : objective.name == "speed" ? 0.0 : 1000.0);
+    ref.push_back(objective.name == "stability"             ? -1.0
+                  : objective.name == "speed"               ? 0.0
+                  : objective.name == "engine_disagreement" ? 1.0
+                                                            : 1000.0);
   }
   return ref;
 }

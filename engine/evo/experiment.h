@@ -53,12 +53,18 @@ struct ExperimentConfig {
   bool deterministic{false};        ///< no evaluation noise (EvaluationNoise): every walk alike
   /// The physics engine every simulated evaluation steps in (config key `physics`).
   PhysicsEngine physics{PhysicsEngine::kBullet};
+  /// Transferability as a constraint: an evaluation whose walk in the other engine is further
+  /// apart than this (relative speed difference) is invalid; 1: no limit.
+  double max_engine_disagreement{1.0};
   /// Fitted simulation parameters applied to every evaluation (`evolve --calibration`; the run's
   /// manifest keeps them, so a resume and a re-evaluation walk the same simulated robot).
   std::optional<Calibration> calibration;
   bool operator==(const ExperimentConfig&) const = default;
 
   bool isTestProblem() const { return problem != "dyret"; }
+  /// True when every evaluation also walks in the other physics engine (the engine_disagreement
+  /// objective or a max_engine_disagreement below 1).
+  bool walksInBothEngines() const;
   /// The objectives, the problem's defaults filled in.
   std::vector<ObjectiveSpec> resolvedObjectives() const;
   /// The reference point, defaults filled in: stability -1, speed 0, cost of transport 1000.

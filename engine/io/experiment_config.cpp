@@ -117,7 +117,8 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
     }
     if (!node.IsSequence() || node.size() == 0 || node.size() > 3) {
       root.fail("objectives",
-                "expected a list of one to three of speed, stability, cost_of_transport");
+                "expected a list of one to three of speed, stability, cost_of_transport, "
+                "engine_disagreement");
     }
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string path = "objectives[" + std::to_string(i) + "]";
@@ -140,7 +141,8 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
       auto spec = dyretObjective(name);
       if (!spec) {
         io_detail::failAt(source, node[i], path,
-                          "unknown objective '" + excerpt(name) + "' (speed, stability, cost_of_transport)");
+                          "unknown objective '" + excerpt(name) +
+                              "' (speed, stability, cost_of_transport, engine_disagreement)");
       }
       if (maximise) {
         spec->maximise = *maximise;
@@ -193,6 +195,11 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
     c.order_by_morphology = root.optionalBool("order_by_morphology");
   } else {
     root.optional("order_by_morphology");
+  }
+  if (c.walksInBothEngines() && !physicsEngineBuilt(PhysicsEngine::kMujoco)) {
+    root.fail(root.has("max_engine_disagreement") ? "max_engine_disagreement" : "objectives",
+              "walks in both physics engines, and this build has no mujoco (install "
+              "libmujoco-dev and build again)");
   }
   root.finish();
   return c;

@@ -81,6 +81,7 @@ dyret_add_gtest(engine_evo_tests SOURCES
   evo/evolution_run_test.cpp
   evo/experiment_fields_test.cpp
   evo/experiment_test.cpp
+  evo/evaluation_backend_test.cpp
   evo/nsga2_test.cpp
   evo/objectives_space_test.cpp)
 
@@ -105,6 +106,7 @@ dyret_add_gtest(engine_adaptation_tests LABELS slow SOURCES
 dyret_add_gtest(engine_store_tests LIBS SQLite::SQLite3 SOURCES
   store/baseline_store_test.cpp
   store/reevaluation_test.cpp
+  store/engine_transfer_test.cpp
   store/run_checks_test.cpp
   store/run_session_test.cpp
   store/run_store_test.cpp

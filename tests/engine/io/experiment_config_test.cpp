@@ -26,6 +26,19 @@ TEST(ExperimentConfig, DefaultsForDyret) {
   EXPECT_EQ(c.physics, PhysicsEngine::kBullet);
 }
 
+TEST(ExperimentConfig, TransferabilityIsAnObjectiveOrAConstraint) {
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";
+  const ExperimentConfig objective = parseExperimentConfig(
+      "format: dyret-experiment/1\nobjectives: [speed, engine_disagreement]\n", "e.yaml");
+  EXPECT_TRUE(objective.walksInBothEngines());
+  EXPECT_FALSE(objective.resolvedObjectives()[1].maximise);
+  EXPECT_EQ(objective.resolvedReference()[1], 1.0);
+  const ExperimentConfig constraint =
+      parseExperimentConfig("format: dyret-experiment/1\nmax_engine_disagreement: 0.2\n", "e.yaml");
+  EXPECT_TRUE(constraint.walksInBothEngines());
+  EXPECT_FALSE(parseExperimentConfig("format: dyret-experiment/1\n", "e.yaml").walksInBothEngines());
+}
+
 TEST(ExperimentConfig, PhysicsNamesTheEngineEveryEvaluationStepsIn) {
   if (physicsEngineBuilt(PhysicsEngine::kMujoco)) {
     const ExperimentConfig c =
@@ -93,6 +106,7 @@ TEST(ExperimentConfig, BadConfigsNameTheLineAndKey) {
       {head + "reference: [0]\n", "e.yaml:2: reference: expected 2 numbers"},
       {head + "voltage: 48\n", "e.yaml:2: voltage: 48 is outside"},
       {head + "physics: ode\n", "e.yaml:2: physics: 'ode' is not one of"},
+      {head + "max_engine_disagreement: 1.5\n", "e.yaml:2: max_engine_disagreement: 1.5 is outside"},
       {head + "colour: red\n", "e.yaml:2: colour: unknown key"},
       {"problem: zdt1\n", "e.yaml:1: format: missing"},
   };

@@ -1,0 +1,65 @@
+// A run's gaits walked in both physics engines: each individual's disagreement from walks with
+// the same seeds in each, the walks kept in the run file as re-evaluations naming their engine.
+#include "engine/store/engine_transfer.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/core/error.h"
+#include "engine/eval/cross_engine.h"
+#include "engine/io/experiment_config.h"
+#include "engine/store/run_report_builder.h"
+#include "engine/store/run_session.h"
+#include "tests/support/test_paths.h"
+
+namespace dyret {
+namespace {
+
+TEST(EngineTransfer, TheFrontIsWalkedInBothEnginesAndKeptInTheRun) {
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";
+  const auto dir = test::scratchDir("engine-transfer");
+  const std::string text =
+      "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 1\n"
+      "physics: mujoco\n";
+  {
+    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
+    session->run->run();
+  }
+  const auto store = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
+  const std::size_t front = buildRunReport(*store).front.size();
+  const TransferCheck check = checkTransfer(*store, false, 2, 0.1);
+  EXPECT_EQ(check.run_engine, PhysicsEngine::kMujoco);
+  EXPECT_EQ(check.other_engine, PhysicsEngine::kBullet);
+  ASSERT_EQ(check.rows.size(), front);
+  int flagged = 0;
+  for (const TransferRow& row : check.rows) {
+    EXPECT_EQ(row.disagreement,
+              relativeDifference(row.speed_run_engine, row.speed_other_engine, 0.1));
+    EXPECT_EQ(row.flagged, row.disagreement > 0.1);
+    flagged += row.flagged;
+  }
+  EXPECT_EQ(check.flagged, flagged);
+  // Two walks per individual and engine, kept with the individual.
+  int recorded = 0;
+  for (const StoredEvaluation& e : store->evaluations()) {
+    recorded += e.kind == EvaluationKind::kReevaluation;
+  }
+  EXPECT_EQ(recorded, int(4 * front));
+  // Every individual, on request.
+  EXPECT_EQ(checkTransfer(*store, true, 1, 0.1).rows.size(), 4U);
+}
+
+TEST(EngineTransfer, ATestProblemsRunIsRefused) {
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";
+  const auto dir = test::scratchDir("engine-transfer-zdt");
+  const std::string text =
+      "format: dyret-experiment/1\nproblem: zdt1\npopulation: 4\ngenerations: 1\n";
+  {
+    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
+    session->run->run();
+  }
+  const auto store = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
+  EXPECT_THROW(checkTransfer(*store, false, 1, 0.1), ConfigError);
+}
+
+}  // namespace
+}  // namespace dyret
