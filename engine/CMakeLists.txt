@@ -52,6 +52,7 @@ target_sources(dyret_engine PRIVATE
   sim/physics_world.cpp
   sim/rigid_bodies.cpp
   sim/servo_loop.cpp
+  sim/servo_commands.cpp
   sim/world_ground.cpp
   sim/sensor_suite.cpp
   sim/servo_model.cpp

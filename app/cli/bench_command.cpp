@@ -233,14 +233,17 @@ void registerBenchCommand(CLI::App& app) {
       EvaluationEnvironment noisy;
       noisy.noise.enabled = true;  // the seeds spread the walks as the robot's
       p2_robot.applyTo(noisy.sim);
+      noisy.sim.physics = o->bench.physics;
       convergence = measureStepConvergence(
           model, p2Cells(p2_robot), *findProtocol("p3"), noisy, o->convergence_seeds, 4,
           2, [](const std::string& line) { std::cerr << "bench: convergence: " << line << "\n"; });
     }
     const double overhead_s = engineOverheadSPerEvaluation();
+    EvaluationEnvironment p3_environment;
+    p3_environment.sim.physics = o->bench.physics;
     // Against one simulated P3 evaluation (1.5 m there and back) of the base gait, timed here.
     const EvaluationResult p3 =
-        evaluateInSimulation(model, Candidate{}, *findProtocol("p3"), EvaluationEnvironment{}, 1);
+        evaluateInSimulation(model, Candidate{}, *findProtocol("p3"), p3_environment, 1);
     const double p3_evaluation_s = p3.wall_s;
     const double overhead_rel = overhead_s / p3_evaluation_s;
     std::cerr << "bench: engine overhead " << overhead_s * 1000 << " ms per evaluation\n";
@@ -254,7 +257,8 @@ void registerBenchCommand(CLI::App& app) {
       std::cout << json.dump(2) << "\n";
       return;
     }
-    std::printf("physics step              %s s\n", formatNumber(b.physics_step_s).c_str());
+    std::printf("physics                   %s, step %s s\n",
+                physicsEngineName(o->bench.physics).c_str(), formatNumber(b.physics_step_s).c_str());
     std::printf("real-time factor, 1 core  median %s, min %s (target >= 50)\n",
                 formatFixed(b.real_time_factor_median, 1).c_str(),
                 formatFixed(b.real_time_factor_min, 1).c_str());

@@ -20,7 +20,8 @@ double relativeDifference(double a, double b, double floor) {
 }
 
 double engineDisagreement(const EvaluationResult& a, const EvaluationResult& b) {
-  if (a.status != b.status) return 1.0;
+  if (a.status != b.status)
+    return 1.0;
   return relativeDifference(a.speed_m_per_min, b.speed_m_per_min, kSpeedFloorMPerMin);
 }
 

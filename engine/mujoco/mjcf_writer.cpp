@@ -66,13 +66,7 @@ void writeGround(Mjcf& x, const WorldGround& ground, double foot_mass_kg) {
       const GroundPatch& patch = course->patches[p];
       const Eigen::Vector3d centre(0.5 * (patch.x_min_m + patch.x_max_m),
                                    0.5 * (patch.y_min_m + patch.y_max_m), 0.0);
-      float lo = course->heightSample(patch.first_column, patch.first_row), hi = lo;
-      for (int j = patch.first_row; j <= patch.last_row; ++j) {
-        for (int i = patch.first_column; i <= patch.last_column; ++i) {
-          lo = std::min(lo, course->heightSample(i, j));
-          hi = std::max(hi, course->heightSample(i, j));
-        }
-      }
+      const auto [lo, hi] = patchHeightRange(*course, patch);
       x << "    <geom name=\"" << mujocoGroundGeomName(int(p)) << "\"";
       if (lo == 0.0F && hi == 0.0F) {
         // Flat: a slab, as Bullet's.
@@ -112,13 +106,7 @@ void writeHeightfieldAssets(Mjcf& x, const WorldGround& ground) {
   if (const CourseGround* course = ground.course()) {
     for (std::size_t p = 0; p < course->patches.size(); ++p) {
       const GroundPatch& patch = course->patches[p];
-      float lo = course->heightSample(patch.first_column, patch.first_row), hi = lo;
-      for (int j = patch.first_row; j <= patch.last_row; ++j) {
-        for (int i = patch.first_column; i <= patch.last_column; ++i) {
-          lo = std::min(lo, course->heightSample(i, j));
-          hi = std::max(hi, course->heightSample(i, j));
-        }
-      }
+      const auto [lo, hi] = patchHeightRange(*course, patch);
       if (lo != 0.0F || hi != 0.0F) {
         writeHeightfieldAsset(x, int(p), patch.last_column - patch.first_column + 1,
                               patch.last_row - patch.first_row + 1, course->spacing_m, lo, hi);
@@ -154,6 +142,18 @@ void writeShape(Mjcf& x, const Shape& shape, const Eigen::Isometry3d& pose) {
 }
 
 }  // namespace
+
+std::pair<float, float> patchHeightRange(const CourseGround& course, const GroundPatch& patch) {
+  float lo = course.heightSample(patch.first_column, patch.first_row);
+  float hi = lo;
+  for (int j = patch.first_row; j <= patch.last_row; ++j) {
+    for (int i = patch.first_column; i <= patch.last_column; ++i) {
+      lo = std::min(lo, course.heightSample(i, j));
+      hi = std::max(hi, course.heightSample(i, j));
+    }
+  }
+  return {lo, hi};
+}
 
 MujocoContact mujocoContact(const Surface& surface, double foot_mass_kg) {
   MujocoContact c;
@@ -264,9 +264,8 @@ std::string writeMjcf(const RobotModel& model, const std::vector<RigidBody>& bod
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     if (bodies[b].prismatic) {
       x << "    <joint name=\"" << mujocoExtensionName(int(b)) << "\" joint1=\""
-        << mujocoJointName(int(b))
-        << "\" polycoef=\"0 0 0 0 0\" solref=\"" << 2.0 * config.time_step_s
-        << " 1\" solimp=\"0.99 0.99 0.001 0.5 2\"/>\n";
+        << mujocoJointName(int(b)) << "\" polycoef=\"0 0 0 0 0\" solref=\""
+        << 2.0 * config.time_step_s << " 1\" solimp=\"0.99 0.99 0.001 0.5 2\"/>\n";
     }
   }
   x << "  </equality>\n</mujoco>\n";

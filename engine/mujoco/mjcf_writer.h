@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/model/robot_model.h"
@@ -22,6 +23,10 @@ struct MujocoContact {
 };
 /// @param foot_mass_kg the mass over one foot: the robot's a quarter
 MujocoContact mujocoContact(const Surface& surface, double foot_mass_kg);
+
+/// The lowest and the highest samples of a course's patch: a heightfield's elevations are
+/// given between them.
+std::pair<float, float> patchHeightRange(const CourseGround& course, const GroundPatch& patch);
 
 /// Names the world's parts get, so the MuJoCo world finds them again after compiling.
 std::string mujocoBodyName(int body);

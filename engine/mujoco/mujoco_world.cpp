@@ -13,6 +13,7 @@
 #include "engine/core/error.h"
 #include "engine/mujoco/mjcf_writer.h"
 #include "engine/sim/rigid_bodies.h"
+#include "engine/sim/servo_commands.h"
 #include "engine/sim/servo_loop.h"
 #include "engine/sim/servo_model.h"
 
@@ -72,22 +73,12 @@ Eigen::Isometry3d bodyPose(const mjData* d, int id) {
   return pose;
 }
 
-/// The lowest and highest samples of a patch.
-std::pair<float, float> patchRange(const CourseGround& course, const GroundPatch& patch) {
-  float lo = course.heightSample(patch.first_column, patch.first_row), hi = lo;
-  for (int j = patch.first_row; j <= patch.last_row; ++j) {
-    for (int i = patch.first_column; i <= patch.last_column; ++i) {
-      lo = std::min(lo, course.heightSample(i, j));
-      hi = std::max(hi, course.heightSample(i, j));
-    }
-  }
-  return {lo, hi};
-}
-
 }  // namespace
 
 struct MujocoWorld::Impl {
-  explicit Impl(WorldGround world_ground) : ground(std::move(world_ground)) {}
+  Impl(WorldGround world_ground, const SimConfig& sim, const std::array<LegAngles, 4>& angles,
+       const Morphology& morphology)
+      : config(sim), ground(std::move(world_ground)), commands(sim, angles, morphology) {}
 
   const RobotModel* model{nullptr};
   SimConfig config;
@@ -111,13 +102,7 @@ struct MujocoWorld::Impl {
   };
   std::array<std::array<Extension, 2>, 4> extension{};
   std::array<int, 4> foot_body{};
-  std::array<std::array<double, 3>, 4> targets{};
-  std::array<std::array<ServoLoop, 3>, 4> loops{};
-  std::array<std::array<ServoSettings, 3>, 4> servo_settings{};
-  std::array<std::array<double, 2>, 4> extension_goal_m{};
-  std::array<std::array<double, 2>, 4> extension_setpoint_m{};
-  std::array<ServoModel, 3> servos{servoModels(kDyret2019Servos, kNominalSupplyV)};
-  bool torque_enabled{true};
+  ServoCommands commands;
   bool base_held{false};
   std::array<double, 7> held_qpos{};
   Eigen::Vector3d base_push_n{Eigen::Vector3d::Zero()};
@@ -156,7 +141,7 @@ void MujocoWorld::Impl::setHeightfields() {
   if (const CourseGround* course = ground.course()) {
     for (std::size_t p = 0; p < course->patches.size(); ++p) {
       const GroundPatch& patch = course->patches[p];
-      const auto [lo, hi] = patchRange(*course, patch);
+      const auto [lo, hi] = patchHeightRange(*course, patch);
       fill(int(p), patch.last_column - patch.first_column + 1, patch.last_row - patch.first_row + 1,
            lo, hi, [&](int c, int r) {
              return course->heightSample(patch.first_column + c, patch.first_row + r);
@@ -225,15 +210,12 @@ void MujocoWorld::Impl::build(const Morphology& morphology, const Eigen::Isometr
       s.actuator = actuator_of(joint_id);
       s.sign = signs[j];
       d->qpos[s.qpos] = s.sign * start[j];
-      targets[l][j] = start[j];
-      loops[l][j].reset(start[j]);
     }
     const int extension_joints[2] = {leg.femur_extension_joint, leg.tibia_extension_joint};
     const double extension_signs[2] = {leg.femur_extension_sign, leg.tibia_extension_sign};
     const double ext_m[2] = {morphology.leg(leg.leg).femur_mm / 1000.0,
                              morphology.leg(leg.leg).tibia_mm / 1000.0};
     for (int k = 0; k < 2; ++k) {
-      extension_goal_m[l][k] = extension_setpoint_m[l][k] = ext_m[k];
       const int b = extension_joints[k] >= 0 ? body_of_joint(extension_joints[k]) : -1;
       if (b < 0)
         continue;
@@ -246,11 +228,6 @@ void MujocoWorld::Impl::build(const Morphology& morphology, const Eigen::Isometr
       d->qpos[e.qpos] = e.sign * ext_m[k];
     }
     foot_body[l] = body_of_link[std::size_t(leg.foot_link)];
-  }
-  for (auto& leg : servo_settings) {
-    for (int j = 0; j < 3; ++j)
-      leg[std::size_t(j)].p_gain =
-          j == 0 ? config.servo_p_gain_coxa : config.servo_p_gain_femur_tibia;
   }
   mj_forward(m.get(), d.get());
 }
@@ -272,10 +249,9 @@ MujocoWorld::MujocoWorld(const RobotModel& model, const Morphology& morphology,
 MujocoWorld::MujocoWorld(const RobotModel& model, const Morphology& morphology, WorldGround ground,
                          const SimConfig& config, const Eigen::Isometry3d& base_pose,
                          const std::array<LegAngles, 4>& initial_angles)
-    : impl_(std::make_unique<Impl>(std::move(ground))) {
+    : impl_(std::make_unique<Impl>(std::move(ground), config, initial_angles, morphology)) {
   Impl& w = *impl_;
   w.model = &model;
-  w.config = config;
   w.build(morphology, base_pose, initial_angles);
   setVoltage(config.voltage_v);
   w.readState();
@@ -284,30 +260,24 @@ MujocoWorld::MujocoWorld(const RobotModel& model, const Morphology& morphology, 
 MujocoWorld::~MujocoWorld() = default;
 
 void MujocoWorld::setJointTargets(const std::array<LegAngles, 4>& targets) {
-  for (int l = 0; l < 4; ++l) {
-    impl_->targets[l] = {targets[l].coxa_rad, targets[l].femur_rad, targets[l].tibia_rad};
-  }
+  impl_->commands.setJointTargets(targets);
 }
 
 void MujocoWorld::setExtensionTargets(const Morphology& morphology) {
-  for (Leg leg : kAllLegs) {
-    const int l = legIndex(leg);
-    impl_->extension_goal_m[l] = {morphology.leg(leg).femur_mm / 1000.0,
-                                  morphology.leg(leg).tibia_mm / 1000.0};
-  }
+  impl_->commands.setExtensionTargets(morphology);
 }
 
 void MujocoWorld::setVoltage(double voltage_v) {
   impl_->config.voltage_v = voltage_v;
-  impl_->servos = servoModels(impl_->config.servos, voltage_v);
+  impl_->commands.setVoltage(impl_->config.servos, voltage_v);
 }
 
 void MujocoWorld::setTorqueEnabled(bool enabled) {
-  impl_->torque_enabled = enabled;
+  impl_->commands.torque_enabled = enabled;
 }
 
 void MujocoWorld::setServoSettings(int leg, int joint, const ServoSettings& settings) {
-  impl_->servo_settings[std::size_t(leg)][std::size_t(joint)] = settings;
+  impl_->commands.settings[std::size_t(leg)][std::size_t(joint)] = settings;
 }
 
 void MujocoWorld::setBaseHeld(bool held) {
@@ -333,12 +303,12 @@ void MujocoWorld::step() {
   for (int l = 0; l < 4; ++l) {
     for (int j = 0; j < 3; ++j) {
       const Impl::Servo& s = w.servo[l][j];
-      const ServoSettings& settings = w.servo_settings[l][j];
-      const bool driven = w.torque_enabled && settings.torque_on;
+      const ServoSettings& settings = w.commands.settings[l][j];
+      const bool driven = w.commands.driven(l, j);
       const ServoLoop::Output loop =
-          w.loops[l][j].advance(w.targets[l][j], s.sign, d->qpos[s.qpos], settings,
-                                w.config.servo_backlash_rad, driven, dt);
-      const ServoModel& motor = w.servos[j];
+          w.commands.loops[l][j].advance(w.commands.targets[l][j], s.sign, d->qpos[s.qpos],
+                                         settings, w.config.servo_backlash_rad, driven, dt);
+      const ServoModel& motor = w.commands.servos[j];
       const DcMotor& dc = motor.motor();
       // tau = k_t d V / R (the drive) - (k_t k_e / R) w (the back-EMF: joint damping). Torque
       // off: the bridge is open, no drive and no braking.
@@ -356,9 +326,7 @@ void MujocoWorld::step() {
       const auto& leg = w.model->legs()[std::size_t(l)];
       const Joint& joint = w.model->joints()[std::size_t(k == 0 ? leg.femur_extension_joint
                                                                 : leg.tibia_extension_joint)];
-      double& setpoint = w.extension_setpoint_m[l][k];
-      const double most = joint.velocity * dt;
-      setpoint += std::clamp(w.extension_goal_m[l][k] - setpoint, -most, most);
+      const double setpoint = w.commands.advanceExtension(l, k, joint.velocity, dt);
       m->eq_data[mjNEQDATA * e.equality] = e.sign * setpoint;
     }
   }
@@ -420,7 +388,8 @@ void MujocoWorld::Impl::readState() {
     }
     for (int k = 0; k < 2; ++k) {
       const Extension& e = extension[l][k];
-      const double value_m = e.qpos >= 0 ? e.sign * data->qpos[e.qpos] : extension_setpoint_m[l][k];
+      const double value_m =
+          e.qpos >= 0 ? e.sign * data->qpos[e.qpos] : commands.extension_setpoint_m[l][k];
       (k == 0 ? state.extensions[l].femur_mm : state.extensions[l].tibia_mm) = 1000.0 * value_m;
     }
     state.feet[l] = FootReading{};

@@ -16,6 +16,7 @@
 #include "engine/model/supply_voltage.h"
 #include "engine/sim/bullet_conversions.h"
 #include "engine/sim/rigid_bodies.h"
+#include "engine/sim/servo_commands.h"
 #include "engine/sim/servo_model.h"
 #include "engine/sim/terrain.h"
 
@@ -46,7 +47,9 @@ std::unique_ptr<btCollisionShape> makeShape(const Shape& shape) {
 }  // namespace
 
 struct BulletWorld::Impl {
-  explicit Impl(WorldGround world_ground) : ground(std::move(world_ground)) {}
+  Impl(WorldGround world_ground, const SimConfig& sim, const std::array<LegAngles, 4>& angles,
+       const Morphology& morphology)
+      : config(sim), ground(std::move(world_ground)), commands(sim, angles, morphology) {}
   const RobotModel* model{nullptr};
   SimConfig config;
   WorldGround ground;
@@ -82,13 +85,7 @@ struct BulletWorld::Impl {
   std::array<std::array<int, 2>, 4> extension_link{};  // -1 when baked
   std::array<std::array<double, 2>, 4> extension_sign{};
   std::array<int, 4> foot_body{};
-  std::array<std::array<double, 3>, 4> targets{};
-  std::array<std::array<ServoLoop, 3>, 4> loops{};
-  std::array<std::array<ServoSettings, 3>, 4> servo_settings{};
-  std::array<std::array<double, 2>, 4> extension_goal_m{};
-  std::array<std::array<double, 2>, 4> extension_setpoint_m{};
-  std::array<ServoModel, 3> servos{servoModels(kDyret2019Servos, kNominalSupplyV)};
-  bool torque_enabled{true};
+  ServoCommands commands;
   Eigen::Vector3d base_push_n{Eigen::Vector3d::Zero()};  ///< external force on the body (world)
   bool stepped{false};
   PhysicsState state;
@@ -232,13 +229,10 @@ void BulletWorld::Impl::buildRobot(const Morphology& morphology,
     const double q[3] = {a.coxa_rad, a.femur_rad, a.tibia_rad};
     for (int j = 0; j < 3; ++j) {
       multibody->setJointPos(joint_link[l][j], btScalar(joint_sign[l][j] * q[j]));
-      targets[l][j] = q[j];
-      loops[l][j].reset(q[j]);
     }
     const double ext_m[2] = {morphology.leg(leg.leg).femur_mm / 1000.0,
                              morphology.leg(leg.leg).tibia_mm / 1000.0};
     for (int k = 0; k < 2; ++k) {
-      extension_goal_m[l][k] = extension_setpoint_m[l][k] = ext_m[k];
       if (extension_link[l][k] >= 0) {
         multibody->setJointPos(extension_link[l][k], btScalar(extension_sign[l][k] * ext_m[k]));
       }
@@ -331,15 +325,9 @@ BulletWorld::BulletWorld(const RobotModel& model, const Morphology& morphology,
 BulletWorld::BulletWorld(const RobotModel& model, const Morphology& morphology, WorldGround ground,
                          const SimConfig& config, const Eigen::Isometry3d& base_pose,
                          const std::array<LegAngles, 4>& initial_angles)
-    : impl_(std::make_unique<Impl>(std::move(ground))) {
+    : impl_(std::make_unique<Impl>(std::move(ground), config, initial_angles, morphology)) {
   Impl& d = *impl_;
   d.model = &model;
-  d.config = config;
-  for (auto& leg : d.servo_settings) {
-    for (int j = 0; j < 3; ++j)
-      leg[std::size_t(j)].p_gain =
-          j == 0 ? config.servo_p_gain_coxa : config.servo_p_gain_femur_tibia;
-  }
   d.collision_config = std::make_unique<btDefaultCollisionConfiguration>();
   d.dispatcher = std::make_unique<btCollisionDispatcher>(d.collision_config.get());
   d.broadphase = std::make_unique<btDbvtBroadphase>();
@@ -378,30 +366,24 @@ BulletWorld::~BulletWorld() {
 }
 
 void BulletWorld::setJointTargets(const std::array<LegAngles, 4>& targets) {
-  for (int l = 0; l < 4; ++l) {
-    impl_->targets[l] = {targets[l].coxa_rad, targets[l].femur_rad, targets[l].tibia_rad};
-  }
+  impl_->commands.setJointTargets(targets);
 }
 
 void BulletWorld::setExtensionTargets(const Morphology& morphology) {
-  for (Leg leg : kAllLegs) {
-    const int l = legIndex(leg);
-    impl_->extension_goal_m[l] = {morphology.leg(leg).femur_mm / 1000.0,
-                                  morphology.leg(leg).tibia_mm / 1000.0};
-  }
+  impl_->commands.setExtensionTargets(morphology);
 }
 
 void BulletWorld::setVoltage(double voltage_v) {
   impl_->config.voltage_v = voltage_v;
-  impl_->servos = servoModels(impl_->config.servos, voltage_v);
+  impl_->commands.setVoltage(impl_->config.servos, voltage_v);
 }
 
 void BulletWorld::setTorqueEnabled(bool enabled) {
-  impl_->torque_enabled = enabled;
+  impl_->commands.torque_enabled = enabled;
 }
 
 void BulletWorld::setServoSettings(int leg, int joint, const ServoSettings& settings) {
-  impl_->servo_settings[std::size_t(leg)][std::size_t(joint)] = settings;
+  impl_->commands.settings[std::size_t(leg)][std::size_t(joint)] = settings;
 }
 
 void BulletWorld::setBaseHeld(bool held) {
@@ -427,14 +409,14 @@ void BulletWorld::step() {
       // with w* = d V / k_e. The joint motor is that: it pushes towards the speed w* with at
       // most the motor's torque at the present speed, so it never pushes the wrong way and
       // cannot overshoot w* within a step (an implicit damper, stable at 250 Hz).
-      const ServoSettings& settings = d.servo_settings[l][j];
-      const bool driven = d.torque_enabled && settings.torque_on;
+      const ServoSettings& settings = d.commands.settings[l][j];
+      const bool driven = d.commands.driven(l, j);
       const ServoLoop::Output loop =
-          d.loops[l][j].advance(d.targets[l][j], d.joint_sign[l][j], d.multibody->getJointPos(link),
+          d.commands.loops[l][j].advance(d.commands.targets[l][j], d.joint_sign[l][j], d.multibody->getJointPos(link),
                                 settings, d.config.servo_backlash_rad, driven, dt);
       const double duty = loop.duty;
       const double target = loop.target_rad;
-      const ServoModel& servo = d.servos[j];
+      const ServoModel& servo = d.commands.servos[j];
       // Torque off: the bridge is open, no drive and no back-EMF braking.
       const double max_torque = driven ? std::abs(servo.torqueNm(duty, speed)) : 0.0;
       d.state.joints[l][j].duty = duty;
@@ -456,9 +438,7 @@ void BulletWorld::step() {
       const auto& leg = d.model->legs()[l];
       const Joint& joint =
           d.model->joints()[k == 0 ? leg.femur_extension_joint : leg.tibia_extension_joint];
-      double& setpoint = d.extension_setpoint_m[l][k];
-      const double step = joint.velocity * dt;
-      setpoint += std::clamp(d.extension_goal_m[l][k] - setpoint, -step, step);
+      const double setpoint = d.commands.advanceExtension(l, k, joint.velocity, dt);
       btMultiBodyJointMotor& motor = *d.extension_motors[m++];
       motor.setPositionTarget(btScalar(d.extension_sign[l][k] * setpoint), btScalar(0.5));
       motor.setVelocityTarget(0, 1);
@@ -507,7 +487,7 @@ void BulletWorld::Impl::readState() {
       const double value_m =
           extension_link[l][k] >= 0
               ? extension_sign[l][k] * multibody->getJointPos(extension_link[l][k])
-              : extension_setpoint_m[l][k];
+              : commands.extension_setpoint_m[l][k];
       (k == 0 ? state.extensions[l].femur_mm : state.extensions[l].tibia_mm) = 1000.0 * value_m;
     }
     state.feet[l] = FootReading{};

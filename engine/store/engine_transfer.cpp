@@ -34,7 +34,8 @@ TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, d
   const std::vector<ObjectiveSpec> objectives = config.resolvedObjectives();
   std::size_t speed = objectives.size();
   for (std::size_t k = 0; k < objectives.size(); ++k) {
-    if (objectives[k].name == "speed") speed = k;
+    if (objectives[k].name == "speed")
+      speed = k;
   }
   if (speed == objectives.size()) {
     throw ConfigError(store.path().string() + ": the run has no speed objective to compare");
@@ -48,7 +49,8 @@ TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, d
 
   std::vector<std::int64_t> ids;
   if (every_individual) {
-    for (const StoredIndividual& individual : store.individuals()) ids.push_back(individual.id);
+    for (const StoredIndividual& individual : store.individuals())
+      ids.push_back(individual.id);
   } else {
     for (const ReportIndividual& individual : buildRunReport(store).front) {
       ids.push_back(individual.id);
@@ -69,7 +71,8 @@ TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, d
     row.flagged = row.disagreement > tolerance;
     check.flagged += row.flagged ? 1 : 0;
     check.rows.push_back(row);
-    if (progress) progress(row);
+    if (progress)
+      progress(row);
   }
   return check;
 }

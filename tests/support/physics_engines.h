@@ -11,14 +11,17 @@
 namespace dyret {
 
 // Test names and failures show the engine's name.
-inline void PrintTo(PhysicsEngine engine, std::ostream* os) { *os << physicsEngineName(engine); }
+inline void PrintTo(PhysicsEngine engine, std::ostream* os) {
+  *os << physicsEngineName(engine);
+}
 
 namespace test {
 
 inline std::vector<PhysicsEngine> builtPhysicsEngines() {
   std::vector<PhysicsEngine> engines;
   for (PhysicsEngine engine : {PhysicsEngine::kBullet, PhysicsEngine::kMujoco}) {
-    if (physicsEngineBuilt(engine)) engines.push_back(engine);
+    if (physicsEngineBuilt(engine))
+      engines.push_back(engine);
   }
   return engines;
 }

@@ -33,7 +33,8 @@ std::vector<EvaluationOutcome> evaluate(const std::string& config_text, int indi
 }
 
 TEST(SimulationBackend, TheEngineDisagreementIsAnObjectiveFromTheOtherEnginesWalk) {
-  if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
+    GTEST_SKIP() << "no MuJoCo in this build";
   const auto outcomes = evaluate(
       "format: dyret-experiment/1\nprotocol: p4\nobjectives: [speed, engine_disagreement]\n", 3);
   for (const EvaluationOutcome& o : outcomes) {
@@ -44,18 +45,18 @@ TEST(SimulationBackend, TheEngineDisagreementIsAnObjectiveFromTheOtherEnginesWal
     EXPECT_LE(o.objectives[1], 1.0);
   }
   // Without it, one engine only and no such figure.
-  for (const EvaluationOutcome& o :
-       evaluate("format: dyret-experiment/1\nprotocol: p4\n", 1)) {
+  for (const EvaluationOutcome& o : evaluate("format: dyret-experiment/1\nprotocol: p4\n", 1)) {
     EXPECT_FALSE(o.measurements.count("engine_disagreement"));
   }
 }
 
 TEST(SimulationBackend, BeyondTheMostDisagreementAGaitIsInvalid) {
-  if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";
-  const auto loose = evaluate(
-      "format: dyret-experiment/1\nprotocol: p4\nmax_engine_disagreement: 0.999\n", 3);
-  const auto strict = evaluate(
-      "format: dyret-experiment/1\nprotocol: p4\nmax_engine_disagreement: 0.0001\n", 3);
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
+    GTEST_SKIP() << "no MuJoCo in this build";
+  const auto loose =
+      evaluate("format: dyret-experiment/1\nprotocol: p4\nmax_engine_disagreement: 0.999\n", 3);
+  const auto strict =
+      evaluate("format: dyret-experiment/1\nprotocol: p4\nmax_engine_disagreement: 0.0001\n", 3);
   for (std::size_t i = 0; i < loose.size(); ++i) {
     const double disagreement = loose[i].measurements.at("engine_disagreement");
     EXPECT_EQ(strict[i].measurements.at("engine_disagreement"), disagreement);

@@ -15,7 +15,8 @@ namespace dyret {
 namespace {
 
 TEST(EngineTransfer, TheFrontIsWalkedInBothEnginesAndKeptInTheRun) {
-  if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
+    GTEST_SKIP() << "no MuJoCo in this build";
   const auto dir = test::scratchDir("engine-transfer");
   const std::string text =
       "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 1\n"
@@ -49,7 +50,8 @@ TEST(EngineTransfer, TheFrontIsWalkedInBothEnginesAndKeptInTheRun) {
 }
 
 TEST(EngineTransfer, ATestProblemsRunIsRefused) {
-  if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
+    GTEST_SKIP() << "no MuJoCo in this build";
   const auto dir = test::scratchDir("engine-transfer-zdt");
   const std::string text =
       "format: dyret-experiment/1\nproblem: zdt1\npopulation: 4\ngenerations: 1\n";
