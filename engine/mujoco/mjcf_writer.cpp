@@ -201,7 +201,10 @@ std::string writeMjcf(const RobotModel& model, const std::vector<RigidBody>& bod
     << "  <option timestep=\"" << config.time_step_s << "\" gravity=\"0 0 -9.81\" "
     << "integrator=\"Euler\" cone=\"pyramidal\" solver=\"Newton\" iterations=\""
     << std::max(config.solver_iterations, 1) << "\" tolerance=\"1e-10\"/>\n"
-    << "  <size njmax=\"600\" nconmax=\"150\"/>\n"
+    // Room for a robot lying on rough ground (a full buffer is an error, never a dropped
+    // contact); MuJoCo sizes each world's stack from njmax squared, and at 600 rows its 15 MB
+    // per evaluation halved the speed-up of a second thread.
+    << "  <size njmax=\"300\" nconmax=\"100\"/>\n"
     << "  <asset>\n";
   writeHeightfieldAssets(x, ground);
   x << "  </asset>\n  <worldbody>\n";

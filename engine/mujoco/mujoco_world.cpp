@@ -342,6 +342,11 @@ void MujocoWorld::step() {
   if (d->warning[mjWARN_BADQACC].number > 0) {
     w.unstable = true;
   }
+  // A full contact or constraint buffer drops contacts: a limit of the model, not of the gait.
+  if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0) {
+    throw Error("MuJoCo: more contacts than the world holds (" + std::to_string(m->nconmax) +
+                " contacts, " + std::to_string(m->njmax) + " constraint rows)");
+  }
   w.kinematics_current = false;
   w.state.time_s += dt;
   w.readState();
