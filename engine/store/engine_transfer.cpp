@@ -15,10 +15,27 @@ namespace {
 
 constexpr double kSpeedFloorMPerMin = 0.1;
 
-/// Mean speed of a re-evaluation's walks.
-double meanSpeed(const Reevaluation& walks, std::size_t speed) {
-  const std::vector<double> speeds = walks.samples()[speed];
-  return std::accumulate(speeds.begin(), speeds.end(), 0.0) / double(speeds.size());
+/// The mean speed of `times` walks of the request: the run's own re-walks of it where it holds
+/// them (the same environment, so the same seeds), the missing ones walked now and kept.
+double meanSpeed(RunStore& store, ReevaluationRequest request, std::size_t speed,
+                 const std::vector<StoredEvaluation>& held) {
+  const std::string environment = reevaluationEnvironment(store, request);
+  std::vector<double> speeds;
+  for (const StoredEvaluation& e : held) {
+    if (e.kind == EvaluationKind::kReevaluation && e.individual_id == request.individual &&
+        e.environment == environment && e.objectives.size() > speed) {
+      speeds.push_back(e.objectives[speed]);
+    }
+  }
+  const int wanted = request.times;
+  if (int(speeds.size()) < wanted) {
+    request.first = int(speeds.size());
+    request.times = wanted - int(speeds.size());
+    const std::vector<double> walked = reevaluate(store, request).samples()[speed];
+    speeds.insert(speeds.end(), walked.begin(), walked.end());
+  }
+  speeds.resize(std::size_t(wanted));
+  return std::accumulate(speeds.begin(), speeds.end(), 0.0) / double(wanted);
 }
 
 }  // namespace
@@ -56,6 +73,7 @@ TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, d
       ids.push_back(individual.id);
     }
   }
+  const std::vector<StoredEvaluation> held = store.evaluations();
   for (std::int64_t id : ids) {
     ReevaluationRequest request;
     request.individual = id;
@@ -63,9 +81,9 @@ TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, d
     TransferRow row;
     row.individual = id;
     request.physics = check.run_engine;
-    row.speed_run_engine = meanSpeed(reevaluate(store, request), speed);
+    row.speed_run_engine = meanSpeed(store, request, speed, held);
     request.physics = check.other_engine;
-    row.speed_other_engine = meanSpeed(reevaluate(store, request), speed);
+    row.speed_other_engine = meanSpeed(store, request, speed, held);
     row.disagreement =
         relativeDifference(row.speed_run_engine, row.speed_other_engine, kSpeedFloorMPerMin);
     row.flagged = row.disagreement > tolerance;

@@ -29,9 +29,10 @@ struct TransferCheck {
   int flagged{0};
 };
 
-/// Re-walks the front of all evaluations (or every individual) `times` in each engine with the
-/// same noise seeds; the walks are stored with the individuals as re-evaluations (their
-/// environment names the engine), so the run file keeps what was found.
+/// Walks the front of all evaluations (or every individual) `times` in each engine with the same
+/// noise seeds. The walks are stored with the individuals as re-evaluations (their environment
+/// names the engine); walks the run already holds are not walked again, so a second check costs
+/// nothing and a larger `times` walks only the missing ones.
 /// @throws ConfigError when the run is no DyRET run with a speed objective, or the build has no
 /// MuJoCo
 TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, double tolerance,

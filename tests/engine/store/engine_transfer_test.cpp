@@ -45,6 +45,20 @@ TEST(EngineTransfer, TheFrontIsWalkedInBothEnginesAndKeptInTheRun) {
     recorded += e.kind == EvaluationKind::kReevaluation;
   }
   EXPECT_EQ(recorded, int(4 * front));
+  const auto reevaluations = [&] {
+    int n = 0;
+    for (const StoredEvaluation& e : store->evaluations())
+      n += e.kind == EvaluationKind::kReevaluation;
+    return n;
+  };
+  // Asked again: the walks the run holds, none walked twice, the same figures.
+  const TransferCheck again = checkTransfer(*store, false, 2, 0.1);
+  EXPECT_EQ(reevaluations(), int(4 * front));
+  ASSERT_EQ(again.rows.size(), check.rows.size());
+  EXPECT_EQ(again.rows[0].speed_other_engine, check.rows[0].speed_other_engine);
+  // Three walks: only the third of each is new.
+  checkTransfer(*store, false, 3, 0.1);
+  EXPECT_EQ(reevaluations(), int(6 * front));
   // Every individual, on request.
   EXPECT_EQ(checkTransfer(*store, true, 1, 0.1).rows.size(), 4U);
 }
