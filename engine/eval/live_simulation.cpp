@@ -1,11 +1,10 @@
 #include "engine/eval/live_simulation.h"
 
-#include "engine/eval/physics_factory.h"
-
 #include <algorithm>
 
 #include "engine/eval/fall_rule.h"
 #include "engine/eval/objectives.h"
+#include "engine/eval/physics_factory.h"
 #include "engine/eval/protocol.h"
 #include "engine/kinematics/robot_ik.h"
 #include "engine/sim/imu_model.h"
@@ -63,13 +62,11 @@ void Simulation::build(const Eigen::Isometry3d* keep_pose) {
       }
     }
     base.translation().z() = top + standingBaseHeightM(model_, measured_, angles_, 0.01);
-    world_ =
-        makePhysicsWorld(model_, measured_, course_ground_, config_, base, angles_);
+    world_ = makePhysicsWorld(model_, measured_, course_ground_, config_, base, angles_);
   } else {
     base.translation().z() =
         standingBaseHeightM(model_, measured_, angles_, 0.002 + 3 * surface_.roughness_rms_m);
-    world_ =
-        makePhysicsWorld(model_, measured_, surface_, seed_, config_, base, angles_);
+    world_ = makePhysicsWorld(model_, measured_, surface_, seed_, config_, base, angles_);
   }
   world_->setJointTargets(angles_);
   sensors_ = std::make_unique<SensorSuite>(config_, seed_);

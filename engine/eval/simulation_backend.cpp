@@ -1,9 +1,8 @@
 #include "engine/eval/simulation_backend.h"
 
-#include "engine/eval/physics_factory.h"
-
 #include <cmath>
 
+#include "engine/eval/physics_factory.h"
 #include "engine/eval/protocol_runner.h"
 #include "engine/kinematics/robot_ik.h"
 #include "engine/sim/imu_model.h"
@@ -67,11 +66,11 @@ SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& c
       patch.surface.friction *= friction_factor;
       patch.surface.contact_stiffness_n_per_m *= stiffness_factor;
     }
-    world_ = makePhysicsWorld(model, candidate.morphology, std::move(ground), config_,
-                                            base, start_angles_);
+    world_ = makePhysicsWorld(model, candidate.morphology, std::move(ground), config_, base,
+                              start_angles_);
   } else {
-    world_ = makePhysicsWorld(model, candidate.morphology, surface,
-                                            environment.terrain_seed, config_, base, start_angles_);
+    world_ = makePhysicsWorld(model, candidate.morphology, surface, environment.terrain_seed,
+                              config_, base, start_angles_);
   }
   if (environment.sense_terrain) {
     terrain_.emplace(noise_seed ^ 0x8cb92ba72f3d8dd7ULL);  // the depth noise's own stream

@@ -1,11 +1,10 @@
 #include "engine/hw/simulated_robot.h"
 
-#include "engine/eval/physics_factory.h"
-
 #include <cmath>
 
 #include "engine/core/error.h"
 #include "engine/eval/fall_rule.h"
+#include "engine/eval/physics_factory.h"
 #include "engine/kinematics/robot_ik.h"
 
 namespace dyret::hw {
