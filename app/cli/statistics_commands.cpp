@@ -141,9 +141,11 @@ void registerStatisticsCommands(CLI::App& app) {
     checkRange(t->tolerance, 0.0, 1.0, "--tolerance", "");
     const auto store = RunStore::open(t->run, RunAccess::kAnnotate);
     const TransferCheck check = checkTransfer(
-        *store, t->all, t->times, t->tolerance, [&](const TransferRow& row) {
-          std::cerr << "transfer: individual " << row.individual << ": "
-                    << formatFixed(100 * row.disagreement, 1) << " %\n";
+        *store, t->all, t->times, t->tolerance,
+        [&](const TransferRow& row, std::size_t done, std::size_t total) {
+          std::cerr << "transfer: " << done << "/" << total << ": individual " << row.individual
+                    << ": " << formatFixed(100 * row.disagreement, 1) << " %\n";
+          return true;
         });
     const std::string run_engine = physicsEngineName(check.run_engine);
     const std::string other_engine = physicsEngineName(check.other_engine);

@@ -1,6 +1,9 @@
 #include "engine/store/engine_transfer.h"
 
+#include <algorithm>
 #include <numeric>
+#include <optional>
+#include <set>
 
 #include "engine/core/error.h"
 #include "engine/eval/cross_engine.h"
@@ -15,18 +18,41 @@ namespace {
 
 constexpr double kSpeedFloorMPerMin = 0.1;
 
-/// The mean speed of `times` walks of the request: the run's own re-walks of it where it holds
-/// them (the same environment, so the same seeds), the missing ones walked now and kept.
-double meanSpeed(RunStore& store, ReevaluationRequest request, std::size_t speed,
-                 const std::vector<StoredEvaluation>& held) {
-  const std::string environment = reevaluationEnvironment(store, request);
+std::optional<std::size_t> speedObjective(const std::vector<ObjectiveSpec>& objectives) {
+  for (std::size_t k = 0; k < objectives.size(); ++k) {
+    if (objectives[k].name == "speed")
+      return k;
+  }
+  return std::nullopt;
+}
+
+PhysicsEngine otherEngine(PhysicsEngine engine) {
+  return engine == PhysicsEngine::kBullet ? PhysicsEngine::kMujoco : PhysicsEngine::kBullet;
+}
+
+double mean(const std::vector<double>& values) {
+  return std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
+}
+
+/// An individual's re-walks in one environment, in the order walked: the i-th had the i-th seed.
+std::vector<double> heldSpeeds(const std::vector<StoredEvaluation>& held, std::int64_t individual,
+                               const std::string& environment, std::size_t speed) {
   std::vector<double> speeds;
   for (const StoredEvaluation& e : held) {
-    if (e.kind == EvaluationKind::kReevaluation && e.individual_id == request.individual &&
+    if (e.kind == EvaluationKind::kReevaluation && e.individual_id == individual &&
         e.environment == environment && e.objectives.size() > speed) {
       speeds.push_back(e.objectives[speed]);
     }
   }
+  return speeds;
+}
+
+/// The mean speed of `times` walks of the request: the run's own re-walks of it where it holds
+/// them (the same environment, so the same seeds), the missing ones walked now and kept.
+double meanSpeed(RunStore& store, ReevaluationRequest request, std::size_t speed,
+                 const std::vector<StoredEvaluation>& held) {
+  std::vector<double> speeds =
+      heldSpeeds(held, request.individual, reevaluationEnvironment(store, request), speed);
   const int wanted = request.times;
   if (int(speeds.size()) < wanted) {
     request.first = int(speeds.size());
@@ -35,32 +61,26 @@ double meanSpeed(RunStore& store, ReevaluationRequest request, std::size_t speed
     speeds.insert(speeds.end(), walked.begin(), walked.end());
   }
   speeds.resize(std::size_t(wanted));
-  return std::accumulate(speeds.begin(), speeds.end(), 0.0) / double(wanted);
+  return mean(speeds);
 }
 
 }  // namespace
 
 TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, double tolerance,
-                            const std::function<void(const TransferRow&)>& progress) {
+                            const TransferProgress& progress) {
   requirePhysicsEngine(PhysicsEngine::kMujoco, "transfer");
   const ExperimentConfig config = runConfig(store);
   if (config.isTestProblem()) {
     throw ConfigError(store.path().string() + ": a " + config.problem +
                       " run walks in no physics engine");
   }
-  const std::vector<ObjectiveSpec> objectives = config.resolvedObjectives();
-  std::size_t speed = objectives.size();
-  for (std::size_t k = 0; k < objectives.size(); ++k) {
-    if (objectives[k].name == "speed")
-      speed = k;
-  }
-  if (speed == objectives.size()) {
+  const auto speed = speedObjective(config.resolvedObjectives());
+  if (!speed) {
     throw ConfigError(store.path().string() + ": the run has no speed objective to compare");
   }
   TransferCheck check;
   check.run_engine = config.physics;
-  check.other_engine =
-      config.physics == PhysicsEngine::kBullet ? PhysicsEngine::kMujoco : PhysicsEngine::kBullet;
+  check.other_engine = otherEngine(config.physics);
   check.tolerance = tolerance;
   check.times = times;
 
@@ -81,18 +101,60 @@ TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, d
     TransferRow row;
     row.individual = id;
     request.physics = check.run_engine;
-    row.speed_run_engine = meanSpeed(store, request, speed, held);
+    row.speed_run_engine = meanSpeed(store, request, *speed, held);
     request.physics = check.other_engine;
-    row.speed_other_engine = meanSpeed(store, request, speed, held);
+    row.speed_other_engine = meanSpeed(store, request, *speed, held);
     row.disagreement =
         relativeDifference(row.speed_run_engine, row.speed_other_engine, kSpeedFloorMPerMin);
     row.flagged = row.disagreement > tolerance;
     check.flagged += row.flagged ? 1 : 0;
     check.rows.push_back(row);
-    if (progress)
-      progress(row);
+    if (progress && !progress(row, check.rows.size(), ids.size())) {
+      check.stopped = check.rows.size() < ids.size();
+      break;
+    }
   }
   return check;
+}
+
+std::map<std::int64_t, double> heldDisagreements(const RunStore& store) {
+  std::map<std::int64_t, double> disagreements;
+  const ExperimentConfig config = runConfig(store);
+  if (config.isTestProblem())
+    return disagreements;
+  const std::vector<StoredEvaluation> held = store.evaluations();
+  // What the evolution measured, where every evaluation walked in both engines.
+  for (const StoredEvaluation& e : held) {
+    const auto measured = e.measurements.find("engine_disagreement");
+    if (e.told() && measured != e.measurements.end())
+      disagreements[e.individual_id] = measured->second;
+  }
+  const auto speed = speedObjective(config.resolvedObjectives());
+  if (!speed || held.empty())
+    return disagreements;
+  // A transfer check's walks (in the environment it walks in, which no individual changes).
+  ReevaluationRequest request;
+  request.individual = held.front().individual_id;
+  request.physics = config.physics;
+  const std::string own = reevaluationEnvironment(store, request);
+  request.physics = otherEngine(config.physics);
+  const std::string other = reevaluationEnvironment(store, request);
+  std::set<std::int64_t> rewalked;
+  for (const StoredEvaluation& e : held) {
+    if (e.kind == EvaluationKind::kReevaluation)
+      rewalked.insert(e.individual_id);
+  }
+  for (std::int64_t id : rewalked) {
+    std::vector<double> in_own = heldSpeeds(held, id, own, *speed);
+    std::vector<double> in_other = heldSpeeds(held, id, other, *speed);
+    const std::size_t n = std::min(in_own.size(), in_other.size());
+    if (n == 0)
+      continue;
+    in_own.resize(n);
+    in_other.resize(n);
+    disagreements[id] = relativeDifference(mean(in_own), mean(in_other), kSpeedFloorMPerMin);
+  }
+  return disagreements;
 }
 
 }  // namespace dyret

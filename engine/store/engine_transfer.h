@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,13 @@ struct TransferCheck {
   int times{3};
   std::vector<TransferRow> rows;  ///< in the order walked
   int flagged{0};
+  bool stopped{false};  ///< the progress callback asked to stop before every individual was walked
 };
+
+/// Called after each individual: its row, how many are done and of how many. Returning false
+/// stops the check there (the walks done so far stay in the run).
+using TransferProgress =
+    std::function<bool(const TransferRow& row, std::size_t done, std::size_t total)>;
 
 /// Walks the front of all evaluations (or every individual) `times` in each engine with the same
 /// noise seeds. The walks are stored with the individuals as re-evaluations (their environment
@@ -36,6 +43,12 @@ struct TransferCheck {
 /// @throws ConfigError when the run is no DyRET run with a speed objective, or the build has no
 /// MuJoCo
 TransferCheck checkTransfer(RunStore& store, bool every_individual, int times, double tolerance,
-                            const std::function<void(const TransferRow&)>& progress = {});
+                            const TransferProgress& progress = {});
+
+/// What the run already knows of each individual's disagreement between the engines, walking
+/// nothing: the walks a transfer check kept (as many in each engine), else the engine_disagreement
+/// its evolution measured. Individuals with neither are absent, and so is every individual of a
+/// run that walks in no engine or has no speed objective.
+std::map<std::int64_t, double> heldDisagreements(const RunStore& store);
 
 }  // namespace dyret

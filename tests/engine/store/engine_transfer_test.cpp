@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "engine/core/error.h"
 #include "engine/eval/cross_engine.h"
 #include "engine/io/experiment_config.h"
@@ -57,10 +59,79 @@ TEST(EngineTransfer, TheFrontIsWalkedInBothEnginesAndKeptInTheRun) {
   ASSERT_EQ(again.rows.size(), check.rows.size());
   EXPECT_EQ(again.rows[0].speed_other_engine, check.rows[0].speed_other_engine);
   // Three walks: only the third of each is new.
-  checkTransfer(*store, false, 3, 0.1);
+  const TransferCheck three = checkTransfer(*store, false, 3, 0.1);
   EXPECT_EQ(reevaluations(), int(6 * front));
   // Every individual, on request.
-  EXPECT_EQ(checkTransfer(*store, true, 1, 0.1).rows.size(), 4U);
+  const TransferCheck every = checkTransfer(*store, true, 1, 0.1);
+  EXPECT_EQ(every.rows.size(), 4U);
+  EXPECT_FALSE(every.stopped);
+
+  // What the plot colours by, read back without walking: the most walks held in both engines.
+  const auto held = heldDisagreements(*store);
+  EXPECT_EQ(held.size(), 4U);
+  for (const TransferRow& row : three.rows)
+    EXPECT_EQ(held.at(row.individual), row.disagreement) << row.individual;
+  for (const TransferRow& row : every.rows) {
+    const bool on_front = std::any_of(three.rows.begin(), three.rows.end(), [&](const auto& r) {
+      return r.individual == row.individual;
+    });
+    if (!on_front) {
+      EXPECT_EQ(held.at(row.individual), row.disagreement) << row.individual;
+    }
+  }
+  EXPECT_EQ(reevaluations(), int(6 * front + 2 * (4 - front)));
+}
+
+TEST(EngineTransfer, TheProgressCanStopTheCheckAndWhatWasWalkedStays) {
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
+    GTEST_SKIP() << "no MuJoCo in this build";
+  const auto dir = test::scratchDir("engine-transfer-stop");
+  const std::string text =
+      "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 1\n"
+      "physics: mujoco\n";
+  {
+    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
+    session->run->run();
+  }
+  const auto store = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
+  EXPECT_TRUE(heldDisagreements(*store).empty());
+  std::vector<std::size_t> seen;
+  const TransferCheck check = checkTransfer(
+      *store, true, 1, 0.1, [&](const TransferRow&, std::size_t done, std::size_t total) {
+        seen.push_back(done);
+        EXPECT_EQ(total, 4U);
+        return done < 2;
+      });
+  EXPECT_EQ(seen, (std::vector<std::size_t>{1, 2}));
+  EXPECT_TRUE(check.stopped);
+  ASSERT_EQ(check.rows.size(), 2U);
+  const auto held = heldDisagreements(*store);
+  ASSERT_EQ(held.size(), 2U);
+  EXPECT_EQ(held.at(check.rows[1].individual), check.rows[1].disagreement);
+}
+
+TEST(EngineTransfer, AnEvolutionThatWalksInBothEnginesHoldsEachIndividualsDisagreement) {
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
+    GTEST_SKIP() << "no MuJoCo in this build";
+  const auto dir = test::scratchDir("engine-transfer-objective");
+  const std::string text =
+      "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 1\n"
+      "objectives: [speed, engine_disagreement]\n";
+  {
+    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
+    session->run->run();
+  }
+  const auto store = RunStore::open(dir / "r.db", RunAccess::kRead);
+  const auto held = heldDisagreements(*store);
+  std::size_t measured = 0;
+  for (const StoredEvaluation& e : store->evaluations()) {
+    if (e.told() && e.measurements.count("engine_disagreement") > 0) {
+      ++measured;
+      EXPECT_EQ(held.at(e.individual_id), e.objectives.at(1));
+    }
+  }
+  EXPECT_GT(measured, 0U);  // an invalid gait walks in neither engine
+  EXPECT_EQ(held.size(), measured);
 }
 
 TEST(EngineTransfer, ATestProblemsRunIsRefused) {
@@ -75,6 +146,7 @@ TEST(EngineTransfer, ATestProblemsRunIsRefused) {
   }
   const auto store = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
   EXPECT_THROW(checkTransfer(*store, false, 1, 0.1), ConfigError);
+  EXPECT_TRUE(heldDisagreements(*store).empty());
 }
 
 }  // namespace
