@@ -20,6 +20,7 @@ add_library(dyret_widgets STATIC
   orbit_camera.cpp
   robot_summary_widget.cpp
   robot_view.cpp
+  shaded_points.cpp
   spline_editor.cpp
   supervisor_panel.cpp
   terrain_features_plot.cpp
@@ -29,6 +30,7 @@ dyret_configure_target(dyret_widgets)
 set_target_properties(dyret_widgets PROPERTIES AUTOMOC ON)
 # Qwt 6.1's headers are not valid C++20 (a template-id destructor): the files that include
 # them are compiled as C++17.
-set_source_files_properties(pareto_plot.cpp terrain_features_plot.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+set_source_files_properties(pareto_plot.cpp shaded_points.cpp terrain_features_plot.cpp
+                            PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_link_libraries(dyret_widgets PUBLIC dyret::engine Qt5::Widgets Qt5::OpenGL Qt5::Svg OpenGL::GL
                       PRIVATE Qwt::Qwt)

@@ -6,6 +6,7 @@
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
 #include <qwt_plot_renderer.h>
+#include <qwt_scale_widget.h>
 #include <qwt_symbol.h>
 
 #include <QComboBox>
@@ -18,6 +19,10 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
+
+#include "widgets/shaded_points.h"
 
 namespace dyret {
 
@@ -39,6 +44,11 @@ struct ParetoPlot::Impl {
   QComboBox* x_axis{nullptr};
   QComboBox* y_axis{nullptr};
   QWidget* axes_label{nullptr};
+  ShadedPoints* shaded{nullptr};
+  QComboBox* colour_by{nullptr};
+  QWidget* colour_label{nullptr};
+  PointColour point_colour{PointColour::kGeneration};
+  std::map<std::int64_t, double> disagreement;  ///< of report.disagreement, by individual
   PlotData report;
   int kx{0};
   int ky{1};
@@ -61,6 +71,33 @@ struct ParetoPlot::Impl {
         return &f;
     }
     return nullptr;
+  }
+
+  std::optional<double> disagreementOf(std::int64_t id) const {
+    const auto found = disagreement.find(id);
+    return found == disagreement.end() ? std::nullopt : std::optional<double>(found->second);
+  }
+
+  bool coloursByDisagreement() const {
+    return point_colour == PointColour::kEngineDisagreement && !disagreement.empty();
+  }
+
+  /// Disagreement colours replace the population's generation colour, with a bar to read them.
+  void redrawShades(const std::function<double(const PlotPoint&, int)>& value) {
+    const bool shown = coloursByDisagreement();
+    QVector<ShadedPoints::Point> points;
+    if (shown) {
+      for (const auto& e : report.evaluations) {
+        if (const auto d = disagreementOf(e.id))
+          points.push_back({QPointF(value(e, kx), value(e, ky)), 100.0 * *d});
+      }
+    }
+    shaded->setPoints(points);
+    shaded->setVisible(shown);
+    population->setVisible(!shown);
+    population->setItemAttribute(QwtPlotItem::Legend, !shown);
+    front_plot->updateLegend(population);  // Qwt only tells the legend of items still on it
+    front_plot->enableAxis(QwtPlot::yRight, shown);
   }
 
   void redraw() {
@@ -86,6 +123,7 @@ struct ParetoPlot::Impl {
     }
     unfollowable->setSamples(flagged_points);
     selected->setSamples(selected_points);
+    redrawShades(value);
     empty_hint->setVisible(report.evaluations.empty());
     for (const auto& [evaluations, hv] : report.hypervolume) {
       hv_points.push_back({evaluations, hv});
@@ -166,6 +204,15 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   axes->addWidget(d.x_axis);
   axes->addWidget(d.y_axis);
   axes->addStretch(1);
+  d.colour_label = new QLabel(tr("Colour:"), this);
+  d.colour_by = new QComboBox(this);
+  d.colour_by->setObjectName("colour_by");
+  d.colour_by->addItem(tr("generation"));
+  d.colour_by->addItem(tr("engine disagreement"));
+  d.colour_by->setToolTip(tr("Colour the points by how far apart the two physics engines walked "
+                             "them (from a transfer check, or the engine_disagreement objective)"));
+  axes->addWidget(d.colour_label);
+  axes->addWidget(d.colour_by);
   left->addLayout(axes);
   d.front_plot = new QwtPlot(this);
   QwtText front_title(tr("Evaluations and front"));
@@ -190,6 +237,18 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   d.selected->setSymbol(new QwtSymbol(QwtSymbol::Star2, QBrush(Qt::black), QPen(Qt::black, 1),
                                       QSize(17, 17)));
   d.selected->attach(d.front_plot);
+  // Disagreement in percent: green where the engines agree, yellow at transfer's default 10 %
+  // tolerance, red from 50 % (a gait that walks in one engine and falls in the other is 100 %).
+  d.shaded = new ShadedPoints(tr("engine disagreement"), QwtInterval(0.0, 50.0), 9);
+  d.shaded->attach(d.front_plot);
+  d.shaded->setVisible(false);
+  QwtScaleWidget* colour_bar = d.front_plot->axisWidget(QwtPlot::yRight);
+  colour_bar->setColorBarEnabled(true);
+  colour_bar->setColorBarWidth(12);
+  colour_bar->setColorMap(d.shaded->range(), d.shaded->newColourMap());
+  d.front_plot->setAxisScale(QwtPlot::yRight, 0.0, 50.0);
+  d.front_plot->setAxisTitle(QwtPlot::yRight, tr("engine disagreement (%)"));
+  d.front_plot->enableAxis(QwtPlot::yRight, false);
   d.empty_hint = new QLabel(tr("No run shown: Evolution › New run…, or File › Open run…"),
                             d.front_plot->canvas());
   d.empty_hint->setObjectName("empty_hint");
@@ -250,6 +309,11 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   connect(d.x_axis, qOverload<int>(&QComboBox::activated), this, axes_changed);
   connect(d.gene, qOverload<int>(&QComboBox::activated), this, [this] { impl_->redraw(); });
   connect(d.y_axis, qOverload<int>(&QComboBox::activated), this, axes_changed);
+  connect(d.colour_by, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    setPointColour(index == 1 ? PointColour::kEngineDisagreement : PointColour::kGeneration);
+  });
+  d.colour_label->setVisible(false);
+  d.colour_by->setVisible(false);
 }
 
 ParetoPlot::~ParetoPlot() = default;
@@ -271,6 +335,11 @@ void ParetoPlot::showData(const PlotData& report) {
     }
   }
   d.report = report;
+  d.disagreement.clear();
+  for (const PlotDisagreement& known : report.disagreement)
+    d.disagreement[known.id] = known.disagreement;
+  d.colour_label->setVisible(!d.disagreement.empty());
+  d.colour_by->setVisible(!d.disagreement.empty());
   if (objectives_changed) {
     d.x_axis->clear();
     d.y_axis->clear();
@@ -313,6 +382,31 @@ QString ParetoPlot::geneAxisTitle() const {
 
 QString ParetoPlot::populationTitle() const {
   return impl_->population->title().text();
+}
+
+void ParetoPlot::setPointColour(PointColour colour) {
+  impl_->point_colour = colour;
+  impl_->colour_by->setCurrentIndex(colour == PointColour::kEngineDisagreement ? 1 : 0);
+  impl_->redraw();
+}
+
+ParetoPlot::PointColour ParetoPlot::pointColour() const {
+  return impl_->point_colour;
+}
+
+bool ParetoPlot::canColourByDisagreement() const {
+  return !impl_->disagreement.empty();
+}
+
+std::size_t ParetoPlot::shadedCount() const {
+  return impl_->shaded->isVisible() ? std::size_t(impl_->shaded->points().size()) : 0;
+}
+
+std::optional<QColor> ParetoPlot::shadeOf(std::int64_t id) const {
+  const auto d = impl_->disagreementOf(id);
+  if (!impl_->coloursByDisagreement() || !d)
+    return std::nullopt;
+  return impl_->shaded->colourOf(100.0 * *d);
 }
 
 bool ParetoPlot::showsEmptyHint() const {
@@ -371,6 +465,9 @@ bool ParetoPlot::eventFilter(QObject* watched, QEvent* event) {
               text += QString("\n%1: %2")
                           .arg(QString::fromStdString(impl_->report.objective_names[k]))
                           .arg(e.values[k], 0, 'f', 4);
+            }
+            if (const auto d = impl_->disagreementOf(e.id)) {
+              text += tr("\nengine disagreement: %1 %").arg(100.0 * *d, 0, 'f', 1);
             }
             if (const PlotFlag* flag = impl_->flagOf(e.id)) {
               text += tr("\nThe robot cannot follow it: %1")

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QColor>
 #include <QStringList>
 #include <QWidget>
 #include <memory>
@@ -12,11 +13,16 @@ namespace dyret {
 /// The live Pareto plot of a run (Qwt, hidden behind a pimpl): every evaluation as a faint point,
 /// the last population coloured by its generation, the front of all evaluations highlighted; a
 /// choice of axes when there are three objectives; hovering shows an individual's values,
-/// clicking selects it. Also a hypervolume-over-evaluations curve.
+/// clicking selects it. Where the run knows how far apart the physics engines walked its
+/// individuals, the points can be coloured by that disagreement instead, with a colour bar.
+/// Also a hypervolume-over-evaluations curve.
 class ParetoPlot : public QWidget {
   Q_OBJECT
 
  public:
+  /// What the colour of a point tells.
+  enum class PointColour { kGeneration, kEngineDisagreement };
+
   explicit ParetoPlot(QWidget* parent = nullptr);
   ~ParetoPlot() override;
 
@@ -38,6 +44,13 @@ class ParetoPlot : public QWidget {
   QString axisTitle(bool x) const;
   QString geneAxisTitle() const;
   QString populationTitle() const;
+  /// Colours by disagreement only once the run holds some (the choice is offered then).
+  void setPointColour(PointColour colour);
+  PointColour pointColour() const;
+  bool canColourByDisagreement() const;
+  /// Points coloured by their disagreement, and the colour of one (nullopt: not coloured by it).
+  std::size_t shadedCount() const;
+  std::optional<QColor> shadeOf(std::int64_t id) const;
   /// The "No run shown" hint over empty axes.
   bool showsEmptyHint() const;
   /// Saves the plots as PNG or SVG (by the extension): the front at `path`, the hypervolume and

@@ -22,6 +22,15 @@ struct PlotFlag {
   std::string reason;
 };
 
+/// How far apart the two physics engines walked an individual (relative speed difference).
+struct PlotDisagreement {
+  std::int64_t id{0};
+  double disagreement{0.0};
+  bool operator==(const PlotDisagreement& other) const {
+    return id == other.id && disagreement == other.disagreement;
+  }
+};
+
 struct PlotData {
   std::vector<std::string> objective_names;
   std::vector<std::string> objective_titles;  ///< with units, for the axes
@@ -37,6 +46,8 @@ struct PlotData {
   std::vector<bool> genes_in_units;
   /// Front points the robot cannot follow.
   std::vector<PlotFlag> unfollowable;
+  /// Individuals the run knows the engines' disagreement of (a transfer check or the objective).
+  std::vector<PlotDisagreement> disagreement;
   int last_generation{0};  ///< 0-based as stored; shown from 1 (generation 1 is the first)
   int generations_done{0};
   int generations_planned{0};

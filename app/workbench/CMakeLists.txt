@@ -35,6 +35,8 @@ add_library(dyret_workbench_app STATIC
   terrain_dock.h
   terrain_worker.cpp
   terrain_worker.h
+  transfer_worker.cpp
+  transfer_worker.h
 )
 dyret_configure_target(dyret_workbench_app)
 set_target_properties(dyret_workbench_app PROPERTIES AUTOMOC ON)

@@ -12,13 +12,23 @@
 #include "app/workbench/metatypes.h"
 #include "app/workbench/new_run_dialog.h"
 #include "app/workbench/run_reader.h"
+#include "app/workbench/transfer_worker.h"
 #include "engine/core/error.h"
 #include "engine/core/text_file.h"
+#include "engine/sim/physics_engine.h"
 #include "engine/store/individual_export.h"
 #include "engine/store/run_session.h"
 #include "widgets/pareto_plot.h"
 
 namespace dyret {
+
+namespace {
+
+/// Check transfer flags a gait whose speeds in the two engines are further apart than this (as
+/// `dyret-cli transfer`'s default).
+constexpr double kTransferTolerance = 0.1;
+
+}  // namespace
 
 EvolutionDock::EvolutionDock(QWidget* parent)
     : QWidget(parent),
@@ -26,12 +36,15 @@ EvolutionDock::EvolutionDock(QWidget* parent)
       pause_(new QPushButton(tr("Pause"), this)),
       resume_(new QPushButton(tr("Resume"), this)),
       stop_(new QPushButton(tr("Stop"), this)),
+      check_(new QPushButton(tr("Check transfer"), this)),
       progress_(new QProgressBar(this)),
       status_(new QLabel(tr("No run"), this)),
       plot_(new ParetoPlot(this)),
       worker_(new EvolutionWorker),
-      reader_(new RunReader) {
+      reader_(new RunReader),
+      transfer_(new TransferWorker) {
   start_->setObjectName("new_run");
+  check_->setObjectName("check_transfer");
   resume_->setObjectName("resume_run");
   registerWorkbenchMetaTypes();
   auto* layout = new QVBoxLayout(this);
@@ -41,6 +54,7 @@ EvolutionDock::EvolutionDock(QWidget* parent)
   controls->addWidget(pause_);
   controls->addWidget(resume_);
   controls->addWidget(stop_);
+  controls->addWidget(check_);
   // One row for the run's controls and progress: the plots get the height.
   controls->addWidget(progress_, 1);
   layout->addLayout(controls);
@@ -57,6 +71,9 @@ EvolutionDock::EvolutionDock(QWidget* parent)
   reader_->moveToThread(&reader_thread_);
   connect(&reader_thread_, &QThread::finished, reader_, &QObject::deleteLater);
   reader_thread_.start();
+  transfer_->moveToThread(&transfer_thread_);
+  connect(&transfer_thread_, &QThread::finished, transfer_, &QObject::deleteLater);
+  transfer_thread_.start();
   connect(reader_, &RunReader::loaded, this, &EvolutionDock::showLoaded);
   connect(reader_, &RunReader::failed, this, [this](const QString& path, const QString& text) {
     if (path == run_path_) {
@@ -114,16 +131,52 @@ EvolutionDock::EvolutionDock(QWidget* parent)
     }
   });
   connect(plot_, &ParetoPlot::individualSelected, this, &EvolutionDock::selectIndividual);
+  connect(check_, &QPushButton::clicked, this, [this] {
+    if (checking_)
+      transfer_->requestStop();
+    else
+      checkTransfer();
+  });
+  connect(transfer_, &TransferWorker::progress, this,
+          [this](int done, int total, qint64 individual, double disagreement) {
+            progress_->setRange(0, total);
+            progress_->setValue(done);
+            progress_->setFormat(tr("transfer %v/%m"));
+            status_->setText(tr("Transfer check: individual %1 walks %2 % apart in the engines")
+                                 .arg(individual)
+                                 .arg(100.0 * disagreement, 0, 'f', 1));
+            refresh();  // its colour on the plot at once
+          });
+  connect(transfer_, &TransferWorker::finished, this,
+          [this](const QString& path, int checked, int flagged, bool stopped) {
+            setChecking(false);
+            plot_->setPointColour(ParetoPlot::PointColour::kEngineDisagreement);
+            refresh();
+            emit message(tr("%1: %2 of %3 front gaits flagged, their speeds more than %4 % apart "
+                            "in the two engines%5")
+                             .arg(QFileInfo(path).fileName())
+                             .arg(flagged)
+                             .arg(checked)
+                             .arg(100 * kTransferTolerance)
+                             .arg(stopped ? tr(" (stopped: the rest not walked)") : QString()));
+          });
+  connect(transfer_, &TransferWorker::failed, this, [this](const QString& text) {
+    setChecking(false);
+    emit message(text);
+  });
   refresh_timer_.setInterval(1000);
   connect(&refresh_timer_, &QTimer::timeout, this, &EvolutionDock::refresh);
 }
 
 EvolutionDock::~EvolutionDock() {
   worker_->requestStop();
+  transfer_->requestStop();
   thread_.quit();
   reader_thread_.quit();
+  transfer_thread_.quit();
   thread_.wait();
   reader_thread_.wait();
+  transfer_thread_.wait();
 }
 
 void EvolutionDock::showNewRunForm() {
@@ -137,20 +190,48 @@ void EvolutionDock::showNewRunForm() {
 
 void EvolutionDock::setRobotRunActive(bool active) {
   robot_run_active_ = active;
-  start_->setEnabled(!running_ && !active);
+  start_->setEnabled(!running_ && !checking_ && !active);
   start_->setToolTip(active ? tr("A robot run is writing its run file") : QString());
   resume_->setEnabled(resumable());
 }
 
 void EvolutionDock::setRunning(bool running) {
   running_ = running;
-  start_->setEnabled(!running && !robot_run_active_);
+  start_->setEnabled(!running && !checking_ && !robot_run_active_);
   pause_->setEnabled(running);
   stop_->setEnabled(running);
   resume_->setEnabled(resumable());
+  setChecking(checking_);
   if (running) {
     evaluations_at_start_ = -1;
   }
+}
+
+void EvolutionDock::setChecking(bool checking) {
+  checking_ = checking;
+  start_->setEnabled(!running_ && !checking && !robot_run_active_);
+  resume_->setEnabled(resumable());
+  check_->setText(checking ? tr("Stop check") : tr("Check transfer"));
+  const bool can_walk = physicsEngineBuilt(PhysicsEngine::kMujoco);
+  check_->setEnabled(checking || (!running_ && !run_path_.isEmpty() && shown_walks_ && can_walk));
+  check_->setToolTip(
+      !can_walk ? tr("This build has no MuJoCo: the check walks each gait in both engines")
+                : tr("Walk the front in both physics engines with the same seeds (3 walks each) "
+                     "and colour the plot by how far apart they walked; the walks are kept in "
+                     "the run file"));
+}
+
+void EvolutionDock::checkTransfer(int times) {
+  if (checking_ || running_ || run_path_.isEmpty())
+    return;
+  setChecking(true);
+  transfer_->prepareCheck();
+  QMetaObject::invokeMethod(
+      transfer_, [worker = transfer_, path = run_path_, times] {
+        worker->check(path, times, kTransferTolerance);
+      },
+      Qt::QueuedConnection);
+  emit message(tr("Checking transfer: %1's front in both physics engines").arg(run_path_));
 }
 
 void EvolutionDock::startRun(const QString& config_path, const QString& run_path) {
@@ -172,6 +253,7 @@ void EvolutionDock::startRunFromText(const QString& config_text, const QString& 
   shown_evaluations_ = -1;
   shown_finished_ = false;
   shown_writer_.clear();
+  shown_walks_ = false;
   ended_here_ = false;
   setRunning(true);
   worker_->prepareRun();
@@ -188,7 +270,7 @@ void EvolutionDock::startRunFromText(const QString& config_text, const QString& 
 
 bool EvolutionDock::resumable() const {
   // Not a finished run, and not one another process writes (that one is shown read-only).
-  return !running_ && !robot_run_active_ && !ended_here_ && !run_path_.isEmpty() &&
+  return !running_ && !checking_ && !robot_run_active_ && !ended_here_ && !run_path_.isEmpty() &&
          !shown_finished_ && shown_writer_.isEmpty();
 }
 
@@ -197,6 +279,7 @@ void EvolutionDock::openRun(const QString& path) {
   shown_evaluations_ = -1;
   shown_finished_ = false;
   shown_writer_.clear();
+  shown_walks_ = false;
   ended_here_ = false;
   setRunning(false);
   refresh();
@@ -219,15 +302,19 @@ void EvolutionDock::showLoaded(const QString& path, const PlotData& plot_data,
     return;  // a read of the run shown before
   }
   // Redrawing the plots is the costly part on this thread: only when the file changed.
-  if (summary.evaluations != shown_evaluations_ || summary.generations_done != shown_generations_) {
+  if (summary.evaluations != shown_evaluations_ || summary.generations_done != shown_generations_ ||
+      plot_data.disagreement != shown_disagreement_) {
     plot_->showData(plot_data);
     shown_evaluations_ = summary.evaluations;
     shown_generations_ = summary.generations_done;
+    shown_disagreement_ = plot_data.disagreement;
   }
   shown_finished_ = summary.finished;
   shown_writer_ = summary.writer;
+  shown_walks_ = summary.walks;
   resume_->setEnabled(resumable());
-  if (!running_) {
+  setChecking(checking_);
+  if (!running_ && !checking_) {
     // A run read from its file: the bar shows its generations, full when it is finished.
     progress_->setRange(0, std::max(1, summary.generations_planned));
     progress_->setValue(summary.finished ? progress_->maximum()

@@ -10,6 +10,7 @@
 #include "engine/gait/gait_params.h"
 #include "engine/io/gait_file.h"
 #include "engine/model/morphology.h"
+#include "widgets/plot_data.h"
 
 class QLabel;
 class QProgressBar;
@@ -20,13 +21,15 @@ namespace dyret {
 class EvolutionWorker;
 class ParetoPlot;
 class RunReader;
-struct PlotData;
+class TransferWorker;
 struct RunFileSummary;
 
 /// Evolution in the workbench: start a run from a preset or a config file (through the new-run
 /// form), pause, resume, stop; progress, evaluations per second and ETA; the live Pareto and
 /// hypervolume plots of the run file, re-read every second on a reader thread (so a run the CLI
-/// is writing can be watched too, and the UI thread never waits for the file).
+/// is writing can be watched too, and the UI thread never waits for the file). Check transfer
+/// walks the shown run's front in both physics engines on a thread of its own and colours the
+/// plot by how far apart they walked.
 class EvolutionDock : public QWidget {
   Q_OBJECT
 
@@ -56,6 +59,10 @@ class EvolutionDock : public QWidget {
   }
   /// Asks the reader thread to re-read the run file; the plots update when it is read.
   void refresh();
+  /// Walks the shown run's front in both physics engines (as `dyret-cli transfer`), `times`
+  /// walks each; Check transfer does it with 3. The walks are kept in the run file.
+  void checkTransfer(int times = 3);
+  bool checkingTransfer() const { return checking_; }
   /// How many reads of the run file have reached the plots (tests wait on it).
 
  signals:
@@ -70,12 +77,14 @@ class EvolutionDock : public QWidget {
   void selectIndividual(qint64 id);
   void showLoaded(const QString& path, const PlotData& data, const RunFileSummary& summary);
   void setRunning(bool running);
+  void setChecking(bool checking);
   bool resumable() const;
 
   QPushButton* start_;
   QPushButton* pause_;
   QPushButton* resume_;
   QPushButton* stop_;
+  QPushButton* check_;
   QProgressBar* progress_;
   QLabel* status_;
   ParetoPlot* plot_;
@@ -84,9 +93,14 @@ class EvolutionDock : public QWidget {
   EvolutionWorker* worker_;
   QThread reader_thread_;
   RunReader* reader_;
+  QThread transfer_thread_;
+  TransferWorker* transfer_;
+  bool checking_{false};
+  bool shown_walks_{false};  ///< the shown run is a DyRET run, which a transfer check can walk
   bool refresh_again_{false};
   qint64 shown_evaluations_{-1};
   int shown_generations_{-1};
+  std::vector<PlotDisagreement> shown_disagreement_;
   QString run_path_;
   bool running_{false};
   bool robot_run_active_{false};

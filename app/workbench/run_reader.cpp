@@ -4,6 +4,7 @@
 
 #include "engine/core/error.h"
 #include "engine/kinematics/gait_analysis.h"
+#include "engine/store/engine_transfer.h"
 #include "engine/store/run_report_builder.h"
 #include "engine/store/run_session.h"
 #include "engine/store/run_store.h"
@@ -31,6 +32,7 @@ void RunReader::read(const QString& path) {
     summary.generations_planned = report.generations_planned;
     summary.final_hypervolume = report.final_hypervolume;
     summary.finished = report.finished;
+    summary.walks = report.problem == "dyret";
     if (const auto writer = store->writer();
         writer && !writer->stale && writer->process != currentProcess()) {
       summary.writer = tr("pid %1 on %2")
@@ -61,6 +63,8 @@ void RunReader::read(const QString& path) {
           data.unfollowable.push_back({ind.id, reason});
         }
       }
+      for (const auto& [id, disagreement] : heldDisagreements(*store))
+        data.disagreement.push_back({id, disagreement});
     } else {
       data = plotDataFromReport(report);
     }

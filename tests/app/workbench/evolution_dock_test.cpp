@@ -1,7 +1,9 @@
 // The evolution dock with run files written elsewhere: Resume only for a run that nobody writes
 // and that is not finished; a run another process writes is shown read-only, naming the writer.
+// Check transfer walks a DyRET run's front in both engines and colours the plot by it.
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QtTest>
 
 #include <atomic>
@@ -9,7 +11,11 @@
 
 #include "app/workbench/evolution_dock.h"
 #include "engine/io/experiment_config.h"
+#include "engine/sim/physics_engine.h"
+#include "engine/store/engine_transfer.h"
+#include "engine/store/run_report_builder.h"
 #include "engine/store/run_session.h"
+#include "widgets/pareto_plot.h"
 #include "tests/support/run_file_edit.h"
 #include "tests/support/test_paths.h"
 
@@ -97,6 +103,57 @@ class EvolutionDockTest : public QObject {
     dyret::test::editRunFile(dir / "bad.db", "UPDATE evaluations SET objectives = '[1, 2]' WHERE id = 1");
     dock.refresh();
     QTRY_VERIFY_WITH_TIMEOUT(status(dock).contains("bad.db: 5 evaluations"), 5000);
+  }
+
+  void checkTransferColoursTheFrontByTheEnginesDisagreement() {
+    if (!dyret::physicsEngineBuilt(dyret::PhysicsEngine::kMujoco))
+      QSKIP("no MuJoCo in this build");
+    const auto dir = dyret::test::scratchDir("dock-transfer");
+    const std::string text =
+        "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\n"
+        "generations: 1\nphysics: mujoco\n";
+    {
+      auto session =
+          dyret::startRun(dir / "walks.db", dyret::parseExperimentConfig(text, "t"), text, true);
+      session->run->run();
+    }
+    const QString zdt = makeRun(dir / "zdt.db", true);
+    const QString walks = QString::fromStdString((dir / "walks.db").string());
+
+    dyret::EvolutionDock dock;
+    dock.show();
+    QPushButton* check = dock.findChild<QPushButton*>("check_transfer");
+    QVERIFY(check != nullptr);
+    dock.openRun(zdt);  // a test problem walks in no engine
+    QTRY_VERIFY_WITH_TIMEOUT(status(dock).contains("zdt.db: 30 evaluations"), 5000);
+    QVERIFY(!check->isEnabled());
+
+    dock.openRun(walks);
+    QTRY_VERIFY_WITH_TIMEOUT(status(dock).contains("walks.db: 4 evaluations"), 5000);
+    QVERIFY(check->isEnabled());
+    QVERIFY(!dock.plot()->canColourByDisagreement());
+    QSignalSpy messages(&dock, &dyret::EvolutionDock::message);
+    dock.checkTransfer(1);
+    QVERIFY(dock.checkingTransfer());
+    QCOMPARE(check->text(), QString("Stop check"));
+    QVERIFY(!button(dock, "New run...")->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(!dock.checkingTransfer(), 60000);
+    QCOMPARE(check->text(), QString("Check transfer"));
+
+    // What the run file now holds is what the plot shows.
+    const auto store = dyret::RunStore::open(dir / "walks.db", dyret::RunAccess::kRead);
+    const std::size_t front = dyret::buildRunReport(*store).front.size();
+    const auto held = dyret::heldDisagreements(*store);
+    QCOMPARE(held.size(), front);
+    QTRY_COMPARE_WITH_TIMEOUT(dock.plot()->shadedCount(), front, 5000);
+    QCOMPARE(dock.plot()->pointColour(), dyret::ParetoPlot::PointColour::kEngineDisagreement);
+    for (const auto& [id, disagreement] : held)
+      QVERIFY(dock.plot()->shadeOf(id).has_value());
+    int flagged = 0;
+    for (const auto& [id, disagreement] : held)
+      flagged += disagreement > 0.1;
+    QVERIFY(messages.last().at(0).toString().contains(
+        QString("%1 of %2 front gaits flagged").arg(flagged).arg(front)));
   }
 };
 
