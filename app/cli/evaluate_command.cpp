@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
+#include "engine/core/text_file.h"
 #include "engine/eval/cross_engine.h"
 #include "engine/eval/evaluation.h"
 #include "engine/eval/physics_factory.h"
@@ -77,6 +79,7 @@ void registerEvaluateCommand(CLI::App& app) {
     bool deterministic = false;
     bool sense_terrain = false;
     std::string physics = "bullet";
+    std::string servo_drive = "motor";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -110,6 +113,9 @@ void registerEvaluateCommand(CLI::App& app) {
   cmd->add_option("--physics", o->physics,
                   "physics engine: bullet (the default), mujoco, or both (each engine's walk and "
                   "how far they disagree)");
+  cmd->add_option("--servo-drive", o->servo_drive,
+                  "how Bullet drives the servos: motor (a solver row each, the default) or torque "
+                  "(the motor's torque as a joint torque: no solver rows, faster)");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_flag("--deterministic", o->deterministic,
                 "no evaluation noise (friction, start pose, servo position; the IMU's noise "
@@ -156,6 +162,12 @@ void registerEvaluateCommand(CLI::App& app) {
     environment.terrain_seed = static_cast<std::uint64_t>(o->terrain_seed);
     environment.sim.time_step_s = o->time_step_s;
     environment.sim.physics = physics;
+    const auto& drive = *findField(simFields(), "servo_drive");
+    if (std::find(drive.choices.begin(), drive.choices.end(), o->servo_drive) ==
+        drive.choices.end()) {
+      throw ConfigError("--servo-drive: '" + excerpt(o->servo_drive) + "' is not motor or torque");
+    }
+    drive.setChoice(environment.sim, o->servo_drive);
     environment.strict_reachability = o->strict_reach;
     environment.noise.enabled = !o->deterministic;
     environment.sense_terrain = o->sense_terrain;

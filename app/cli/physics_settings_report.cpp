@@ -70,6 +70,8 @@ nlohmann::ordered_json physicsSettingsJson(const PhysicsSettingsComparison& tabl
          {"solver_iterations", row.setting.solver_iterations},
          {"solver_residual_threshold", row.setting.solver_residual_threshold},
          {"solver_warm_start", row.setting.solver_warm_start},
+         {"servo_drive",
+          row.setting.servo_drive == ServoDrive::kJointTorque ? "torque" : "motor"},
          {"steps_per_s", row.steps_per_s},
          {"real_time_factors", row.real_time_factors},
          {"speedup_median", row.speedup_median},

@@ -13,24 +13,31 @@ void PhysicsSetting::applyTo(SimConfig& sim) const {
   sim.solver_iterations = solver_iterations;
   sim.solver_residual_threshold = solver_residual_threshold;
   sim.solver_warm_start = solver_warm_start;
+  sim.servo_drive = servo_drive;
 }
 
 std::vector<PhysicsSetting> candidatePhysicsSettings() {
   const SimConfig today;
+  constexpr ServoDrive kMotor = ServoDrive::kSolverMotor;
+  constexpr ServoDrive kTorque = ServoDrive::kJointTorque;
   return {
       {"default", today.time_step_s, today.solver_iterations, today.solver_residual_threshold,
-       today.solver_warm_start},
-      {"5 iterations", 1.0 / 250.0, 5, 0.0, false},
-      {"early stop 1e-5", 1.0 / 250.0, 10, 1e-5, false},
-      {"early stop 1e-5, warm start", 1.0 / 250.0, 10, 1e-5, true},
-      {"1/200 s", 1.0 / 200.0, 10, 0.0, false},
-      {"1/500 s, 5 iterations", 1.0 / 500.0, 5, 0.0, false},
-      {"1/500 s", 1.0 / 500.0, 10, 0.0, false},
+       today.solver_warm_start, today.servo_drive},
+      {"5 iterations", 1.0 / 250.0, 5, 0.0, false, kMotor},
+      {"early stop 1e-5", 1.0 / 250.0, 10, 1e-5, false, kMotor},
+      {"early stop 1e-5, warm start", 1.0 / 250.0, 10, 1e-5, true, kMotor},
+      {"1/200 s", 1.0 / 200.0, 10, 0.0, false, kMotor},
+      {"1/500 s, 5 iterations", 1.0 / 500.0, 5, 0.0, false, kMotor},
+      {"1/500 s", 1.0 / 500.0, 10, 0.0, false, kMotor},
+      {"servo torques", 1.0 / 250.0, 10, 0.0, false, kTorque},
+      {"servo torques, 5 iterations", 1.0 / 250.0, 5, 0.0, false, kTorque},
+      {"servo torques, early stop 1e-5", 1.0 / 250.0, 10, 1e-5, false, kTorque},
+      {"servo torques, 1/300 s", 1.0 / 300.0, 10, 0.0, false, kTorque},
   };
 }
 
 PhysicsSetting referencePhysicsSetting() {
-  return {"reference", 1.0 / 1000.0, 50, 0.0, false};
+  return {"reference", 1.0 / 1000.0, 50, 0.0, false, ServoDrive::kSolverMotor};
 }
 
 namespace {

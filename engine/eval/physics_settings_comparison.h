@@ -18,13 +18,16 @@ struct PhysicsSetting {
   int solver_iterations{10};
   double solver_residual_threshold{0.0};
   bool solver_warm_start{false};
+  ServoDrive servo_drive{ServoDrive::kSolverMotor};
 
   void applyTo(SimConfig& sim) const;
 };
 
 /// The settings `bench --physics-settings` measures: today's default first, then candidates.
 std::vector<PhysicsSetting> candidatePhysicsSettings();
-/// The reference the settings are judged against: 1/1000 s, 50 iterations.
+/// The reference the settings are judged against: 1/1000 s, 50 iterations, the servos as solver
+/// motors (at that step both drives are the same motor: the reference is the physics, not a
+/// drive's).
 PhysicsSetting referencePhysicsSetting();
 
 /// A setting's speed and its distance from the reference on every cell.

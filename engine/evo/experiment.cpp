@@ -15,6 +15,7 @@ EvaluationEnvironment environmentOf(const ExperimentConfig& config) {
   environment.noise.enabled = !config.deterministic;
   config.robot.applyTo(environment.sim);
   environment.sim.physics = config.physics;
+  environment.sim.servo_drive = config.servo_drive;
   if (config.calibration) {
     applyCalibration(*config.calibration, environment);
   }

@@ -53,6 +53,8 @@ struct ExperimentConfig {
   bool deterministic{false};        ///< no evaluation noise (EvaluationNoise): every walk alike
   /// The physics engine every simulated evaluation steps in (config key `physics`).
   PhysicsEngine physics{PhysicsEngine::kBullet};
+  /// How Bullet drives the servos (config key `servo_drive`: motor, the default, or torque).
+  ServoDrive servo_drive{ServoDrive::kSolverMotor};
   /// Transferability as a constraint: an evaluation whose walk in the other engine is further
   /// apart than this (relative speed difference) is invalid; 1: no limit.
   double max_engine_disagreement{1.0};

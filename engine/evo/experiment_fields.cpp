@@ -56,6 +56,8 @@ const ConfigFields<ExperimentConfig>& experimentFields() {
       choiceField("physics", "Physics engine", &Experiment::physics,
                   {{PhysicsEngine::kBullet, physicsEngineName(PhysicsEngine::kBullet)},
                    {PhysicsEngine::kMujoco, physicsEngineName(PhysicsEngine::kMujoco)}}),
+      choiceField("servo_drive", "Servo drive (Bullet)", &Experiment::servo_drive,
+                  {{ServoDrive::kSolverMotor, "motor"}, {ServoDrive::kJointTorque, "torque"}}),
       numberField("max_engine_disagreement", "Most disagreement between the physics engines", "",
                   0.0, 1.0, 3, &Experiment::max_engine_disagreement),
   };

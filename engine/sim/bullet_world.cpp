@@ -88,6 +88,15 @@ struct BulletWorld::Impl {
   ServoCommands commands;
   Eigen::Vector3d base_push_n{Eigen::Vector3d::Zero()};  ///< external force on the body (world)
   bool stepped{false};
+  /// ServoDrive::kJointTorque: which servos are joint torques this control period, and the
+  /// torque each was given (engine convention).
+  std::array<std::array<bool, 3>, 4> explicit_servo{};
+  std::array<std::array<double, 3>, 4> joint_torque_nm{};
+  double mobility_due_s{0.0};
+  std::vector<btScalar> unit_torque;
+  std::vector<btScalar> acceleration;
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
   PhysicsState state;
   /// The solver's report of each step, kept so its storage is reused rather than reallocated.
   btAlignedObjectArray<btSolverAnalyticsData> analytics;
@@ -98,7 +107,36 @@ struct BulletWorld::Impl {
   void buildRobot(const Morphology& morphology, const Eigen::Isometry3d& base_pose,
                   const std::array<LegAngles, 4>& angles);
   void readState();
+  void chooseExplicitServos();
 };
+
+void BulletWorld::Impl::chooseExplicitServos() {
+  // Bullet's articulated-body pass is valid once a step has run; before it every servo is a row.
+  if (!stepped || state.time_s + 1e-9 < mobility_due_s)
+    return;
+  mobility_due_s = state.time_s + 1.0 / config.control_rate_hz;
+  const std::size_t dofs = std::size_t(6 + multibody->getNumDofs());
+  unit_torque.assign(dofs, 0);
+  acceleration.assign(dofs, 0);
+  const double dt = config.time_step_s;
+  for (int l = 0; l < 4; ++l) {
+    for (int j = 0; j < 3; ++j) {
+      const std::size_t dof = 6 + std::size_t(multibody->getLink(joint_link[l][j]).m_dofOffset);
+      unit_torque[dof] = 1;
+      multibody->calcAccelerationDeltasMultiDof(unit_torque.data(), acceleration.data(),
+                                                scratch_r, scratch_v);
+      unit_torque[dof] = 0;
+      // The joint's acceleration per N m with no contact: an upper bound (contacts lower it).
+      const double free_mobility = double(acceleration[dof]);
+      // The back-EMF damping b = k_t k_e / R, explicit over a step, changes the joint's speed
+      // by b dt mobility of it: below 1 it cannot reverse the speed (stable, no ringing). The
+      // light tibia is past that at 250 Hz (1.3 on an MX-64AT, 3.6 on an MX-106): a row.
+      const ServoModel& servo = commands.servos[std::size_t(j)];
+      const double damping = servo.stallTorqueNm() / servo.noLoadSpeedRadPerS();
+      explicit_servo[l][j] = damping * dt * free_mobility < 1.0;
+    }
+  }
+}
 
 void BulletWorld::Impl::addGroundBody(GroundBody body, const Eigen::Isometry3d& pose,
                                        const Surface& ground_surface) {
@@ -399,6 +437,8 @@ void BulletWorld::setBasePush(const Eigen::Vector3d& force_n) {
 void BulletWorld::step() {
   Impl& d = *impl_;
   const double dt = d.config.time_step_s;
+  if (d.config.servo_drive == ServoDrive::kJointTorque)
+    d.chooseExplicitServos();
   for (int l = 0; l < 4; ++l) {
     for (int j = 0; j < 3; ++j) {
       btMultiBodyJointMotor& motor = *d.motors[l * 3 + j];
@@ -421,11 +461,19 @@ void BulletWorld::step() {
       const double max_torque = driven ? std::abs(servo.torqueNm(duty, speed)) : 0.0;
       d.state.joints[l][j].duty = duty;
       d.state.joints[l][j].trajectory_rad = loop.setpoint_rad;
+      d.state.joints[l][j].max_torque_nm = max_torque;
+      if (d.explicit_servo[l][j]) {
+        // The same motor, explicit: its torque at the speed the step starts with, no row.
+        const double torque = driven ? servo.torqueNm(duty, speed) : 0.0;
+        d.joint_torque_nm[l][j] = torque;
+        d.multibody->addJointTorque(link, btScalar(torque));
+        motor.setMaxAppliedImpulse(0);  // no row
+        continue;
+      }
       motor.setMaxAppliedImpulse(btScalar(max_torque * dt));
       motor.setPositionTarget(btScalar(target), 0);
       motor.setVelocityTarget(btScalar(duty * servo.noLoadSpeedRadPerS()), 1);
       motor.setRhsClamp(btScalar(2.0 * servo.noLoadSpeedRadPerS()));
-      d.state.joints[l][j].max_torque_nm = max_torque;
     }
   }
   // Extensions creep towards their goals at the actuators' speed.
@@ -479,9 +527,13 @@ void BulletWorld::Impl::readState() {
       r.velocity_rad_per_s = joint_sign[l][j] * multibody->getJointVel(link);
       // The motors' impulse buffers exist only once the solver has run.
       // A motor with no torque allowed creates no solver row and keeps its last impulse.
-      r.torque_nm = stepped && r.max_torque_nm > 0.0
-                        ? joint_sign[l][j] * motors[l * 3 + j]->getAppliedImpulse(0) / dt
-                        : 0.0;
+      if (explicit_servo[l][j]) {
+        r.torque_nm = joint_sign[l][j] * joint_torque_nm[l][j];
+      } else {
+        r.torque_nm = stepped && r.max_torque_nm > 0.0
+                          ? joint_sign[l][j] * motors[l * 3 + j]->getAppliedImpulse(0) / dt
+                          : 0.0;
+      }
     }
     for (int k = 0; k < 2; ++k) {
       const double value_m =

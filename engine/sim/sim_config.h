@@ -7,6 +7,19 @@
 
 namespace dyret {
 
+/// How Bullet applies a servo's DC-motor torque (MuJoCo always uses its motor actuator with the
+/// back-EMF as joint damping).
+enum class ServoDrive {
+  /// A velocity motor row in the constraint solver, solved with the contacts: implicit in the
+  /// motor's back-EMF damping (the default).
+  kSolverMotor,
+  /// The motor's torque at this step's duty and speed as a joint torque, with no solver row (the
+  /// servos' rows were most of a step's cost), for each servo whose damping is stable explicit
+  /// at the step: b dt / (its joint's inertia) < 1, checked once a control period (at 250 Hz the
+  /// coxa and femur). The others (the light tibia) stay solver rows.
+  kJointTorque,
+};
+
 /// Physics and servo settings of a simulation. Plain values with in-class defaults.
 struct SimConfig {
   /// The engine that steps the world: Bullet (the default) or MuJoCo, where the build has it.
@@ -22,6 +35,7 @@ struct SimConfig {
   /// Start each step's contact and motor impulses from the last step's (Bullet's articulated
   /// warm starting, scaled by its default factor 0.85).
   bool solver_warm_start{false};
+  ServoDrive servo_drive{ServoDrive::kSolverMotor};
   /// Rate of new foot targets from the gait controller, as on the robot (Hz).
   double control_rate_hz{50.0};
   /// The Dynamixel's position P gain (control table 84) as the robot's hardware node writes it:

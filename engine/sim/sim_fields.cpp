@@ -13,6 +13,8 @@ const ConfigFields<SimConfig>& simFields() {
       numberField("solver_residual_threshold", "Solver residual for an early stop", "", 0.0, 1.0,
                   9, &S::solver_residual_threshold),
       flagField("solver_warm_start", "Solver warm start", &S::solver_warm_start),
+      choiceField("servo_drive", "Servo drive (Bullet)", &S::servo_drive,
+                  {{ServoDrive::kSolverMotor, "motor"}, {ServoDrive::kJointTorque, "torque"}}),
       numberField("control_rate_hz", "Control rate", "Hz", 10.0, 1000.0, 1, &S::control_rate_hz),
       numberField("servo_p_gain_coxa", "Coxa servo P gain", "", 0.0, 16383.0, 0,
                   &S::servo_p_gain_coxa),

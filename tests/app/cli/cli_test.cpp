@@ -238,6 +238,8 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
       {"evaluate " + preset("p2-base") + " --protocol p9", "--protocol"},
       {"evaluate " + preset("p2-base") + " --physics ode", "--physics: 'ode' is not bullet or mujoco"},
       {"bench --physics havok", "--physics: 'havok' is not bullet or mujoco"},
+      {"evaluate " + preset("p2-base") + " --servo-drive pwm",
+       "--servo-drive: 'pwm' is not motor or torque"},
       {"transfer /nonexistent.db", "no such run file"},
       {"evaluate " + preset("p2-base") + " --morphology 99,0", "--morphology"},
       {"evaluate " + preset("p2-base") + " --seed -1", "--seed"},

@@ -16,7 +16,7 @@ std::string withoutWallTime(std::string json) {
   return json.erase(at, end - at);
 }
 
-class BatchEvaluatorOnEachEngine : public ::testing::TestWithParam<PhysicsEngine> {};
+class BatchEvaluatorOnEachEngine : public ::testing::TestWithParam<test::PhysicsSetup> {};
 
 TEST_P(BatchEvaluatorOnEachEngine, ResultsAreIdenticalAtOneAndTwoThreads) {
   const RobotModel model = loadRobotModel(test::bundledUrdf());
@@ -30,7 +30,7 @@ TEST_P(BatchEvaluatorOnEachEngine, ResultsAreIdenticalAtOneAndTwoThreads) {
          static_cast<std::uint64_t>(100 + i)});
   }
   EvaluationEnvironment environment;
-  environment.sim.physics = GetParam();
+  GetParam().applyTo(environment.sim);
   const auto protocol = *findProtocol("p4");
   const auto one = evaluateBatch(model, items, protocol, environment, 1);
   const auto two = evaluateBatch(model, items, protocol, environment, 2);
@@ -47,9 +47,9 @@ TEST_P(BatchEvaluatorOnEachEngine, ResultsAreIdenticalAtOneAndTwoThreads) {
             withoutWallTime(evaluationResultJson(two[2])));
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, BatchEvaluatorOnEachEngine,
-                         ::testing::ValuesIn(test::builtPhysicsEngines()),
-                         test::physicsEngineTestName);
+INSTANTIATE_TEST_SUITE_P(Setups, BatchEvaluatorOnEachEngine,
+                         ::testing::ValuesIn(test::builtPhysicsSetups()),
+                         test::physicsSetupTestName);
 
 }  // namespace
 }  // namespace dyret

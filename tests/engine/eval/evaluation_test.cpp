@@ -21,11 +21,11 @@ using test::preset;
 
 /// Each test walks in each engine the build has: the protocol, the fall rule, the reach rule,
 /// the noise and the thread independence are the engines' shared contract.
-class EvaluationOnEachEngine : public ::testing::TestWithParam<PhysicsEngine> {
+class EvaluationOnEachEngine : public ::testing::TestWithParam<test::PhysicsSetup> {
  protected:
   /// The environment in this test's engine.
   EvaluationEnvironment in(EvaluationEnvironment environment) const {
-    environment.sim.physics = GetParam();
+    GetParam().applyTo(environment.sim);
     return environment;
   }
   EvaluationEnvironment onCarpet() const { return in(labCarpet()); }
@@ -179,9 +179,9 @@ TEST_P(EvaluationOnEachEngine, SurfacesAndVoltageChangeTheOutcome) {
   EXPECT_NE(carpet.energy_j, low_voltage.energy_j);
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, EvaluationOnEachEngine,
-                         ::testing::ValuesIn(test::builtPhysicsEngines()),
-                         test::physicsEngineTestName);
+INSTANTIATE_TEST_SUITE_P(Setups, EvaluationOnEachEngine,
+                         ::testing::ValuesIn(test::builtPhysicsSetups()),
+                         test::physicsSetupTestName);
 
 }  // namespace
 }  // namespace dyret

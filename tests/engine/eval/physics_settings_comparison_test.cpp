@@ -1,6 +1,6 @@
 // The physics-settings table: a setting equal to the reference has no error, a coarser one is
-// measured against it cell by cell, the solver reports the iterations it used, and the early stop
-// really stops early.
+// measured against it cell by cell, the solver reports the iterations it used, the early stop
+// really stops early, and servos as joint torques walk the gait the solver's motors walk.
 #include "engine/eval/physics_settings_comparison.h"
 
 #include <gtest/gtest.h>
@@ -55,6 +55,24 @@ TEST(PhysicsSettingsComparison, AResidualThresholdStopsTheSolverEarly) {
   ASSERT_GT(r.sim_steps, 0);
   EXPECT_LT(double(r.solver_iterations) / double(r.sim_steps), 9.0);
   EXPECT_GE(r.solver_iterations, r.sim_steps);  // at least one iteration a step
+}
+
+TEST(PhysicsSettingsComparison, ServosAsJointTorquesWalkTheP2GaitsAsTheSolversMotorsDo) {
+  const EvaluationProtocol walk = *findProtocol("p3");
+  for (const char* gait : {"p2-base", "p2-extended"}) {
+    const auto speed = [&](ServoDrive drive) {
+      EvaluationEnvironment environment = test::labCarpet();
+      environment.sim.servo_drive = drive;
+      const EvaluationResult r =
+          evaluateInSimulation(test::dyretModel(), test::preset(gait), walk, environment, 1);
+      EXPECT_EQ(r.status, EvaluationStatus::kOk) << gait;
+      return r.speed_m_per_min;
+    };
+    const double motors = speed(ServoDrive::kSolverMotor);
+    const double torques = speed(ServoDrive::kJointTorque);
+    EXPECT_LT(relativeDifference(torques, motors), 0.03) << gait << ": " << torques << " against "
+                                                         << motors << " m/min";
+  }
 }
 
 }  // namespace

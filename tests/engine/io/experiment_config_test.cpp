@@ -52,6 +52,15 @@ TEST(ExperimentConfig, PhysicsNamesTheEngineEveryEvaluationStepsIn) {
   }
 }
 
+TEST(ExperimentConfig, ServoDriveChoosesHowBulletDrivesTheServos) {
+  const ExperimentConfig plain = parseExperimentConfig("format: dyret-experiment/1\n", "e.yaml");
+  EXPECT_EQ(environmentOf(plain).sim.servo_drive, ServoDrive::kSolverMotor);
+  const ExperimentConfig c =
+      parseExperimentConfig("format: dyret-experiment/1\nservo_drive: torque\n", "e.yaml");
+  EXPECT_EQ(c.servo_drive, ServoDrive::kJointTorque);
+  EXPECT_EQ(environmentOf(c).sim.servo_drive, ServoDrive::kJointTorque);
+}
+
 TEST(ExperimentConfig, TheIssueExampleAndBudgets) {
   const ExperimentConfig c = parseExperimentConfig(
       "format: dyret-experiment/1\nproblem: dyret\npopulation: 8\ngenerations: 8\nseed: "
@@ -106,6 +115,7 @@ TEST(ExperimentConfig, BadConfigsNameTheLineAndKey) {
       {head + "reference: [0]\n", "e.yaml:2: reference: expected 2 numbers"},
       {head + "voltage: 48\n", "e.yaml:2: voltage: 48 is outside"},
       {head + "physics: ode\n", "e.yaml:2: physics: 'ode' is not one of"},
+      {head + "servo_drive: pwm\n", "e.yaml:2: servo_drive: 'pwm' is not one of"},
       {head + "max_engine_disagreement: 1.5\n", "e.yaml:2: max_engine_disagreement: 1.5 is outside"},
       {head + "colour: red\n", "e.yaml:2: colour: unknown key"},
       {"problem: zdt1\n", "e.yaml:1: format: missing"},

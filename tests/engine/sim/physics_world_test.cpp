@@ -7,6 +7,7 @@
 #include "engine/kinematics/robot_ik.h"
 #include "engine/model/urdf_loader.h"
 #include "engine/sim/imu_model.h"
+#include "engine/sim/servo_model.h"
 #include "tests/support/physics_engines.h"
 #include "tests/support/test_paths.h"
 
@@ -41,11 +42,11 @@ std::unique_ptr<PhysicsWorld> standingWorld(const Morphology& morphology,
 }
 
 /// Every test runs in each engine the build has: the world's contract is the engines' shared one.
-class PhysicsWorldOnEachEngine : public ::testing::TestWithParam<PhysicsEngine> {
+class PhysicsWorldOnEachEngine : public ::testing::TestWithParam<test::PhysicsSetup> {
  protected:
   SimConfig engineConfig() const {
     SimConfig config{};
-    config.physics = GetParam();
+    GetParam().applyTo(config);
     return config;
   }
 };
@@ -228,8 +229,37 @@ TEST_P(PhysicsWorldOnEachEngine, SnapshotHasTheRobotsShapesAndContacts) {
   EXPECT_EQ(feet, 4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Engines, PhysicsWorldOnEachEngine, ::testing::ValuesIn(test::builtPhysicsEngines()),
-                         test::physicsEngineTestName);
+// Bullet's servos as joint torques: a femur's torque is the DC motor's at the duty and at the
+// speed the step starts with (explicit), the same motor the solver's rows are by default. The
+// first step is a row: the joint's inertia is known once a step has run.
+TEST(BulletServoDrive, AFemursJointTorqueIsTheMotorsTorqueAtTheSpeedTheStepStartsWith) {
+  SimConfig config;
+  config.servo_drive = ServoDrive::kJointTorque;
+  auto world = standingWorld(Morphology{}, config);
+  world->setBaseHeld(true);
+  auto targets = restAngles(Morphology{});
+  targets[0].femur_rad += 0.3;
+  world->setJointTargets(targets);
+  const ServoModel femur = servoModels(config.servos, config.voltage_v)[1];
+  // The engine's axis may point either way: one sign fits every step.
+  std::array<int, 2> fits{};
+  for (int i = 0; i < 100; ++i) {
+    const double speed = world->state().joints[0][1].velocity_rad_per_s;
+    world->step();
+    const JointReading& joint = world->state().joints[0][1];
+    for (int s = 0; s < 2; ++s) {
+      const double sign = s == 0 ? 1.0 : -1.0;
+      fits[std::size_t(s)] +=
+          std::abs(joint.torque_nm - sign * femur.torqueNm(joint.duty, sign * speed)) < 1e-9;
+    }
+  }
+  EXPECT_EQ(std::max(fits[0], fits[1]), 99);
+  // And it moved the leg towards the target, as the solver's motor does.
+  EXPECT_NEAR(world->state().joints[0][1].position_rad, targets[0].femur_rad, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Setups, PhysicsWorldOnEachEngine, ::testing::ValuesIn(test::builtPhysicsSetups()),
+                         test::physicsSetupTestName);
 
 }  // namespace
 }  // namespace dyret
