@@ -6,8 +6,10 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/eval/fidelity.h"
+#include "engine/eval/physics_factory.h"
 #include "engine/io/calibration_file.h"
 #include "engine/io/measurements_file.h"
 #include "engine/model/urdf_loader.h"
@@ -17,10 +19,11 @@ namespace dyret::cli {
 
 namespace {
 
-nlohmann::ordered_json fidelityJson(const FidelityReport& r) {
+nlohmann::ordered_json fidelityJson(const FidelityReport& r, PhysicsEngine physics) {
   nlohmann::ordered_json json;
   json["source"] = r.source;
   json["robot"] = r.robot;
+  json["physics"] = physicsEngineName(physics);
   json["seeds"] = r.seeds;
   json["worst_abs_rel_err"] = r.worst_abs_rel_err;
   json["cells"] = nlohmann::ordered_json::array();
@@ -53,9 +56,9 @@ nlohmann::ordered_json fidelityJson(const FidelityReport& r) {
   return json;
 }
 
-void printTable(const FidelityReport& r) {
-  std::printf("robot %s, %d noise seeds per cell; measured: %s\n\n", r.robot.c_str(), r.seeds,
-              r.source.c_str());
+void printTable(const FidelityReport& r, PhysicsEngine physics) {
+  std::printf("robot %s in %s, %d noise seeds per cell; measured: %s\n\n", r.robot.c_str(),
+              physicsEngineName(physics).c_str(), r.seeds, r.source.c_str());
   std::printf("%-28s %-15s %-26s %-26s %8s %6s %6s\n", "condition", "cell", "measured mean [range]",
               "simulated mean [range]", "error", "spread", "falls");
   for (const CellFidelity& c : r.cells) {
@@ -91,6 +94,7 @@ void registerFidelityCommand(CLI::App& app) {
     double time_step_s = SimConfig{}.time_step_s;
     bool deterministic = false;
     bool json = false;
+    std::string physics = "bullet";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -107,15 +111,25 @@ void registerFidelityCommand(CLI::App& app) {
   cmd->add_option("--time-step", o->time_step_s, fieldHelp(*findField(simFields(), "time_step_s")));
   cmd->add_flag("--deterministic", o->deterministic,
                 "no evaluation noise (every seed walks alike, so no spread)");
+  cmd->add_option("--physics", o->physics,
+                  "physics engine: bullet (the default) or mujoco (uncalibrated: calibrations are "
+                  "fitted in bullet)");
   cmd->add_flag("--json", o->json, "print JSON (progress goes to stderr)");
   cmd->callback([o] {
     checkRange(o->seeds, 2, 100, "--seeds", "");
     checkRange(o->threads, 1, 256, "--threads", "");
     checkField(o->time_step_s, *findField(simFields(), "time_step_s"), "--time-step");
+    const PhysicsEngine physics = requirePhysicsOption(o->physics, "--physics");
+    if (physics != PhysicsEngine::kBullet && !o->calibration.empty()) {
+      throw ConfigError("--calibration: calibrations are fitted in bullet; --physics " +
+                        o->physics + " is walked uncalibrated");
+    }
+    requirePhysicsEngine(physics, "--physics");
     MeasuredWalks walks = loadMeasurements(o->file);
     const RobotModel model = loadRobotModel(walks.robot.urdfPath());
     EvaluationEnvironment environment;
     environment.sim.time_step_s = o->time_step_s;
+    environment.sim.physics = physics;
     environment.noise.enabled = !o->deterministic;
     if (!o->calibration.empty()) {
       const Calibration calibration = loadCalibration(o->calibration);
@@ -129,9 +143,9 @@ void registerFidelityCommand(CLI::App& app) {
         measureFidelity(model, walks, environment, o->seeds, o->threads,
                         [](const std::string& line) { std::cerr << "fidelity: " << line << "\n"; });
     if (o->json) {
-      std::cout << fidelityJson(report).dump(2) << "\n";
+      std::cout << fidelityJson(report, physics).dump(2) << "\n";
     } else {
-      printTable(report);
+      printTable(report, physics);
     }
   });
 }

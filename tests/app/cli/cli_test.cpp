@@ -271,12 +271,44 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
       {"fidelity " + (dir / "bad.yaml").string(), "bad.yaml:2: name: unknown key"},
       {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() + " --seeds 1",
        "--seeds"},
+      {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
+           " --physics ode",
+       "--physics: 'ode' is not bullet or mujoco"},
+      {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
+           " --physics mujoco --calibration " + (dir / "cal-2018.yaml").string(),
+       "--calibration: calibrations are fitted in bullet"},
   };
   for (const auto& c : cases) {
     const CliRun run = cli(c.args);
     EXPECT_EQ(run.exit_code, 2) << c.args << ": " << run.err;
     EXPECT_NE(run.err.find(c.reason), std::string::npos) << c.args << ": " << run.err;
   }
+}
+
+// The measured walks against the second engine: the same table, naming the engine it walked in.
+TEST(CliFidelity, WalksTheMeasuredCellsInTheEngineAsked) {
+  const auto dir = test::scratchDir("cli-fidelity-physics");
+  const std::string gaits = (test::resources() / "gaits").string();
+  std::ofstream(dir / "two.yaml")
+      << "format: dyret-measurements/1\nrobot: dyret-2018\nprotocol: p4\ncells:\n"
+      << "  - {condition: c, label: short, gait: " << gaits << "/p2-base.yaml, morphology: short, "
+      << "voltage: 15, surface: lab-carpet, n: 2, mean: 3.2, min: 3.1, max: 3.3}\n"
+      << "  - {condition: c, label: tall, gait: " << gaits << "/p2-base.yaml, morphology: tall, "
+      << "voltage: 15, surface: lab-carpet, n: 2, mean: 3.1, min: 3.0, max: 3.2}\n";
+  const std::string file = (dir / "two.yaml").string();
+  const CliRun probe = cli("fidelity " + file + " --physics mujoco --seeds 2 --json");
+  if (probe.err.find("this build has no mujoco") != std::string::npos) {
+    GTEST_SKIP() << "no MuJoCo in this build";
+  }
+  ASSERT_EQ(probe.exit_code, 0) << probe.err;
+  const auto mujoco = nlohmann::json::parse(probe.out);
+  EXPECT_EQ(mujoco["physics"], "mujoco");
+  ASSERT_EQ(mujoco["cells"].size(), 2U);
+  const CliRun run = cli("fidelity " + file + " --seeds 2 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto bullet = nlohmann::json::parse(run.out);
+  EXPECT_EQ(bullet["physics"], "bullet");
+  EXPECT_NE(bullet["cells"][0]["simulated"]["mean"], mujoco["cells"][0]["simulated"]["mean"]);
 }
 
 TEST(CliEvaluate, TheGaitFilesRobotIsWalkedUnlessTold) {
