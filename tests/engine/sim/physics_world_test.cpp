@@ -3,32 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "engine/eval/physics_factory.h"
-#include "engine/gait/gait_planner.h"
-#include "engine/kinematics/robot_ik.h"
-#include "engine/model/urdf_loader.h"
 #include "engine/sim/imu_model.h"
 #include "engine/sim/servo_model.h"
 #include "tests/support/physics_engines.h"
-#include "tests/support/test_paths.h"
+#include "tests/support/rest_pose.h"
 
 namespace dyret {
 namespace {
 
-const RobotModel& dyretModel() {
-  static const RobotModel model = loadRobotModel(test::bundledUrdf());
-  return model;
-}
-
-std::array<LegAngles, 4> restAngles(const Morphology& morphology) {
-  const GaitPlanner planner(HighLevelGait{}, morphology);
-  std::array<Eigen::Vector3d, 4> feet;
-  for (Leg leg : kAllLegs) {
-    feet[legIndex(leg)] = planner.restTarget(leg);
-  }
-  std::array<LegAngles, 4> angles{};
-  EXPECT_EQ(solveRobotIk(dyretModel(), morphology, feet, angles), 0);
-  return angles;
-}
+using test::dyretModel;
+using test::restAngles;
 
 std::unique_ptr<PhysicsWorld> standingWorld(const Morphology& morphology,
                                             const SimConfig& config) {

@@ -16,18 +16,22 @@
 namespace dyret {
 namespace {
 
+const std::string kFourInMujoco =
+    "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 1\n"
+    "physics: mujoco\n";
+
+/// A finished one-generation run of `text` in a scratch folder; returns its file.
+std::filesystem::path finishedRun(const std::string& folder, const std::string& text) {
+  const auto path = test::scratchDir(folder) / "r.db";
+  auto session = startRun(path, parseExperimentConfig(text, "t"), text, true);
+  session->run->run();
+  return path;
+}
+
 TEST(EngineTransfer, TheFrontIsWalkedInBothEnginesAndKeptInTheRun) {
   if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
     GTEST_SKIP() << "no MuJoCo in this build";
-  const auto dir = test::scratchDir("engine-transfer");
-  const std::string text =
-      "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 1\n"
-      "physics: mujoco\n";
-  {
-    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
-    session->run->run();
-  }
-  const auto store = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
+  const auto store = RunStore::open(finishedRun("engine-transfer", kFourInMujoco), RunAccess::kAnnotate);
   const std::size_t front = buildRunReport(*store).front.size();
   const TransferCheck check = checkTransfer(*store, false, 2, 0.1);
   EXPECT_EQ(check.run_engine, PhysicsEngine::kMujoco);
@@ -85,15 +89,7 @@ TEST(EngineTransfer, TheFrontIsWalkedInBothEnginesAndKeptInTheRun) {
 TEST(EngineTransfer, TheProgressCanStopTheCheckAndWhatWasWalkedStays) {
   if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
     GTEST_SKIP() << "no MuJoCo in this build";
-  const auto dir = test::scratchDir("engine-transfer-stop");
-  const std::string text =
-      "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 1\n"
-      "physics: mujoco\n";
-  {
-    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
-    session->run->run();
-  }
-  const auto store = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
+  const auto store = RunStore::open(finishedRun("engine-transfer-stop", kFourInMujoco), RunAccess::kAnnotate);
   EXPECT_TRUE(heldDisagreements(*store).empty());
   std::vector<std::size_t> seen;
   const TransferCheck check = checkTransfer(
@@ -113,15 +109,11 @@ TEST(EngineTransfer, TheProgressCanStopTheCheckAndWhatWasWalkedStays) {
 TEST(EngineTransfer, AnEvolutionThatWalksInBothEnginesHoldsEachIndividualsDisagreement) {
   if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
     GTEST_SKIP() << "no MuJoCo in this build";
-  const auto dir = test::scratchDir("engine-transfer-objective");
-  const std::string text =
-      "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\ngenerations: 1\n"
-      "objectives: [speed, engine_disagreement]\n";
-  {
-    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
-    session->run->run();
-  }
-  const auto store = RunStore::open(dir / "r.db", RunAccess::kRead);
+  const auto store = RunStore::open(
+      finishedRun("engine-transfer-objective",
+                  "format: dyret-experiment/1\nproblem: dyret\nprotocol: p4\npopulation: 4\n"
+                  "generations: 1\nobjectives: [speed, engine_disagreement]\n"),
+      RunAccess::kRead);
   const auto held = heldDisagreements(*store);
   std::size_t measured = 0;
   for (const StoredEvaluation& e : store->evaluations()) {
@@ -137,14 +129,10 @@ TEST(EngineTransfer, AnEvolutionThatWalksInBothEnginesHoldsEachIndividualsDisagr
 TEST(EngineTransfer, ATestProblemsRunIsRefused) {
   if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
     GTEST_SKIP() << "no MuJoCo in this build";
-  const auto dir = test::scratchDir("engine-transfer-zdt");
-  const std::string text =
-      "format: dyret-experiment/1\nproblem: zdt1\npopulation: 4\ngenerations: 1\n";
-  {
-    auto session = startRun(dir / "r.db", parseExperimentConfig(text, "t"), text, true);
-    session->run->run();
-  }
-  const auto store = RunStore::open(dir / "r.db", RunAccess::kAnnotate);
+  const auto store = RunStore::open(
+      finishedRun("engine-transfer-zdt",
+                  "format: dyret-experiment/1\nproblem: zdt1\npopulation: 4\ngenerations: 1\n"),
+      RunAccess::kAnnotate);
   EXPECT_THROW(checkTransfer(*store, false, 1, 0.1), ConfigError);
   EXPECT_TRUE(heldDisagreements(*store).empty());
 }
