@@ -225,6 +225,7 @@ ParetoPlot::ParetoPlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   d.front_plot->insertLegend(new QwtLegend(), QwtPlot::BottomLegend);
   (new QwtPlotGrid)->attach(d.front_plot);
   d.all = Impl::scatter(d.front_plot, tr("all evaluations"), QColor(150, 150, 150, 110), 5, true);
+  d.all->setZ(18);  // under everything else, the disagreement colours included
   d.population = Impl::scatter(d.front_plot, tr("population"), QColor(40, 100, 220), 9, true);
   d.front = Impl::scatter(d.front_plot, tr("front"), QColor(210, 30, 30), 13, false);
   d.unfollowable = new QwtPlotCurve(tr("beyond the servos"));

@@ -21,7 +21,7 @@ ShadedPoints::ShadedPoints(const QString& title, const QwtInterval& range, int s
     : QwtPlotItem(QwtText(title)), range_(range), size_(size) {
   setColourStops(colours_);
   setRenderHint(QwtPlotItem::RenderAntialiased);
-  setZ(25);  // above the faint evaluations, below the front's rings and the selection
+  setZ(19);  // under the curves (20): the front's rings and the selected star show over it
 }
 
 void ShadedPoints::setPoints(QVector<Point> points) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <numeric>
 #include <optional>
-#include <set>
 
 #include "engine/core/error.h"
 #include "engine/eval/cross_engine.h"
@@ -139,14 +138,18 @@ std::map<std::int64_t, double> heldDisagreements(const RunStore& store) {
   const std::string own = reevaluationEnvironment(store, request);
   request.physics = otherEngine(config.physics);
   const std::string other = reevaluationEnvironment(store, request);
-  std::set<std::int64_t> rewalked;
+  // Each individual's walks in each engine, in the order walked (the i-th with the i-th seed).
+  std::map<std::int64_t, std::pair<std::vector<double>, std::vector<double>>> walks;
   for (const StoredEvaluation& e : held) {
-    if (e.kind == EvaluationKind::kReevaluation)
-      rewalked.insert(e.individual_id);
+    if (e.kind != EvaluationKind::kReevaluation || e.objectives.size() <= *speed)
+      continue;
+    if (e.environment == own)
+      walks[e.individual_id].first.push_back(e.objectives[*speed]);
+    else if (e.environment == other)
+      walks[e.individual_id].second.push_back(e.objectives[*speed]);
   }
-  for (std::int64_t id : rewalked) {
-    std::vector<double> in_own = heldSpeeds(held, id, own, *speed);
-    std::vector<double> in_other = heldSpeeds(held, id, other, *speed);
+  for (auto& [id, speeds] : walks) {
+    auto& [in_own, in_other] = speeds;
     const std::size_t n = std::min(in_own.size(), in_other.size());
     if (n == 0)
       continue;
