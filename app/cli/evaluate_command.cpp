@@ -115,7 +115,8 @@ void registerEvaluateCommand(CLI::App& app) {
                   "how far they disagree)");
   cmd->add_option("--servo-drive", o->servo_drive,
                   "how Bullet drives the servos: motor (a solver row each, the default) or torque "
-                  "(the motor's torque as a joint torque: no solver rows, faster)");
+                  "(the motor's torque as a joint torque where that is stable, the coxa and femur: "
+                  "fewer solver rows, faster)");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_flag("--deterministic", o->deterministic,
                 "no evaluation noise (friction, start pose, servo position; the IMU's noise "
