@@ -9,10 +9,10 @@
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/eval/fidelity.h"
-#include "engine/eval/physics_factory.h"
 #include "engine/io/calibration_file.h"
 #include "engine/io/measurements_file.h"
 #include "engine/model/urdf_loader.h"
+#include "engine/sim/physics_engine.h"
 #include "engine/sim/sim_fields.h"
 
 namespace dyret::cli {
@@ -119,12 +119,13 @@ void registerFidelityCommand(CLI::App& app) {
     checkRange(o->seeds, 2, 100, "--seeds", "");
     checkRange(o->threads, 1, 256, "--threads", "");
     checkField(o->time_step_s, *findField(simFields(), "time_step_s"), "--time-step");
-    const PhysicsEngine physics = requirePhysicsOption(o->physics, "--physics");
-    if (physics != PhysicsEngine::kBullet && !o->calibration.empty()) {
+    // A calibration is refused for another engine whether or not this build has it.
+    const auto named = parsePhysicsEngine(o->physics);
+    if (named && *named != PhysicsEngine::kBullet && !o->calibration.empty()) {
       throw ConfigError("--calibration: calibrations are fitted in bullet; --physics " +
                         o->physics + " is walked uncalibrated");
     }
-    requirePhysicsEngine(physics, "--physics");
+    const PhysicsEngine physics = requirePhysicsOption(o->physics, "--physics");
     MeasuredWalks walks = loadMeasurements(o->file);
     const RobotModel model = loadRobotModel(walks.robot.urdfPath());
     EvaluationEnvironment environment;

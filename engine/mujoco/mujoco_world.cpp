@@ -309,12 +309,10 @@ void MujocoWorld::step() {
           w.commands.loops[l][j].advance(w.commands.targets[l][j], s.sign, d->qpos[s.qpos],
                                          settings, w.config.servo_backlash_rad, driven, dt);
       const ServoModel& motor = w.commands.servos[j];
-      const DcMotor& dc = motor.motor();
       // tau = k_t d V / R (the drive) - (k_t k_e / R) w (the back-EMF: joint damping). Torque
       // off: the bridge is open, no drive and no braking.
       d->ctrl[s.actuator] = driven ? motor.torqueNm(loop.duty, 0.0) : 0.0;
-      m->dof_damping[s.dof] =
-          driven ? dc.torque_constant_nm_per_a * dc.back_emf_v_s_per_rad / dc.resistance_ohm : 0.0;
+      m->dof_damping[s.dof] = driven ? motor.backEmfDampingNmS() : 0.0;
       JointReading& r = w.state.joints[l][j];
       r.duty = loop.duty;
       r.trajectory_rad = loop.setpoint_rad;

@@ -131,8 +131,7 @@ void BulletWorld::Impl::chooseExplicitServos() {
       // The back-EMF damping b = k_t k_e / R, explicit over a step, changes the joint's speed
       // by b dt mobility of it: below 1 it cannot reverse the speed (stable, no ringing). The
       // light tibia is past that at 250 Hz (1.3 on an MX-64AT, 3.6 on an MX-106): a row.
-      const ServoModel& servo = commands.servos[std::size_t(j)];
-      const double damping = servo.stallTorqueNm() / servo.noLoadSpeedRadPerS();
+      const double damping = commands.servos[std::size_t(j)].backEmfDampingNmS();
       explicit_servo[l][j] = damping * dt * free_mobility < 1.0;
     }
   }

@@ -67,6 +67,10 @@ double ServoModel::stallTorqueNm() const {
   return torqueNm(1.0, 0.0);
 }
 
+double ServoModel::backEmfDampingNmS() const {
+  return motor_.torque_constant_nm_per_a * motor_.back_emf_v_s_per_rad / motor_.resistance_ohm;
+}
+
 double ServoModel::noLoadSpeedRadPerS() const {
   return voltage_v_ / motor_.back_emf_v_s_per_rad;
 }

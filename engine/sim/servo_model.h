@@ -54,6 +54,8 @@ class ServoModel {
 
   double stallTorqueNm() const;
   double noLoadSpeedRadPerS() const;
+  /// The back-EMF's damping, k_t k_e / R: how much torque each rad/s of speed takes away (N m s).
+  double backEmfDampingNmS() const;
   double voltageV() const { return voltage_v_; }
   const DcMotor& motor() const { return motor_; }
   const ServoSpec& spec() const { return *spec_; }
