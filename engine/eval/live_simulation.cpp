@@ -7,6 +7,7 @@
 #include "engine/eval/physics_factory.h"
 #include "engine/eval/protocol.h"
 #include "engine/kinematics/robot_ik.h"
+#include "engine/sim/extension_joints.h"
 #include "engine/sim/imu_model.h"
 
 namespace dyret {
@@ -31,7 +32,7 @@ Morphology clampedMorphology(const std::array<LegExtension, 4>& legs,
 Simulation::Simulation(const RobotModel& model, const Candidate& candidate, const Surface& surface,
                        const SimConfig& config, std::uint64_t seed)
     : model_(model), candidate_(candidate), surface_(surface), config_(config), seed_(seed) {
-  config_.extensions_as_joints = true;
+  config_ = withExtensionJoints(config_);
   steps_per_tick_ = std::max(
       1, static_cast<int>(std::lround(1.0 / (config_.control_rate_hz * config_.time_step_s))));
   build(nullptr);

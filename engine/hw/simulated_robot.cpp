@@ -6,13 +6,14 @@
 #include "engine/eval/fall_rule.h"
 #include "engine/eval/physics_factory.h"
 #include "engine/kinematics/robot_ik.h"
+#include "engine/sim/extension_joints.h"
 
 namespace dyret::hw {
 
 SimulatedRobot::SimulatedRobot(const RobotModel& model, const Surface& surface, double voltage_v,
                                std::uint64_t noise_seed, const LegServos& servos)
     : model_(model), surface_(surface), noise_seed_(noise_seed) {
-  config_.extensions_as_joints = true;
+  config_ = withExtensionJoints(config_);
   config_.voltage_v = voltage_v;
   config_.servos = servos;
   steps_per_period_ =

@@ -81,8 +81,9 @@ std::vector<RigidBody> splitIntoBodies(const RobotModel& model, const Morphology
       inertia += r * l.inertia_kg_m2 * r.transpose() +
                  l.mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
     }
-    // Bullet takes a diagonal inertia in the body frame; DyRET's parts are stacked along the
-    // leg, so the products of inertia are zero and nothing is lost.
+    // Bullet takes a diagonal inertia in the body frame (MuJoCo is given the same). DyRET's
+    // parts are stacked along the leg except the extension motors, 42-48 mm inboard: the
+    // femur's and tibia's products of inertia are dropped (at most 27 % of their diagonal).
     body.principal_inertia = inertia.diagonal().cwiseMax(1e-9);
   }
   return bodies;

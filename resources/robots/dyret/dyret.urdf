@@ -20,11 +20,23 @@
     MX-106 (10.0 N m, 5.76 rad/s). Damping 0.0952, friction 0.1, as the robot's Gazebo model.
   * Hip (coxa axis) positions are those of the robot's Gazebo description (about 228 x 445 mm,
     slightly asymmetric as hand-tuned on the robot).
-  * Masses follow the parts list: MX-64AT 0.1295, FR05-H101 0.016, MX-106T 0.158 x2, FR08-H101
-    0.018 x2, extension motor with chain 0.185 x2, femur tubes 0.078 + 0.020, tibia tubes
-    0.099 + 0.037, foot cylinder 0.007, foot sphere 0.018 kg: 1.1265 kg per leg, 5.186 kg in all.
-    Each link's inertia combines its parts (servos: datasheet inertia; other parts: solid boxes
-    and cylinders; extension motors lumped on the tube axis so every tensor is diagonal).
+  * Masses and their places are the robot's Gazebo xacro's (tonnesfn/dyret_simulation,
+    dyret_description/urdf, its inertials of 2018-04-26): MX-64AT 0.1295, FR05-H101 0.016,
+    MX-106T 0.158 x2, FR08-H101 0.018 x2, extension motor with chain 0.185 x2, femur tubes 0.078 +
+    0.020, tibia tubes 0.099 + 0.037, foot cylinder 0.007, foot sphere 0.018 kg: 1.1265 kg per
+    leg, 5.186 kg in all. Each part sits on the link that carries it in the xacro: the coxa servo
+    is fixed to the body (<leg>_coxa_servo), the femur servo, upper extension motor and inner
+    femur tube turn with the femur, the outer femur tube and the knee servo slide with the femur
+    extension, and so on. A part's distance along its segment is the xacro's, scaled from the
+    xacro's 177.4 / 239.1 mm to this file's 185 / 255 mm. The extension motors sit 42 mm (femur)
+    and 48 mm (tibia) inboard of the leg's axis, as in the xacro; offsets of 2-4 mm are left out.
+    Standing at zero extension, the centre of mass is 205.4 mm below the plate's centre (198.7
+    below its underside; the xacro: 199.4) and 354.7 mm above the soles.
+    Each link's inertia combines its parts as solid boxes and cylinders about their own centres
+    (the servos too: their own inertia is under a fifth of any link's, the rest is the parts'
+    distances from the link's centre of mass). The
+    femur's and tibia's products of inertia (from the inboard motors) are written here; the
+    physics engines take the diagonal (engine/sim/rigid_bodies.cpp).
   * Shapes are primitives (boxes, cylinders, spheres); no meshes.
 -->
 <robot name="dyret">
@@ -70,6 +82,18 @@
   </link>
 
   <!-- ===================== leg FL ===================== -->
+  <!-- The coxa servo (MX-64AT) is fixed to the body; its horn turns the coxa. -->
+  <joint name="fl_coxa_servo_joint" type="fixed">
+    <parent link="main_body_chassis"/><child link="fl_coxa_servo"/>
+    <origin xyz="-0.1115 0.2214 -0.0481"/>
+  </joint>
+  <link name="fl_coxa_servo">
+    <inertial>
+      <origin xyz="0 0 0.01755"/>
+      <mass value="0.1295"/>
+      <inertia ixx="5.7727e-05" ixy="0" ixz="0" iyy="6.7267e-05" iyz="0" izz="4.4419e-05"/>
+    </inertial>
+  </link>
   <joint name="fl_joint0" type="revolute">
     <parent link="main_body_chassis"/><child link="fl_coxa"/>
     <origin xyz="-0.1115 0.2214 -0.0481"/>
@@ -79,9 +103,9 @@
   </joint>
   <link name="fl_coxa">
     <inertial>
-      <origin xyz="0 0 -0.0253"/>
-      <mass value="0.1455"/>
-      <inertia ixx="7.1941e-05" ixy="0" ixz="0" iyy="4.5376e-05" iyz="0" izz="4.9945e-05"/>
+      <origin xyz="0 0 -0.03687"/>
+      <mass value="0.034"/>
+      <inertia ixx="1.6121e-05" ixy="0" ixz="0" iyy="2.1208e-05" iyz="0" izz="1.1257e-05"/>
     </inertial>
     <visual><origin xyz="0 0 -0.030"/><geometry><box size="0.041 0.061 0.050"/></geometry><material name="servo"/></visual>
     <collision><origin xyz="0 0 -0.030"/><geometry><box size="0.041 0.061 0.050"/></geometry></collision>
@@ -95,9 +119,9 @@
   </joint>
   <link name="fl_femur">
     <inertial>
-      <origin xyz="0 0 -0.05365"/>
-      <mass value="0.381"/>
-      <inertia ixx="7.2209e-04" ixy="0" ixz="0" iyy="6.9009e-04" iyz="0" izz="1.0259e-04"/>
+      <origin xyz="0.01846 0 -0.04511"/>
+      <mass value="0.421"/>
+      <inertia ixx="4.9389e-04" ixy="0" ixz="7.1644e-05" iyy="7.0451e-04" iyz="0" izz="3.0336e-04"/>
     </inertial>
     <visual><origin xyz="0 0 -0.012"/><geometry><box size="0.046 0.040 0.065"/></geometry><material name="servo"/></visual>
     <visual><origin xyz="0 0 -0.105"/><geometry><cylinder radius="0.013" length="0.150"/></geometry><material name="aluminium"/></visual>
@@ -113,9 +137,9 @@
   </joint>
   <link name="fl_femur_inner">
     <inertial>
-      <origin xyz="0 0 -0.16823"/>
-      <mass value="0.254"/>
-      <inertia ixx="2.8003e-04" ixy="0" ixz="0" iyy="2.4302e-04" iyz="0" izz="7.2044e-05"/>
+      <origin xyz="0 0 -0.15941"/>
+      <mass value="0.178"/>
+      <inertia ixx="1.4822e-04" ixy="0" ixz="0" iyy="1.5722e-04" iyz="0" izz="5.3056e-05"/>
     </inertial>
     <visual><origin xyz="0 0 -0.135"/><geometry><cylinder radius="0.010" length="0.100"/></geometry><material name="tube"/></visual>
     <visual><origin xyz="0 0 -0.185"/><geometry><box size="0.046 0.040 0.065"/></geometry><material name="servo"/></visual>
@@ -130,9 +154,9 @@
   </joint>
   <link name="fl_tibia">
     <inertial>
-      <origin xyz="0 0 -0.0775"/>
-      <mass value="0.222"/>
-      <inertia ixx="2.4253e-04" ixy="0" ixz="0" iyy="2.4754e-04" iyz="0" izz="3.5887e-05"/>
+      <origin xyz="0.0294 0 -0.06031"/>
+      <mass value="0.302"/>
+      <inertia ixx="8.4614e-04" ixy="0" ixz="-2.3152e-04" iyy="1.0374e-03" iyz="0" izz="2.4493e-04"/>
     </inertial>
     <visual><origin xyz="0 0 -0.115"/><geometry><cylinder radius="0.013" length="0.170"/></geometry><material name="aluminium"/></visual>
     <visual><origin xyz="0 0.030 -0.070"/><geometry><box size="0.035 0.030 0.070"/></geometry><material name="servo"/></visual>
@@ -147,9 +171,9 @@
   </joint>
   <link name="fl_tibia_inner">
     <inertial>
-      <origin xyz="0 0 -0.1735"/>
-      <mass value="0.106"/>
-      <inertia ixx="1.4072e-04" ixy="0" ixz="0" iyy="1.4072e-04" iyz="0" izz="5.6360e-06"/>
+      <origin xyz="0 0 -0.14636"/>
+      <mass value="0.044"/>
+      <inertia ixx="8.1260e-05" ixy="0" ixz="0" iyy="8.5735e-05" iyz="0" izz="7.9331e-06"/>
     </inertial>
     <visual><origin xyz="0 0 -0.170"/><geometry><cylinder radius="0.010" length="0.120"/></geometry><material name="tube"/></visual>
     <visual><origin xyz="0 0 -0.223"/><geometry><cylinder radius="0.014" length="0.0355"/></geometry><material name="foot"/></visual>
@@ -168,6 +192,18 @@
   </link>
 
   <!-- ===================== leg FR ===================== -->
+  <!-- The coxa servo (MX-64AT) is fixed to the body; its horn turns the coxa. -->
+  <joint name="fr_coxa_servo_joint" type="fixed">
+    <parent link="main_body_chassis"/><child link="fr_coxa_servo"/>
+    <origin xyz="0.1165 0.2199 -0.0481"/>
+  </joint>
+  <link name="fr_coxa_servo">
+    <inertial>
+      <origin xyz="0 0 0.01755"/>
+      <mass value="0.1295"/>
+      <inertia ixx="5.7727e-05" ixy="0" ixz="0" iyy="6.7267e-05" iyz="0" izz="4.4419e-05"/>
+    </inertial>
+  </link>
   <joint name="fr_joint0" type="revolute">
     <parent link="main_body_chassis"/><child link="fr_coxa"/>
     <origin xyz="0.1165 0.2199 -0.0481"/>
@@ -177,9 +213,9 @@
   </joint>
   <link name="fr_coxa">
     <inertial>
-      <origin xyz="0 0 -0.0253"/>
-      <mass value="0.1455"/>
-      <inertia ixx="7.1941e-05" ixy="0" ixz="0" iyy="4.5376e-05" iyz="0" izz="4.9945e-05"/>
+      <origin xyz="0 0 -0.03687"/>
+      <mass value="0.034"/>
+      <inertia ixx="1.6121e-05" ixy="0" ixz="0" iyy="2.1208e-05" iyz="0" izz="1.1257e-05"/>
     </inertial>
     <visual><origin xyz="0 0 -0.030"/><geometry><box size="0.041 0.061 0.050"/></geometry><material name="servo"/></visual>
     <collision><origin xyz="0 0 -0.030"/><geometry><box size="0.041 0.061 0.050"/></geometry></collision>
@@ -193,9 +229,9 @@
   </joint>
   <link name="fr_femur">
     <inertial>
-      <origin xyz="0 0 -0.05365"/>
-      <mass value="0.381"/>
-      <inertia ixx="7.2209e-04" ixy="0" ixz="0" iyy="6.9009e-04" iyz="0" izz="1.0259e-04"/>
+      <origin xyz="-0.01846 0 -0.04511"/>
+      <mass value="0.421"/>
+      <inertia ixx="4.9389e-04" ixy="0" ixz="-7.1644e-05" iyy="7.0451e-04" iyz="0" izz="3.0336e-04"/>
     </inertial>
     <visual><origin xyz="0 0 -0.012"/><geometry><box size="0.046 0.040 0.065"/></geometry><material name="servo"/></visual>
     <visual><origin xyz="0 0 -0.105"/><geometry><cylinder radius="0.013" length="0.150"/></geometry><material name="aluminium"/></visual>
@@ -211,9 +247,9 @@
   </joint>
   <link name="fr_femur_inner">
     <inertial>
-      <origin xyz="0 0 -0.16823"/>
-      <mass value="0.254"/>
-      <inertia ixx="2.8003e-04" ixy="0" ixz="0" iyy="2.4302e-04" iyz="0" izz="7.2044e-05"/>
+      <origin xyz="0 0 -0.15941"/>
+      <mass value="0.178"/>
+      <inertia ixx="1.4822e-04" ixy="0" ixz="0" iyy="1.5722e-04" iyz="0" izz="5.3056e-05"/>
     </inertial>
     <visual><origin xyz="0 0 -0.135"/><geometry><cylinder radius="0.010" length="0.100"/></geometry><material name="tube"/></visual>
     <visual><origin xyz="0 0 -0.185"/><geometry><box size="0.046 0.040 0.065"/></geometry><material name="servo"/></visual>
@@ -228,9 +264,9 @@
   </joint>
   <link name="fr_tibia">
     <inertial>
-      <origin xyz="0 0 -0.0775"/>
-      <mass value="0.222"/>
-      <inertia ixx="2.4253e-04" ixy="0" ixz="0" iyy="2.4754e-04" iyz="0" izz="3.5887e-05"/>
+      <origin xyz="-0.0294 0 -0.06031"/>
+      <mass value="0.302"/>
+      <inertia ixx="8.4614e-04" ixy="0" ixz="2.3152e-04" iyy="1.0374e-03" iyz="0" izz="2.4493e-04"/>
     </inertial>
     <visual><origin xyz="0 0 -0.115"/><geometry><cylinder radius="0.013" length="0.170"/></geometry><material name="aluminium"/></visual>
     <visual><origin xyz="0 0.030 -0.070"/><geometry><box size="0.035 0.030 0.070"/></geometry><material name="servo"/></visual>
@@ -245,9 +281,9 @@
   </joint>
   <link name="fr_tibia_inner">
     <inertial>
-      <origin xyz="0 0 -0.1735"/>
-      <mass value="0.106"/>
-      <inertia ixx="1.4072e-04" ixy="0" ixz="0" iyy="1.4072e-04" iyz="0" izz="5.6360e-06"/>
+      <origin xyz="0 0 -0.14636"/>
+      <mass value="0.044"/>
+      <inertia ixx="8.1260e-05" ixy="0" ixz="0" iyy="8.5735e-05" iyz="0" izz="7.9331e-06"/>
     </inertial>
     <visual><origin xyz="0 0 -0.170"/><geometry><cylinder radius="0.010" length="0.120"/></geometry><material name="tube"/></visual>
     <visual><origin xyz="0 0 -0.223"/><geometry><cylinder radius="0.014" length="0.0355"/></geometry><material name="foot"/></visual>
@@ -266,6 +302,18 @@
   </link>
 
   <!-- ===================== leg BR ===================== -->
+  <!-- The coxa servo (MX-64AT) is fixed to the body; its horn turns the coxa. -->
+  <joint name="br_coxa_servo_joint" type="fixed">
+    <parent link="main_body_chassis"/><child link="br_coxa_servo"/>
+    <origin xyz="0.1135 -0.2249 -0.0481"/>
+  </joint>
+  <link name="br_coxa_servo">
+    <inertial>
+      <origin xyz="0 0 0.01755"/>
+      <mass value="0.1295"/>
+      <inertia ixx="5.7727e-05" ixy="0" ixz="0" iyy="6.7267e-05" iyz="0" izz="4.4419e-05"/>
+    </inertial>
+  </link>
   <joint name="br_joint0" type="revolute">
     <parent link="main_body_chassis"/><child link="br_coxa"/>
     <origin xyz="0.1135 -0.2249 -0.0481"/>
@@ -275,9 +323,9 @@
   </joint>
   <link name="br_coxa">
     <inertial>
-      <origin xyz="0 0 -0.0253"/>
-      <mass value="0.1455"/>
-      <inertia ixx="7.1941e-05" ixy="0" ixz="0" iyy="4.5376e-05" iyz="0" izz="4.9945e-05"/>
+      <origin xyz="0 0 -0.03687"/>
+      <mass value="0.034"/>
+      <inertia ixx="1.6121e-05" ixy="0" ixz="0" iyy="2.1208e-05" iyz="0" izz="1.1257e-05"/>
     </inertial>
     <visual><origin xyz="0 0 -0.030"/><geometry><box size="0.041 0.061 0.050"/></geometry><material name="servo"/></visual>
     <collision><origin xyz="0 0 -0.030"/><geometry><box size="0.041 0.061 0.050"/></geometry></collision>
@@ -291,9 +339,9 @@
   </joint>
   <link name="br_femur">
     <inertial>
-      <origin xyz="0 0 -0.05365"/>
-      <mass value="0.381"/>
-      <inertia ixx="7.2209e-04" ixy="0" ixz="0" iyy="6.9009e-04" iyz="0" izz="1.0259e-04"/>
+      <origin xyz="-0.01846 0 -0.04511"/>
+      <mass value="0.421"/>
+      <inertia ixx="4.9389e-04" ixy="0" ixz="-7.1644e-05" iyy="7.0451e-04" iyz="0" izz="3.0336e-04"/>
     </inertial>
     <visual><origin xyz="0 0 -0.012"/><geometry><box size="0.046 0.040 0.065"/></geometry><material name="servo"/></visual>
     <visual><origin xyz="0 0 -0.105"/><geometry><cylinder radius="0.013" length="0.150"/></geometry><material name="aluminium"/></visual>
@@ -309,9 +357,9 @@
   </joint>
   <link name="br_femur_inner">
     <inertial>
-      <origin xyz="0 0 -0.16823"/>
-      <mass value="0.254"/>
-      <inertia ixx="2.8003e-04" ixy="0" ixz="0" iyy="2.4302e-04" iyz="0" izz="7.2044e-05"/>
+      <origin xyz="0 0 -0.15941"/>
+      <mass value="0.178"/>
+      <inertia ixx="1.4822e-04" ixy="0" ixz="0" iyy="1.5722e-04" iyz="0" izz="5.3056e-05"/>
     </inertial>
     <visual><origin xyz="0 0 -0.135"/><geometry><cylinder radius="0.010" length="0.100"/></geometry><material name="tube"/></visual>
     <visual><origin xyz="0 0 -0.185"/><geometry><box size="0.046 0.040 0.065"/></geometry><material name="servo"/></visual>
@@ -326,9 +374,9 @@
   </joint>
   <link name="br_tibia">
     <inertial>
-      <origin xyz="0 0 -0.0775"/>
-      <mass value="0.222"/>
-      <inertia ixx="2.4253e-04" ixy="0" ixz="0" iyy="2.4754e-04" iyz="0" izz="3.5887e-05"/>
+      <origin xyz="-0.0294 0 -0.06031"/>
+      <mass value="0.302"/>
+      <inertia ixx="8.4614e-04" ixy="0" ixz="2.3152e-04" iyy="1.0374e-03" iyz="0" izz="2.4493e-04"/>
     </inertial>
     <visual><origin xyz="0 0 -0.115"/><geometry><cylinder radius="0.013" length="0.170"/></geometry><material name="aluminium"/></visual>
     <visual><origin xyz="0 0.030 -0.070"/><geometry><box size="0.035 0.030 0.070"/></geometry><material name="servo"/></visual>
@@ -343,9 +391,9 @@
   </joint>
   <link name="br_tibia_inner">
     <inertial>
-      <origin xyz="0 0 -0.1735"/>
-      <mass value="0.106"/>
-      <inertia ixx="1.4072e-04" ixy="0" ixz="0" iyy="1.4072e-04" iyz="0" izz="5.6360e-06"/>
+      <origin xyz="0 0 -0.14636"/>
+      <mass value="0.044"/>
+      <inertia ixx="8.1260e-05" ixy="0" ixz="0" iyy="8.5735e-05" iyz="0" izz="7.9331e-06"/>
     </inertial>
     <visual><origin xyz="0 0 -0.170"/><geometry><cylinder radius="0.010" length="0.120"/></geometry><material name="tube"/></visual>
     <visual><origin xyz="0 0 -0.223"/><geometry><cylinder radius="0.014" length="0.0355"/></geometry><material name="foot"/></visual>
@@ -364,6 +412,18 @@
   </link>
 
   <!-- ===================== leg BL ===================== -->
+  <!-- The coxa servo (MX-64AT) is fixed to the body; its horn turns the coxa. -->
+  <joint name="bl_coxa_servo_joint" type="fixed">
+    <parent link="main_body_chassis"/><child link="bl_coxa_servo"/>
+    <origin xyz="-0.1145 -0.2234 -0.0481"/>
+  </joint>
+  <link name="bl_coxa_servo">
+    <inertial>
+      <origin xyz="0 0 0.01755"/>
+      <mass value="0.1295"/>
+      <inertia ixx="5.7727e-05" ixy="0" ixz="0" iyy="6.7267e-05" iyz="0" izz="4.4419e-05"/>
+    </inertial>
+  </link>
   <joint name="bl_joint0" type="revolute">
     <parent link="main_body_chassis"/><child link="bl_coxa"/>
     <origin xyz="-0.1145 -0.2234 -0.0481"/>
@@ -373,9 +433,9 @@
   </joint>
   <link name="bl_coxa">
     <inertial>
-      <origin xyz="0 0 -0.0253"/>
-      <mass value="0.1455"/>
-      <inertia ixx="7.1941e-05" ixy="0" ixz="0" iyy="4.5376e-05" iyz="0" izz="4.9945e-05"/>
+      <origin xyz="0 0 -0.03687"/>
+      <mass value="0.034"/>
+      <inertia ixx="1.6121e-05" ixy="0" ixz="0" iyy="2.1208e-05" iyz="0" izz="1.1257e-05"/>
     </inertial>
     <visual><origin xyz="0 0 -0.030"/><geometry><box size="0.041 0.061 0.050"/></geometry><material name="servo"/></visual>
     <collision><origin xyz="0 0 -0.030"/><geometry><box size="0.041 0.061 0.050"/></geometry></collision>
@@ -389,9 +449,9 @@
   </joint>
   <link name="bl_femur">
     <inertial>
-      <origin xyz="0 0 -0.05365"/>
-      <mass value="0.381"/>
-      <inertia ixx="7.2209e-04" ixy="0" ixz="0" iyy="6.9009e-04" iyz="0" izz="1.0259e-04"/>
+      <origin xyz="0.01846 0 -0.04511"/>
+      <mass value="0.421"/>
+      <inertia ixx="4.9389e-04" ixy="0" ixz="7.1644e-05" iyy="7.0451e-04" iyz="0" izz="3.0336e-04"/>
     </inertial>
     <visual><origin xyz="0 0 -0.012"/><geometry><box size="0.046 0.040 0.065"/></geometry><material name="servo"/></visual>
     <visual><origin xyz="0 0 -0.105"/><geometry><cylinder radius="0.013" length="0.150"/></geometry><material name="aluminium"/></visual>
@@ -407,9 +467,9 @@
   </joint>
   <link name="bl_femur_inner">
     <inertial>
-      <origin xyz="0 0 -0.16823"/>
-      <mass value="0.254"/>
-      <inertia ixx="2.8003e-04" ixy="0" ixz="0" iyy="2.4302e-04" iyz="0" izz="7.2044e-05"/>
+      <origin xyz="0 0 -0.15941"/>
+      <mass value="0.178"/>
+      <inertia ixx="1.4822e-04" ixy="0" ixz="0" iyy="1.5722e-04" iyz="0" izz="5.3056e-05"/>
     </inertial>
     <visual><origin xyz="0 0 -0.135"/><geometry><cylinder radius="0.010" length="0.100"/></geometry><material name="tube"/></visual>
     <visual><origin xyz="0 0 -0.185"/><geometry><box size="0.046 0.040 0.065"/></geometry><material name="servo"/></visual>
@@ -424,9 +484,9 @@
   </joint>
   <link name="bl_tibia">
     <inertial>
-      <origin xyz="0 0 -0.0775"/>
-      <mass value="0.222"/>
-      <inertia ixx="2.4253e-04" ixy="0" ixz="0" iyy="2.4754e-04" iyz="0" izz="3.5887e-05"/>
+      <origin xyz="0.0294 0 -0.06031"/>
+      <mass value="0.302"/>
+      <inertia ixx="8.4614e-04" ixy="0" ixz="-2.3152e-04" iyy="1.0374e-03" iyz="0" izz="2.4493e-04"/>
     </inertial>
     <visual><origin xyz="0 0 -0.115"/><geometry><cylinder radius="0.013" length="0.170"/></geometry><material name="aluminium"/></visual>
     <visual><origin xyz="0 0.030 -0.070"/><geometry><box size="0.035 0.030 0.070"/></geometry><material name="servo"/></visual>
@@ -441,9 +501,9 @@
   </joint>
   <link name="bl_tibia_inner">
     <inertial>
-      <origin xyz="0 0 -0.1735"/>
-      <mass value="0.106"/>
-      <inertia ixx="1.4072e-04" ixy="0" ixz="0" iyy="1.4072e-04" iyz="0" izz="5.6360e-06"/>
+      <origin xyz="0 0 -0.14636"/>
+      <mass value="0.044"/>
+      <inertia ixx="8.1260e-05" ixy="0" ixz="0" iyy="8.5735e-05" iyz="0" izz="7.9331e-06"/>
     </inertial>
     <visual><origin xyz="0 0 -0.170"/><geometry><cylinder radius="0.010" length="0.120"/></geometry><material name="tube"/></visual>
     <visual><origin xyz="0 0 -0.223"/><geometry><cylinder radius="0.014" length="0.0355"/></geometry><material name="foot"/></visual>

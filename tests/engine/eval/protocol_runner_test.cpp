@@ -4,7 +4,8 @@
 // runner replaced (commit b99c33b, equal through the runner); retaken on purpose when the servo
 // model became the Dynamixel's position loop driving a DC motor (a change of physics), and when
 // the IMU's Euler angles became the Xsens convention (the physics unchanged: the same digests with
-// the old angles; the stability and tilt samples changed).
+// the old angles; the stability and tilt samples changed), and when the URDF's masses moved to
+// where the robot's Gazebo xacro puts them (a change of the robot).
 #include <gtest/gtest.h>
 
 
@@ -53,11 +54,13 @@ Candidate baseOnBuiltInTallLegs() {
 
 TEST(ProtocolRunner, SimulatedEvaluationsGiveTheSameBitsAsBefore) {
   const std::vector<GoldenCase> cases = {
-      {"p2-base p3", preset("p2-base"), "p3", labCarpet(), 1, 0x82302bd0fec9c6ddULL},
-      {"p2-base-tall p4", baseOnBuiltInTallLegs(), "p4", labCarpet(), 3, 0x2eb60901a6629634ULL},
-      {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0xb5da81d5b5d63619ULL},
-      {"falling p3", test::unfollowableGait(), "p3", test::weakRobotAt10V(), 1, 0x0e22d4dcb458b4b6ULL},
-      {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5, 0x49c976b86834821cULL},
+      {"p2-base p3", preset("p2-base"), "p3", labCarpet(), 1, 0x48c7e5bc9bca9939ULL},
+      {"p2-base-tall p4", baseOnBuiltInTallLegs(), "p4", labCarpet(), 3, 0xeff99283c26b52edULL},
+      {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0x5b2e058b3459c7c7ULL},
+      {"falling p3", test::unfollowableGait(), "p3", test::weakRobotAt10V(), 1,
+       0x47864f97ff3d95fdULL},
+      {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5,
+       0xfe9329bcf899a253ULL},
   };
   for (const GoldenCase& c : cases) {
     int observed = 0;

@@ -5,7 +5,8 @@
 // the Dynamixel's position loop driving a DC motor (a change of physics), and the fall is now an
 // unfollowable gait on dyret-2018's servos at 10 V (the P2 extended gait no longer falls there).
 // Retaken again when the IMU's Euler angles became the Xsens convention (checked: the old angles
-// still gave the old digests, so only the attitude samples changed).
+// still gave the old digests, so only the attitude samples changed), and when the URDF's masses
+// moved to where the robot's Gazebo xacro puts them (a change of the robot).
 #include "engine/hw/supervisor.h"
 
 #include <gtest/gtest.h>
@@ -66,7 +67,7 @@ TEST(Supervisor, AScoredWalkThereAndBackGivesTheSameBitsAsBefore) {
   EXPECT_GT(s.result.speed_m_per_min, 1.0);
   EXPECT_EQ(s.events.front(), "attempt: attempt 1 started");
   EXPECT_EQ(s.events.back().rfind("scored: speed ", 0), 0U) << s.events.back();
-  EXPECT_EQ(digest(s), 0x3b83e6628220aa3fULL) << std::hex << digest(s);
+  EXPECT_EQ(digest(s), 0xcf9b8c06e6348fefULL) << std::hex << digest(s);
 }
 
 TEST(Supervisor, AFallIsRetriedThenScoredAsFallenWithTheSameBitsAsBefore) {
@@ -84,7 +85,7 @@ TEST(Supervisor, AFallIsRetriedThenScoredAsFallenWithTheSameBitsAsBefore) {
   EXPECT_EQ(s.transcript[1].rfind("after_fall: retry (tilted ", 0), 0U) << s.transcript[1];
   EXPECT_NE(s.transcript[1].find("while walking forward"), std::string::npos) << s.transcript[1];
   EXPECT_EQ(s.transcript[2].rfind("after_fall: fallen", 0), 0U) << s.transcript[2];
-  EXPECT_EQ(digest(s), 0x312c04e1f0eaa804ULL) << std::hex << digest(s);
+  EXPECT_EQ(digest(s), 0x29fca65465ee9459ULL) << std::hex << digest(s);
 }
 
 }  // namespace

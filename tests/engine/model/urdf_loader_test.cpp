@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/kinematics/robot_pose.h"
 #include "tests/support/test_paths.h"
 
 namespace dyret {
@@ -15,7 +16,7 @@ TEST(UrdfLoader, LoadsTheBundledDyret) {
   const RobotModel model = loadRobotModel(test::bundledUrdf(), &warnings);
   EXPECT_EQ(model.name(), "dyret");
   EXPECT_TRUE(warnings.empty());
-  // Body 0.680 kg + four legs of 1.1265 kg.
+  // Body 0.680 kg + four legs of 1.1265 kg (each leg's coxa servo fixed to the body).
   EXPECT_NEAR(model.totalMassKg(), 0.680 + 4 * 1.1265, 1e-9);
   for (Leg leg : kAllLegs) {
     const LegDescription& d = model.leg(leg);
@@ -48,6 +49,39 @@ TEST(UrdfLoader, LoadsTheBundledDyret) {
     EXPECT_GT(link.mass_kg, 0.0) << link.name;
     EXPECT_TRUE(link.inertia_kg_m2.isApprox(link.inertia_kg_m2.transpose())) << link.name;
     EXPECT_GT(link.inertia_kg_m2.determinant(), 0.0) << link.name;
+  }
+}
+
+// The robot's Gazebo xacro (tonnesfn/dyret_simulation, dyret_description/urdf) puts the centre
+// of mass 199.4 mm below the plate's underside, legs straight and unextended. This file keeps its
+// parts and their places (scaled to the controller's longer femur and tibia, which moves the
+// legs' share down by about a millimetre).
+TEST(UrdfLoader, TheBundledDyretsMassesSitWhereTheRobotsGazeboXacroPutsThem) {
+  const RobotModel model = loadRobotModel(test::bundledUrdf());
+  const std::vector<Eigen::Isometry3d> poses =
+      linkPoses(model, Morphology{}, {}, Eigen::Isometry3d::Identity());
+  double mass = 0.0;
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < model.links().size(); ++i) {
+    mass += model.links()[i].mass_kg;
+    weighted += model.links()[i].mass_kg * (poses[i] * model.links()[i].com_m);
+  }
+  const Eigen::Vector3d com = weighted / mass;
+  const double plate_underside_m = -0.0135 / 2;
+  EXPECT_NEAR((com.z() - plate_underside_m) * 1000, -199.4, 1.0);
+  EXPECT_NEAR(com.x() * 1000, 0.0, 3.0);  // the hips are a few mm asymmetric
+  for (Leg leg : kAllLegs) {
+    const std::string prefix(legPrefix(leg));
+    // The coxa servo is fixed to the body: only its horn and brackets turn with the coxa.
+    const auto servo = model.findLink(prefix + "_coxa_servo");
+    ASSERT_TRUE(servo.has_value()) << prefix;
+    EXPECT_EQ(model.joints()[model.links()[*servo].parent_joint].type, Joint::Type::kFixed);
+    EXPECT_NEAR(model.links()[*servo].mass_kg, 0.1295, 1e-12);
+    EXPECT_NEAR(model.links()[*model.findLink(prefix + "_coxa")].mass_kg, 0.034, 1e-12);
+    // The extension motors pull the femur's and the tibia's centres of mass inboard.
+    const double inward = isRightLeg(leg) ? -1.0 : 1.0;
+    EXPECT_GT(inward * model.links()[*model.findLink(prefix + "_femur")].com_m.x(), 0.015);
+    EXPECT_GT(inward * model.links()[*model.findLink(prefix + "_tibia")].com_m.x(), 0.025);
   }
 }
 
