@@ -3,7 +3,8 @@ format: dyret-robot/1
 name: dyret-2018
 description: "Three MX-64AT per leg; femur 185-210 mm, tibia 255-350 mm; the controller of
   2016-2019-09 (rear legs 30 mm further back, ground -430 - 0.8 (femur + tibia) mm)"
-urdf: dyret/dyret.urdf
+# dyret.urdf with the MX-64AT's mass at the femur and knee (4.942 kg in all).
+urdf: dyret/dyret-2018.urdf
 servos: {coxa: MX-64AT, femur: MX-64AT, tibia: MX-64AT}
 femur_extension_mm: [0, 25]
 tibia_extension_mm: [0, 95]

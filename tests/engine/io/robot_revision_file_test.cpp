@@ -4,6 +4,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
+#include "engine/model/urdf_loader.h"
 
 namespace dyret {
 namespace {
@@ -29,7 +30,24 @@ TEST(RobotRevisionFile, TheBundledRevisionsAreTheRobotsOfTheThesis) {
   EXPECT_EQ(r2019.rules.ground, GroundHeightRule::dyret2019());
   EXPECT_EQ(r2019.rules.rear_leg_offset_mm, 0.0);
   EXPECT_EQ(r2019.control_rate_hz, 50.0);
-  EXPECT_EQ(r2019.urdfPath(), r2018.urdfPath());
+  EXPECT_TRUE(std::filesystem::equivalent(r2019.urdfPath(), bundledRobotUrdf()));
+  EXPECT_EQ(r2018.urdfPath().filename(), "dyret-2018.urdf");
+}
+
+// A revision's URDF carries its servos' masses: dyret-2018's femur and knee servos are MX-64AT
+// (0.1295 kg on an FR05-H101 bracket of 0.016 kg) where dyret-2019 has MX-106T (0.158 on 0.018).
+TEST(RobotRevisionFile, EachRevisionsRobotWeighsWhatItsServosWeigh) {
+  const RobotModel model2018 = loadRobotModel(resolveRobotRevision("dyret-2018").urdfPath());
+  const RobotModel model2019 = loadRobotModel(resolveRobotRevision("dyret-2019").urdfPath());
+  const double lighter_per_leg = 2 * (0.158 - 0.1295) + 2 * (0.018 - 0.016);
+  EXPECT_NEAR(model2019.totalMassKg() - model2018.totalMassKg(), 4 * lighter_per_leg, 1e-9);
+  EXPECT_NEAR(model2018.totalMassKg(), 4.942, 1e-9);
+  // Nothing else differs: the same links and joints.
+  ASSERT_EQ(model2018.links().size(), model2019.links().size());
+  for (std::size_t i = 0; i < model2018.joints().size(); ++i) {
+    EXPECT_EQ(model2018.joints()[i].name, model2019.joints()[i].name);
+    EXPECT_TRUE(model2018.joints()[i].origin.isApprox(model2019.joints()[i].origin));
+  }
 }
 
 TEST(RobotRevisionFile, ARevisionSetsTheSimulationsServosAndRate) {

@@ -85,7 +85,10 @@ TEST(RunSession, ARunOnARevisionFileIsReadBack) {
   std::ifstream in(test::resources() / "robots" / "dyret-2018.yaml");
   std::string revision((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   revision.replace(revision.find("name: dyret-2018"), 16, "name: lab-dyret");
-  revision.replace(revision.find("urdf: dyret/dyret.urdf"), 22, "urdf: " + test::bundledUrdf().string());
+  const std::string urdf = "urdf: dyret/dyret-2018.urdf";
+  revision.replace(
+      revision.find(urdf), urdf.size(),
+      "urdf: " + (test::resources() / "robots" / "dyret" / "dyret-2018.urdf").string());
   std::ofstream(dir / "lab-dyret.yaml") << revision;
   const std::string text = "format: dyret-experiment/1\nproblem: dyret\nrobot: " +
                            (dir / "lab-dyret.yaml").string() +
