@@ -83,7 +83,8 @@ std::vector<RigidBody> splitIntoBodies(const RobotModel& model, const Morphology
     }
     // Bullet takes a diagonal inertia in the body frame (MuJoCo is given the same). DyRET's
     // parts are stacked along the leg except the extension motors, 42-48 mm inboard: the
-    // femur's and tibia's products of inertia are dropped (at most 27 % of their diagonal).
+    // femur's and tibia's products of inertia are dropped (the tibia's, the larger, is 27 % of
+    // its largest moment).
     body.principal_inertia = inertia.diagonal().cwiseMax(1e-9);
   }
   return bodies;

@@ -54,8 +54,8 @@ TEST(UrdfLoader, LoadsTheBundledDyret) {
 
 // The robot's Gazebo xacro (tonnesfn/dyret_simulation, dyret_description/urdf) puts the centre
 // of mass 199.4 mm below the plate's underside, legs straight and unextended. This file keeps its
-// parts and their places (scaled to the controller's longer femur and tibia, which moves the
-// legs' share down by about a millimetre).
+// parts and their places, scaled to the controller's longer femur and tibia and hung from hips
+// 48.1 mm below the plate's centre (the xacro: below its underside): within a millimetre.
 TEST(UrdfLoader, TheBundledDyretsMassesSitWhereTheRobotsGazeboXacroPutsThem) {
   const RobotModel model = loadRobotModel(test::bundledUrdf());
   const std::vector<Eigen::Isometry3d> poses =
