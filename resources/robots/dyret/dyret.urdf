@@ -33,8 +33,7 @@
     Standing at zero extension, the centre of mass is 205.4 mm below the plate's centre (198.7
     below its underside; the xacro: 199.4) and 354.7 mm above the soles.
     Each link's inertia combines its parts as solid boxes and cylinders about their own centres
-    (the servos too: their own inertia is under a fifth of any link's, the rest is the parts'
-    distances from the link's centre of mass). The
+    (the servos too, as boxes of their size rather than their datasheets' inertias). The
     femur's and tibia's products of inertia (from the inboard motors) are written here; the
     physics engines take the diagonal (engine/sim/rigid_bodies.cpp).
   * Shapes are primitives (boxes, cylinders, spheres); no meshes.
