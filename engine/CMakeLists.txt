@@ -157,10 +157,10 @@ target_link_libraries(dyret_engine
 target_include_directories(dyret_engine PRIVATE ${RSVG_INCLUDE_DIRS})
 target_compile_definitions(dyret_engine PRIVATE
   DYRET_SOURCE_RESOURCE_DIR="${DYRET_SOURCE_RESOURCE_DIR}"
-  DYRET_INSTALL_RESOURCE_DIR="${DYRET_INSTALL_RESOURCE_DIR}"
-  DYRET_VERSION="${PROJECT_VERSION}"
-  DYRET_GIT_COMMIT="${DYRET_GIT_COMMIT}"
-  DYRET_LIBRARY_VERSIONS="${DYRET_LIBRARY_VERSIONS}")
+  DYRET_INSTALL_RESOURCE_DIR="${DYRET_INSTALL_RESOURCE_DIR}")
+# The build's identity changes with every commit: on one file only, or each commit recompiles all.
+set_source_files_properties(core/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "DYRET_VERSION=\"${PROJECT_VERSION}\";DYRET_GIT_COMMIT=\"${DYRET_GIT_COMMIT}\";DYRET_LIBRARY_VERSIONS=\"${DYRET_LIBRARY_VERSIONS}\"")
 
 # MuJoCo, the second physics engine (engine/mujoco), where the build has it.
 if(DYRET_WITH_MUJOCO)

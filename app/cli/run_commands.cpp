@@ -11,6 +11,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/hardware_options.h"
 #include "app/cli/mpi_option.h"
+#include "engine/core/build_info.h"
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/text_file.h"
@@ -18,8 +19,8 @@
 #include "engine/io/experiment_config.h"
 #include "engine/io/gait_file.h"
 #include "engine/io/json_reports.h"
-#include "engine/store/run_report_builder.h"
 #include "engine/store/individual_export.h"
+#include "engine/store/run_report_builder.h"
 #include "engine/store/run_session.h"
 
 namespace dyret::cli {

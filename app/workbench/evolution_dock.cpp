@@ -13,6 +13,7 @@
 #include "app/workbench/new_run_dialog.h"
 #include "app/workbench/run_reader.h"
 #include "app/workbench/transfer_worker.h"
+#include "engine/core/build_info.h"
 #include "engine/core/error.h"
 #include "engine/core/text_file.h"
 #include "engine/sim/physics_engine.h"

@@ -9,4 +9,13 @@ namespace dyret {
 /// its version).
 std::string buildInfo();
 
+/// "0.1.0": the program's version, as run files and exported gaits record it.
+std::string programVersion();
+
+/// The commit the program was built from ("unknown" outside a git checkout).
+std::string gitCommit();
+
+/// "bullet 3.24, yaml-cpp 0.7.0, ...": the libraries the program was built with.
+std::string libraryVersions();
+
 }  // namespace dyret

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "engine/core/build_info.h"
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
 #include "engine/io/experiment_config.h"
@@ -16,10 +17,6 @@
 #include "engine/store/run_json.h"
 
 namespace dyret {
-
-std::string programVersion() {
-  return DYRET_VERSION;
-}
 
 namespace {
 
@@ -167,11 +164,11 @@ std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
       {"seed", std::to_string(config.seed)},
       {"threads", std::to_string(config.threads)},
       {"program_version", programVersion()},
-      {"git_commit", DYRET_GIT_COMMIT},
+      {"git_commit", gitCommit()},
       {"backend", session->backend->name()},
       {"problem", config.problem},
       {"robot", config.robot.name},
-      {"libraries", DYRET_LIBRARY_VERSIONS},
+      {"libraries", libraryVersions()},
       {"worst_objectives", numbersToJson(config.worstObjectives())},
       {"calibration", config.calibration ? formatCalibration(*config.calibration) : ""}};
   Nsga2Config nsga_config{config.resolvedPopulation(), config.variation};

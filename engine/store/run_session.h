@@ -65,7 +65,4 @@ RunEnding runToTheEnd(RunSession& session, const std::atomic<bool>* stop,
 /// The config a run was made with (its text, then the seed and threads it ran with).
 ExperimentConfig runConfig(const RunStore& store);
 
-/// Program version and git commit, for run manifests.
-std::string programVersion();
-
 }  // namespace dyret

@@ -12,6 +12,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "engine/core/build_info.h"
 #include "engine/core/error.h"
 #include "engine/core/text_file.h"
 #include "engine/store/crash_points.h"
@@ -509,7 +510,7 @@ void RunStore::insertWriter() {
       .bind(3, self_.start)
       .bind(4, nowUtc())
       .bind(5, unixSeconds())
-      .bind(6, std::string("dyret ") + DYRET_VERSION)
+      .bind(6, "dyret " + programVersion())
       .step();
 }
 
