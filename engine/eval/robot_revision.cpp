@@ -10,7 +10,8 @@ std::filesystem::path RobotRevision::urdfPath() const {
 
 Candidate RobotRevision::candidate(const GaitParams& gait, const Morphology& morphology,
                                    const std::optional<GroundHeightRule>& ground) const {
-  return Candidate{gait, morphology, ground.value_or(rules.ground), rules.rear_leg_offset_mm};
+  return Candidate{gait, morphology, ground.value_or(rules.ground), rules.rear_leg_offset_mm,
+                   rules.fixed_lift_duration};
 }
 
 }  // namespace dyret

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 
 #include "engine/gait/candidate.h"
 #include "engine/gait/controller_rules.h"
+#include "engine/model/dyret_servo_gains.h"
 #include "engine/model/morphology.h"
 #include "engine/model/servo_spec.h"
 #include "engine/sim/sim_config.h"
@@ -24,6 +26,10 @@ struct RobotRevision {
   double tall_fraction{0.8};  ///< "tall": this fraction of both ranges (the thesis' 80 %)
   ControllerRules rules;
   double control_rate_hz{50.0};  ///< how often the controller sends a pose
+  /// The servos' position P gains (coxa, femur, tibia) in Protocol 2.0 units (control table 84),
+  /// as this build's software wrote them: by default the hardware node's since 2018-06.
+  std::array<double, 3> servo_p_gains{double(kCoxaGains.p), double(kFemurTibiaGains.p),
+                                      double(kFemurTibiaGains.p)};
   bool operator==(const RobotRevision&) const = default;
 
   /// The URDF to load: `urdf`, or the bundled one.
@@ -34,10 +40,13 @@ struct RobotRevision {
   /// rule where a gait file names its own.
   Candidate candidate(const GaitParams& gait, const Morphology& morphology,
                       const std::optional<GroundHeightRule>& ground = std::nullopt) const;
-  /// The simulation of this build: its servos and its controller's rate.
+  /// The simulation of this build: its servos, their gains and its controller's rate.
   void applyTo(SimConfig& sim) const {
     sim.servos = servos;
     sim.control_rate_hz = control_rate_hz;
+    sim.servo_p_gain_coxa = servo_p_gains[0];
+    sim.servo_p_gain_femur = servo_p_gains[1];
+    sim.servo_p_gain_tibia = servo_p_gains[2];
   }
 };
 

@@ -80,6 +80,7 @@ Candidate DyretGenome::decode(const std::vector<double>& raw) const {
   Candidate candidate;
   candidate.ground = ground;
   candidate.rear_leg_offset_mm = rear_leg_offset_mm;
+  candidate.fixed_lift_duration = fixed_lift_duration;
   double femur_max = kHighLevelFemurMaxMm;
   if (controller == Controller::kHighLevel) {
     HighLevelGait gait;

@@ -26,6 +26,7 @@ struct DyretGenome {
   Morphology fixed_morphology;  ///< used when there are no morphology genes
   GroundHeightRule ground;
   double rear_leg_offset_mm{0.0};  ///< the robot revision's (ControllerRules)
+  std::optional<double> fixed_lift_duration;  ///< the robot revision's (ControllerRules)
   /// The robot revision's leg-length ranges: a morphology gene spans the controller's range
   /// (femur 0-25 or 0-50 mm, tibia 0-95 mm) cut to these.
   MorphologyLimits limits;

@@ -13,9 +13,14 @@ struct Candidate {
   GaitParams gait{HighLevelGait{}};
   Morphology morphology;
   GroundHeightRule ground;
-  double rear_leg_offset_mm{0.0};  ///< see ControllerRules
+  double rear_leg_offset_mm{0.0};               ///< see ControllerRules
+  std::optional<double> fixed_lift_duration{};  ///< see ControllerRules
 
-  ControllerRules rules() const { return {ground, rear_leg_offset_mm}; }
+  ControllerRules rules() const {
+    ControllerRules r{ground, rear_leg_offset_mm};
+    r.fixed_lift_duration = fixed_lift_duration;
+    return r;
+  }
 };
 
 }  // namespace dyret

@@ -67,12 +67,13 @@ std::vector<Eigen::Vector3d> variableComplexityControlPoints(const VariableCompl
   return best;
 }
 
-FootPath makeFootPath(const GaitParams& gait) {
+FootPath makeFootPath(const GaitParams& gait, std::optional<double> fixed_lift_duration) {
+  const double lift = fixed_lift_duration.value_or(liftDuration(gait));
   if (const auto* high = std::get_if<HighLevelGait>(&gait)) {
-    return FootPath(highLevelControlPoints(*high), high->step_length_mm, high->lift_duration);
+    return FootPath(highLevelControlPoints(*high), high->step_length_mm, lift);
   }
   const auto& vc = std::get<VariableComplexityGait>(gait);
-  return FootPath(variableComplexityControlPoints(vc), stepLengthMm(gait), vc.lift_duration);
+  return FootPath(variableComplexityControlPoints(vc), stepLengthMm(gait), lift);
 }
 
 }  // namespace dyret

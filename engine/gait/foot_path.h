@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "engine/gait/gait_params.h"
@@ -42,7 +43,9 @@ std::vector<Eigen::Vector3d> highLevelControlPoints(const HighLevelGait& gait);
 /// that gives the shortest spline; the first such order wins ties.
 std::vector<Eigen::Vector3d> variableComplexityControlPoints(const VariableComplexityGait& gait);
 
-/// The foot path of either controller.
-FootPath makeFootPath(const GaitParams& gait);
+/// The foot path of either controller; `fixed_lift_duration` replaces the gait's where the
+/// controller ignored it (ControllerRules).
+FootPath makeFootPath(const GaitParams& gait,
+                      std::optional<double> fixed_lift_duration = std::nullopt);
 
 }  // namespace dyret

@@ -12,7 +12,7 @@ GaitPlanner::GaitPlanner(const GaitParams& gait, const Morphology& morphology,
       morphology_(morphology),
       rules_(rules),
       direction_(direction),
-      foot_path_(makeFootPath(gait)),
+      foot_path_(makeFootPath(gait, rules.fixed_lift_duration)),
       wag_(wagParams(gait)) {
   for (Leg leg : kAllLegs) {
     ground_height_mm_[legIndex(leg)] = rules_.ground.heightMm(morphology_.leg(leg));

@@ -86,6 +86,7 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   }
   c.genome.ground = c.robot.rules.ground;
   c.genome.rear_leg_offset_mm = c.robot.rules.rear_leg_offset_mm;
+  c.genome.fixed_lift_duration = c.robot.rules.fixed_lift_duration;
   c.genome.limits = c.robot.limits;
 
   // The robot's genome, beyond its scalar fields.

@@ -1,5 +1,6 @@
 #include "engine/io/robot_revision_file.h"
 
+#include <array>
 #include <cmath>
 
 #include "engine/core/error.h"
@@ -8,6 +9,7 @@
 #include "engine/core/text_file.h"
 #include "engine/io/strict_yaml.h"
 #include "engine/model/urdf_loader.h"
+#include "engine/sim/servo_model.h"
 
 namespace dyret {
 
@@ -59,6 +61,28 @@ void checkWithin(MapReader& map, const std::string& key, const ExtensionRange& r
   }
 }
 
+// `servo_p_gain: {protocol: 1 | 2, coxa: P, femur: P, tibia: P}`, the registers as the build's
+// software wrote them; returned in Protocol 2.0 units.
+std::array<double, 3> readServoPGains(MapReader& gains) {
+  gains.allowOnly({"protocol", "coxa", "femur", "tibia"});
+  const std::int64_t protocol = gains.integer("protocol");
+  if (protocol != 1 && protocol != 2) {
+    gains.fail("protocol", "expected 1 (P Gain, register 28) or 2 (Position P Gain, 84)");
+  }
+  const double most = protocol == 1 ? 254.0 : 16383.0;
+  std::array<double, 3> p2{};
+  const char* joints[] = {"coxa", "femur", "tibia"};
+  for (std::size_t j = 0; j < 3; ++j) {
+    const double p = gains.number(joints[j]);
+    if (!(p >= 0.0 && p <= most && p == std::floor(p))) {
+      gains.fail(joints[j], formatNumber(p) + " is not a register value 0.." + formatNumber(most));
+    }
+    p2[j] = protocol == 1 ? protocol2PGainFromProtocol1(p) : p;
+  }
+  gains.finish();
+  return p2;
+}
+
 }  // namespace
 
 RobotRevision parseRobotRevision(const std::string& text, const std::string& source,
@@ -66,7 +90,7 @@ RobotRevision parseRobotRevision(const std::string& text, const std::string& sou
   const YAML::Node document = io_detail::loadDocument(text, source);
   MapReader map(document, "", source);
   map.allowOnly({"format", "name", "description", "urdf", "servos", "femur_extension_mm",
-                 "tibia_extension_mm", "tall_fraction", "controller"});
+                 "tibia_extension_mm", "tall_fraction", "controller", "servo_p_gain"});
   const std::string format = map.string("format");
   if (format != kRobotRevisionFormatVersion) {
     map.fail("format", "unknown format version '" + excerpt(format) + "' (this program reads " +
@@ -86,6 +110,10 @@ RobotRevision parseRobotRevision(const std::string& text, const std::string& sou
   revision.servos = {readServo(servos, "coxa"), readServo(servos, "femur"),
                      readServo(servos, "tibia")};
   servos.finish();
+  if (map.has("servo_p_gain")) {
+    MapReader gains(map.require("servo_p_gain"), "servo_p_gain", source);
+    revision.servo_p_gains = readServoPGains(gains);
+  }
 
   revision.limits.femur = readRange(map, "femur_extension_mm");
   revision.limits.tibia = readRange(map, "tibia_extension_mm");
@@ -95,12 +123,19 @@ RobotRevision parseRobotRevision(const std::string& text, const std::string& sou
   }
 
   MapReader controller(map.require("controller"), "controller", source);
-  controller.allowOnly({"ground_height_mm", "rear_leg_offset_mm", "control_rate_hz"});
+  controller.allowOnly(
+      {"ground_height_mm", "rear_leg_offset_mm", "control_rate_hz", "fixed_lift_duration"});
   revision.rules.ground = readGroundRule(controller);
   revision.rules.rear_leg_offset_mm = controller.number("rear_leg_offset_mm");
   if (std::abs(revision.rules.rear_leg_offset_mm) > 100.0) {
     controller.fail("rear_leg_offset_mm",
                     formatNumber(revision.rules.rear_leg_offset_mm) + " is outside [-100, 100] mm");
+  }
+  revision.rules.fixed_lift_duration = controller.optionalNumber("fixed_lift_duration");
+  if (revision.rules.fixed_lift_duration &&
+      !(*revision.rules.fixed_lift_duration > 0.0 && *revision.rules.fixed_lift_duration < 0.5)) {
+    controller.fail("fixed_lift_duration",
+                    formatNumber(*revision.rules.fixed_lift_duration) + " is outside (0, 0.5)");
   }
   revision.control_rate_hz = controller.number("control_rate_hz");
   if (!(revision.control_rate_hz >= 10.0 && revision.control_rate_hz <= 1000.0)) {

@@ -22,7 +22,13 @@ inline constexpr const char* kDefaultRobotRevision = "dyret-2019";
 ///   tibia_extension_mm: [0, 95]
 ///   tall_fraction: 0.8                        # optional, 0.8
 ///   controller: {ground_height_mm: thesis, rear_leg_offset_mm: -30, control_rate_hz: 30}
-///                                             # ground: thesis or dyret2019
+///                                             # ground: thesis or dyret2019; optional
+///                                             # fixed_lift_duration: 0.1 where the controller
+///                                             # ignored the gait's lift duration
+///   servo_p_gain: {protocol: 1, coxa: 86, femur: 32, tibia: 36}
+///                                             # optional: the P gain registers the build's
+///                                             # software wrote, in its servos' protocol
+///                                             # (default: protocol 2, 1024, 844, 844)
 ///   description: "..."                         # optional, free text
 /// The URDF is loaded to check the ranges against its joints.
 /// @throws ConfigError "<file>:<line>: <key>: <reason>"

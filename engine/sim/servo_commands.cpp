@@ -12,7 +12,7 @@ ServoCommands::ServoCommands(const SimConfig& config, const std::array<LegAngles
     for (std::size_t j = 0; j < 3; ++j) {
       targets[l][j] = q[j];
       loops[l][j].reset(q[j]);
-      settings[l][j].p_gain = j == 0 ? config.servo_p_gain_coxa : config.servo_p_gain_femur_tibia;
+      settings[l][j].p_gain = config.servoPGain(j);
     }
     extension_goal_m[l] = extension_setpoint_m[l] = {morphology.leg(leg).femur_mm / 1000.0,
                                                      morphology.leg(leg).tibia_mm / 1000.0};

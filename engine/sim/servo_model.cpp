@@ -31,6 +31,11 @@ double positionLoopDuty(double error_rad, double p_gain) {
   return std::clamp(pwm / kPwmLimit, -1.0, 1.0);
 }
 
+double protocol2PGainFromProtocol1(double p_gain_register_28) {
+  constexpr double kProtocol1OutputLimit = 1023.0;
+  return p_gain_register_28 / 8.0 * 128.0 * kPwmLimit / kProtocol1OutputLimit;
+}
+
 double integralDerivativeDuty(double error_rad, double dt_s, double i_gain, double d_gain,
                               double& integral_pulses_ms, double& previous_error_pulses) {
   const double pulses = error_rad * kPulsesPerRad;

@@ -23,6 +23,11 @@ DcMotor fitDcMotor(const ServoSpec& spec);
 /// (control table 84) / 128 per pulse of error (4096 pulses a turn), PWM limit 885 = 100 %.
 /// Returns the duty cycle in [-1, 1].
 double positionLoopDuty(double error_rad, double p_gain);
+/// The MX firmware for Protocol 1.0 (the robot's until 2018-04-25) has its P gain in register 28,
+/// Kp = P / 8 PWM counts per pulse, its output limited at 1023 (Max Torque, 100 %). Returns the
+/// Protocol 2.0 P gain (84) with the same duty per pulse: P x 16 x 885 / 1023. That both
+/// firmwares count PWM per pulse of error is our reading of the two control tables.
+double protocol2PGainFromProtocol1(double p_gain_register_28);
 /// The loop's I and D terms, K_I = I gain / 65536 and K_D = D gain / 16 per pulse, summed and
 /// differenced per millisecond (the firmware's loop period is not documented; 1 ms is assumed).
 /// `integral` and `previous_error` are the loop's memory (pulses); returns a duty cycle share.

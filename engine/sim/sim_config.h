@@ -38,12 +38,19 @@ struct SimConfig {
   ServoDrive servo_drive{ServoDrive::kSolverMotor};
   /// Rate of new foot targets from the gait controller, as on the robot (Hz).
   double control_rate_hz{50.0};
-  /// The Dynamixel's position P gain (control table 84) as the robot's hardware node writes it:
-  /// 1024 at the coxa, 844 at femur and tibia (model/dyret_servo_gains.h). The torque a servo gives is its DC motor's at the
-  /// duty P / 128 x error (pulses) / 885 and its speed (ServoModel), so stiffness and strength
-  /// both follow the supply voltage.
+  /// The Dynamixel's position P gain (control table 84), by default as the robot's hardware node
+  /// writes it since 2018-06: 1024 at the coxa, 844 at femur and tibia (model/dyret_servo_gains.h);
+  /// a robot revision sets its own. The torque a servo gives is its DC motor's at the duty
+  /// P / 128 x error (pulses) / 885 and its speed (ServoModel), so stiffness and strength both
+  /// follow the supply voltage.
   double servo_p_gain_coxa{double(kCoxaGains.p)};
-  double servo_p_gain_femur_tibia{double(kFemurTibiaGains.p)};
+  double servo_p_gain_femur{double(kFemurTibiaGains.p)};
+  double servo_p_gain_tibia{double(kFemurTibiaGains.p)};
+  /// The P gain of a leg's joint 0 (coxa), 1 (femur) or 2 (tibia).
+  double servoPGain(int joint_in_leg) const {
+    return joint_in_leg == 0 ? servo_p_gain_coxa
+                             : (joint_in_leg == 1 ? servo_p_gain_femur : servo_p_gain_tibia);
+  }
   /// Gear backlash (rad): a dead band of this width around the goal in which the motor gives no
   /// torque. A calibration parameter (the datasheets give none).
   double servo_backlash_rad{0.0};

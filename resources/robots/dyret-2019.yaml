@@ -10,3 +10,6 @@ femur_extension_mm: [0, 50]
 tibia_extension_mm: [0, 95]
 tall_fraction: 0.8
 controller: {ground_height_mm: dyret2019, rear_leg_offset_mm: 0, control_rate_hz: 50}
+# What the hardware node writes since 2018-06 (hardware_manager.cpp setServoPIDs: P 8.0 at the
+# coxa, 6.6 at femur and tibia, x 128; D 0.05 x 16 truncates to 0).
+servo_p_gain: {protocol: 2, coxa: 1024, femur: 844, tibia: 844}

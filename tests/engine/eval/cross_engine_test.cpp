@@ -20,9 +20,11 @@ TEST(CrossEngine, RelativeDifferenceIsScaledByTheLargerValueOrTheFloor) {
   EXPECT_DOUBLE_EQ(relativeDifference(0.0, 0.0, 0.1), 0.0);
 }
 
-// The hand-designed P2 gaits walk alike in both engines (measured: 1.5 to 5.7 % apart in speed);
-// a very fast gait of tiny, quick steps (1.5 Hz, 120 mm, a 10 % lift) does not (62 %): it lives
-// on contact details that differ between the simulators, so it is flagged.
+// The hand-designed P2 gaits walk alike in both engines on P2's robot; a very fast gait of tiny,
+// quick steps (2 Hz, 120 mm, a 10 % lift) on the stiffer servos of dyret-2019 does not (68-79 %
+// apart over noise seeds 1-3, `evaluate --physics both`): it lives on contact details that
+// differ between the simulators, so it is flagged. (On dyret-2018's softer P2 gains the same
+// gait is only 16 % apart: its servos cannot follow it in either engine.)
 TEST(CrossEngine, TheP2GaitsAgreeAndAFastTinyStepGaitIsFlagged) {
   if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
     GTEST_SKIP() << "no MuJoCo in this build";
@@ -44,12 +46,15 @@ TEST(CrossEngine, TheP2GaitsAgreeAndAFastTinyStepGaitIsFlagged) {
   gait.step_length_mm = 120;
   gait.step_height_mm = 40;
   gait.step_smoothing_mm = 20;
-  gait.frequency_hz = 1.5;
+  gait.frequency_hz = 2.0;
   gait.lift_duration = 0.1;
   gait.wag_amplitude_x_mm = 0;
   gait.wag_amplitude_y_mm = 0;
-  const EngineAgreement a = evaluateInBothEngines(dyretModel(), robot.candidate(gait, Morphology{}),
-                                                  *findProtocol("p3"), environment, 1);
+  const RobotRevision robot2019 = resolveRobotRevision("dyret-2019");
+  EvaluationEnvironment stiff = labCarpet();
+  robot2019.applyTo(stiff.sim);
+  const EngineAgreement a = evaluateInBothEngines(
+      dyretModel(), robot2019.candidate(gait, Morphology{}), *findProtocol("p3"), stiff, 1);
   EXPECT_GT(a.disagreement, 3 * kTolerance)
       << "bullet " << a.bullet.speed_m_per_min << ", mujoco " << a.mujoco.speed_m_per_min;
 }

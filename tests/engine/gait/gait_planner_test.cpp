@@ -122,5 +122,31 @@ TEST(GaitPlanner, TheRearLegOffsetMovesTheTrailingPairBeforeAReverseWalkMirrorsI
   }
 }
 
+TEST(GaitPlanner, AFixedLiftDurationOverridesTheGaitsAsTheControllerOf2018Did) {
+  // BSplineGait of 2017-12-29 to 2018-10-02: ground share 0.90 whatever the gait's liftDuration.
+  HighLevelGait gait;
+  gait.lift_duration = 0.2;
+  ControllerRules rules(GroundHeightRule::thesis(), -30.0);
+  rules.fixed_lift_duration = 0.1;
+  const GaitPlanner own(gait, Morphology{}, GroundHeightRule::thesis());
+  const GaitPlanner fixed(gait, Morphology{}, rules);
+  const auto swingShare = [](const GaitPlanner& planner) {
+    int in_swing = 0;
+    for (int i = 0; i < 10000; ++i) {
+      in_swing += planner.inSwing(Leg::kFrontLeft, (i + 0.5) / 10000.0) ? 1 : 0;
+    }
+    return in_swing / 10000.0;
+  };
+  EXPECT_NEAR(swingShare(own), 0.2, 1e-4);
+  EXPECT_NEAR(swingShare(fixed), 0.1, 1e-4);
+  // The stance covers the same step in 90 % of the period: the foot moves 8/9 as fast.
+  const double dt = 0.01;
+  const double own_speed =
+      own.footTarget(Leg::kFrontLeft, 0.4).y() - own.footTarget(Leg::kFrontLeft, 0.4 + dt).y();
+  const double fixed_speed =
+      fixed.footTarget(Leg::kFrontLeft, 0.4).y() - fixed.footTarget(Leg::kFrontLeft, 0.4 + dt).y();
+  EXPECT_NEAR(fixed_speed / own_speed, 0.8 / 0.9, 0.02);
+}
+
 }  // namespace
 }  // namespace dyret

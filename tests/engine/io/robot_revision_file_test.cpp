@@ -5,6 +5,7 @@
 #include "engine/core/error.h"
 #include "engine/core/resource_paths.h"
 #include "engine/model/urdf_loader.h"
+#include "engine/sim/servo_model.h"
 
 namespace dyret {
 namespace {
@@ -20,6 +21,7 @@ TEST(RobotRevisionFile, TheBundledRevisionsAreTheRobotsOfTheThesis) {
   EXPECT_EQ(r2018.rules.ground, GroundHeightRule::thesis());
   EXPECT_EQ(r2018.rules.rear_leg_offset_mm, -30.0);
   EXPECT_EQ(r2018.control_rate_hz, 30.0);
+  EXPECT_EQ(r2018.rules.fixed_lift_duration, 0.1);  // groundPercentGoal = 0.90 until 2018-10
   EXPECT_EQ(r2018.tallMorphology().leg(Leg::kBackLeft), (LegExtension{20.0, 76.0}));
 
   const RobotRevision r2019 = resolveRobotRevision("dyret-2019");
@@ -30,6 +32,12 @@ TEST(RobotRevisionFile, TheBundledRevisionsAreTheRobotsOfTheThesis) {
   EXPECT_EQ(r2019.rules.ground, GroundHeightRule::dyret2019());
   EXPECT_EQ(r2019.rules.rear_leg_offset_mm, 0.0);
   EXPECT_EQ(r2019.control_rate_hz, 50.0);
+  EXPECT_FALSE(r2019.rules.fixed_lift_duration.has_value());
+  // The gains each build's software wrote: P2's Protocol 1.0 registers, the 2019 node's.
+  EXPECT_NEAR(r2018.servo_p_gains[0], protocol2PGainFromProtocol1(86), 1e-9);
+  EXPECT_NEAR(r2018.servo_p_gains[1], protocol2PGainFromProtocol1(32), 1e-9);
+  EXPECT_NEAR(r2018.servo_p_gains[2], protocol2PGainFromProtocol1(36), 1e-9);
+  EXPECT_EQ(r2019.servo_p_gains, (std::array<double, 3>{1024, 844, 844}));
   EXPECT_TRUE(std::filesystem::equivalent(r2019.urdfPath(), bundledRobotUrdf()));
   EXPECT_EQ(r2018.urdfPath().filename(), "dyret-2018.urdf");
 }
@@ -55,9 +63,12 @@ TEST(RobotRevisionFile, ARevisionSetsTheSimulationsServosAndRate) {
   resolveRobotRevision("dyret-2018").applyTo(sim);
   EXPECT_EQ(sim.servos[1], &kMx64at);
   EXPECT_EQ(sim.control_rate_hz, 30.0);
+  EXPECT_NEAR(sim.servo_p_gain_femur, protocol2PGainFromProtocol1(32), 1e-9);
+  EXPECT_NEAR(sim.servoPGain(2), protocol2PGainFromProtocol1(36), 1e-9);
   const Candidate c = resolveRobotRevision("dyret-2018").candidate(HighLevelGait{}, Morphology{});
   EXPECT_EQ(c.rear_leg_offset_mm, -30.0);
   EXPECT_EQ(c.ground, GroundHeightRule::thesis());
+  EXPECT_EQ(c.rules().fixed_lift_duration, 0.1);
   // A gait file's own ground rule wins.
   const Candidate own = resolveRobotRevision("dyret-2018")
                             .candidate(HighLevelGait{}, Morphology{}, GroundHeightRule::fixed(-450));
@@ -90,15 +101,28 @@ TEST(RobotRevisionFile, BadFilesAreRefusedNamingTheLineAndField) {
   const std::vector<Case> cases = {
       {"dyret-robot/1", "dyret-robot/9", "r.yaml:1: format: unknown format version"},
       {"femur: MX-106", "femur: MX-28", "r.yaml:4: servos.femur: 'MX-28' is not a servo"},
-      {"[0, 25]", "[0, 60]", "r.yaml:5: femur_extension_mm: [0, 60] mm is outside the URDF's [0, 50]"},
+      {"[0, 25]", "[0, 60]",
+       "r.yaml:5: femur_extension_mm: [0, 60] mm is outside the URDF's [0, 50]"},
       {"[0, 95]", "[10, 5]", "r.yaml:6: tibia_extension_mm: [10, 5] is not a range"},
       {"[0, 95]", "7", "r.yaml:6: tibia_extension_mm: expected [min, max]"},
-      {"ground_height_mm: thesis", "ground_height_mm: flat", "controller.ground_height_mm: expected thesis or dyret2019"},
-      {"rear_leg_offset_mm: -30", "rear_leg_offset_mm: -300", "controller.rear_leg_offset_mm: -300 is outside"},
+      {"ground_height_mm: thesis", "ground_height_mm: flat",
+       "controller.ground_height_mm: expected thesis or dyret2019"},
+      {"rear_leg_offset_mm: -30", "rear_leg_offset_mm: -300",
+       "controller.rear_leg_offset_mm: -300 is outside"},
       {"control_rate_hz: 30", "control_rate_hz: 0", "controller.control_rate_hz: 0 is outside"},
+      {"control_rate_hz: 30", "control_rate_hz: 30, fixed_lift_duration: 0.7",
+       "controller.fixed_lift_duration: 0.7 is outside (0, 0.5)"},
       {"urdf: dyret/dyret.urdf", "urdf: nowhere.urdf", "r.yaml:3: urdf:"},
       {"name: test\n", "name: test\ncolour: red\n", "colour"},
       {"servos: {coxa: MX-64AT, ", "servos: {", "r.yaml:4: servos.coxa: missing"},
+      {"name: test\n", "name: test\nservo_p_gain: {protocol: 3, coxa: 1, femur: 1, tibia: 1}\n",
+       "r.yaml:3: servo_p_gain.protocol: expected 1"},
+      {"name: test\n", "name: test\nservo_p_gain: {protocol: 1, coxa: 300, femur: 1, tibia: 1}\n",
+       "r.yaml:3: servo_p_gain.coxa: 300 is not a register value 0..254"},
+      {"name: test\n", "name: test\nservo_p_gain: {protocol: 2, coxa: 1, femur: 1.5, tibia: 1}\n",
+       "servo_p_gain.femur: 1.5 is not a register value 0..16383"},
+      {"name: test\n", "name: test\nservo_p_gain: {protocol: 2, coxa: 1, femur: 1}\n",
+       "servo_p_gain.tibia: missing"},
   };
   for (const Case& c : cases) {
     try {

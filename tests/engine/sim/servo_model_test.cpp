@@ -65,6 +65,15 @@ TEST(ServoModel, ThePositionLoopIsTheDynamixels) {
   EXPECT_NEAR(stiffness, 50.0, 2.0);
 }
 
+TEST(ServoModel, AProtocol1GainGivesTheSameDutyInProtocol2Units) {
+  // Protocol 1.0: Kp = P / 8 PWM counts per pulse, output 1023 = 100 %. P = 32 (its factory value)
+  // is 4 counts a pulse, 4 / 1023 of full duty.
+  const double one_pulse = 2.0 * 3.14159265358979323846 / 4096.0;
+  EXPECT_NEAR(positionLoopDuty(one_pulse, protocol2PGainFromProtocol1(32.0)), 4.0 / 1023.0, 1e-12);
+  EXPECT_NEAR(protocol2PGainFromProtocol1(86.0), 86.0 * 16.0 * 885.0 / 1023.0, 1e-9);
+  EXPECT_EQ(protocol2PGainFromProtocol1(0.0), 0.0);
+}
+
 TEST(ServoModel, CurrentAndPower) {
   const ServoModel servo(kMx106, 14.8);
   const double k_t = servo.motor().torque_constant_nm_per_a;
