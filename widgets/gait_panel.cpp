@@ -143,6 +143,13 @@ void GaitPanel::setGait(const GaitParams& gait) {
   updating_ = false;
 }
 
+void GaitPanel::setFixedLiftDuration(std::optional<double> lift) {
+  if (lift == fixed_lift_duration_)
+    return;
+  fixed_lift_duration_ = lift;
+  rebuild();
+}
+
 void GaitPanel::rebuild() {
   updating_ = true;
   controller_->setCurrentIndex(std::holds_alternative<HighLevelGait>(gait_) ? 0 : 1);
@@ -182,11 +189,18 @@ void GaitPanel::rebuild() {
                    .arg(used)
                    .arg(suffix));
     };
-    const QString help = tr("%1: %2.\nRange %3 to %4%5.")
-                             .arg(label, QString::fromUtf8(f.meaning.data(), int(f.meaning.size())))
-                             .arg(f.min)
-                             .arg(f.max)
-                             .arg(unitSuffix(f));
+    QString help = tr("%1: %2.\nRange %3 to %4%5.")
+                       .arg(label, QString::fromUtf8(f.meaning.data(), int(f.meaning.size())))
+                       .arg(f.min)
+                       .arg(f.max)
+                       .arg(unitSuffix(f));
+    const bool ignored = f.key == "lift_duration" && fixed_lift_duration_.has_value();
+    if (ignored) {
+      help = tr("This robot's controller does not use it: it lifts each foot for %1 % of the "
+                "period whatever the gait says. The value is kept for the gait file.\n\n")
+                 .arg(*fixed_lift_duration_ * 100.0) +
+             help;
+    }
     slider->setToolTip(help);
     spin->setToolTip(help);
     help_.push_back(help);
@@ -194,7 +208,9 @@ void GaitPanel::rebuild() {
     spin->setValue(gaitFieldValue(gait_, i));
     h->addWidget(slider, 1);
     h->addWidget(spin);
-    fields_layout_->addRow(QString::fromUtf8(f.label.data(), int(f.label.size())), row);
+    fields_layout_->addRow(
+        ignored ? tr("%1 (robot: %2 %)").arg(label).arg(*fixed_lift_duration_ * 100.0) : label,
+        row);
     connect(slider, &QSlider::valueChanged, this, [this, i](int s) {
       if (!updating_) {
         fieldEdited(i, fromSlider(gaitFields(gait_)[i], s));

@@ -3,6 +3,7 @@
 #include <QString>
 #include <QWidget>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ class GaitPanel : public QWidget {
 
   /// Shows a gait without emitting gaitChanged.
   void setGait(const GaitParams& gait);
+  /// The robot's controller lifts each foot for this share whatever the gait says (dyret-2018):
+  /// the lift duration's label and tooltip say so. Unset: the gait's own is walked.
+  void setFixedLiftDuration(std::optional<double> lift);
   const GaitParams& gait() const { return gait_; }
   double complexity() const;
   /// The complexity row (shown for the variable-complexity controller only).
@@ -67,6 +71,7 @@ class GaitPanel : public QWidget {
   QLabel* note_{nullptr};
   QString last_edited_;
   bool updating_{false};
+  std::optional<double> fixed_lift_duration_;
 };
 
 }  // namespace dyret

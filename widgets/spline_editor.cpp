@@ -66,6 +66,11 @@ void SplineEditor::setComplexity(double complexity) {
   update();
 }
 
+void SplineEditor::setFixedLiftDuration(std::optional<double> lift) {
+  fixed_lift_duration_ = lift;
+  update();
+}
+
 void SplineEditor::markProblemPoints(const std::vector<int>& points) {
   problems_ = points;
   update();
@@ -238,9 +243,11 @@ void SplineEditor::paintEvent(QPaintEvent*) {
 
   // The loop, sampled over one period: stance solid, swing dashed; clamped parts as the robot
   // would move them.
-  const FootPath path = makeFootPath(gait_);
+  // The path's shape does not depend on the lift duration, only its timing: the shares shown are
+  // those the robot walks.
+  const FootPath path = makeFootPath(gait_, fixed_lift_duration_);
   const int n = 240;
-  const double ground_fraction = 1.0 - liftDuration(gait_);
+  const double ground_fraction = 1.0 - path.liftDuration();
   QPainterPath stance_side, swing_side, stance_top, swing_top;
   bool first_stance = true, first_swing = true;
   for (int i = 0; i <= n; ++i) {

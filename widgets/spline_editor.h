@@ -21,6 +21,9 @@ class SplineEditor : public QWidget {
   void setGait(const GaitParams& gait);
   const GaitParams& gait() const { return gait_; }
   void setComplexity(double complexity);
+  /// The robot's controller lifts each foot for this share whatever the gait says: the stance
+  /// and swing shares shown are the robot's. Unset: the gait's own.
+  void setFixedLiftDuration(std::optional<double> lift);
   /// Control points to draw in red (indices as controlPoints()).
   void markProblemPoints(const std::vector<int>& points);
 
@@ -65,6 +68,7 @@ class SplineEditor : public QWidget {
 
   GaitParams gait_{HighLevelGait{}};
   double complexity_{0.5};
+  std::optional<double> fixed_lift_duration_;
   std::vector<int> problems_;
   std::optional<int> dragging_;
   bool dragging_top_{false};

@@ -213,6 +213,8 @@ void MainWindow::setRobotRevision(const RobotRevision& revision) {
   if (morphology_panel_ == nullptr)
     return;
   morphology_panel_->setLimits(revision.limits);
+  gait_panel_->setFixedLiftDuration(revision.rules.fixed_lift_duration);
+  spline_->setFixedLiftDuration(revision.rules.fixed_lift_duration);
   shown_morphology_ = morphology_panel_->morphology();
   // Earlier edits were made within the other robot's ranges: they do not undo onto this one.
   undo_->clear();
@@ -295,6 +297,7 @@ void MainWindow::buildDocks() {
     return d;
   };
   gait_panel_ = new GaitPanel;
+  gait_panel_->setFixedLiftDuration(revision_.rules.fixed_lift_duration);
   morphology_panel_ = new MorphologyPanel(revision_.limits);
   for (const Joint& joint : robot_->joints()) {
     if (joint.type == Joint::Type::kPrismatic && joint.velocity > 0.0) {
@@ -304,6 +307,7 @@ void MainWindow::buildDocks() {
   }
   feasibility_ = new FeasibilityPanel;
   spline_ = new SplineEditor;
+  spline_->setFixedLiftDuration(revision_.rules.fixed_lift_duration);
   auto* gait_dock = dock(tr("Gait"), gait_panel_, Qt::RightDockWidgetArea);
   gait_dock->setMinimumWidth(420);
   dock(tr("Morphology"), morphology_panel_, Qt::RightDockWidgetArea);

@@ -63,6 +63,22 @@ class WidgetsTest : public QObject {
     QVERIFY(panel.spinBox("lift_duration")->suffix().contains("period"));
   }
 
+  void aLiftDurationTheRobotIgnoresSaysSo() {
+    dyret::GaitPanel panel;
+    panel.show();
+    QVERIFY(!panel.slider("lift_duration")->toolTip().contains("does not use it"));
+    panel.setFixedLiftDuration(0.1);  // dyret-2018's controller
+    QVERIFY2(panel.slider("lift_duration")->toolTip().contains("lifts each foot for 10 %"),
+             qPrintable(panel.slider("lift_duration")->toolTip()));
+    // The value still edits the gait.
+    QSignalSpy changed(&panel, &dyret::GaitPanel::gaitChanged);
+    panel.spinBox("lift_duration")->setValue(0.15);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(std::get<dyret::HighLevelGait>(panel.gait()).lift_duration, 0.15);
+    panel.setFixedLiftDuration(std::nullopt);
+    QVERIFY(!panel.slider("lift_duration")->toolTip().contains("does not use it"));
+  }
+
   void aDraggedPointSaysItsLimitAndTheViewGrowsForLongSteps() {
     dyret::SplineEditor editor;
     editor.resize(430, 420);
