@@ -36,6 +36,26 @@ std::vector<CalibrationParameter> parseFitList(const std::string& text) {
   return list;
 }
 
+// Keeps the cells on the named surfaces (comma-separated); every name must have a cell.
+void keepCellsOnSurfaces(MeasuredWalks& walks, const std::string& list) {
+  std::vector<MeasuredCell> kept;
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    std::size_t found = 0;
+    for (const MeasuredCell& cell : walks.cells) {
+      if (cell.surface.name == name) {
+        kept.push_back(cell);
+        ++found;
+      }
+    }
+    if (found == 0) {
+      throw ConfigError("--surfaces: no cell of the measurements is on '" + excerpt(name) + "'");
+    }
+  }
+  walks.cells = std::move(kept);
+}
+
 }  // namespace
 
 void registerCalibrateCommand(CLI::App& app) {
@@ -46,6 +66,7 @@ void registerCalibrateCommand(CLI::App& app) {
     int seeds = 3;
     int evaluations = 40;
     int threads = 2;
+    std::string surfaces;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -62,6 +83,8 @@ void registerCalibrateCommand(CLI::App& app) {
   cmd->add_option("--seeds", o->seeds, "noise seeds per cell at each step (1..20)");
   cmd->add_option("--evaluations", o->evaluations, "loss evaluations of the optimiser (1..10000)");
   cmd->add_option("--threads", o->threads, "evaluation threads (1..256)");
+  cmd->add_option("--surfaces", o->surfaces,
+                  "fit on the cells on these surfaces only (comma-separated, e.g. lab-carpet)");
   cmd->callback([o] {
     checkRange(o->seeds, 1, 20, "--seeds", "");
     checkRange(o->evaluations, 1, 10000, "--evaluations", "");
@@ -71,7 +94,10 @@ void registerCalibrateCommand(CLI::App& app) {
     options.seeds = o->seeds;
     options.max_evaluations = o->evaluations;
     options.threads = o->threads;
-    const MeasuredWalks walks = loadMeasurements(o->file);
+    MeasuredWalks walks = loadMeasurements(o->file);
+    if (!o->surfaces.empty()) {
+      keepCellsOnSurfaces(walks, o->surfaces);
+    }
     const RobotModel model = loadRobotModel(walks.robot.urdfPath());
     EvaluationEnvironment environment;
     environment.noise.enabled = true;
@@ -79,7 +105,8 @@ void registerCalibrateCommand(CLI::App& app) {
         fitCalibration(model, walks, environment, options,
                        [](const std::string& line) { std::cerr << "calibrate: " << line << "\n"; });
     Calibration calibration = fit.calibration;
-    calibration.fitted_on = o->file;
+    calibration.fitted_on =
+        o->surfaces.empty() ? o->file : o->file + " (cells on " + o->surfaces + ")";
     saveCalibration(calibration, o->out);
     std::printf("loss %s -> %s after %d steps; written to %s\n",
                 formatFixed(fit.start_loss, 4).c_str(), formatFixed(fit.loss, 4).c_str(),

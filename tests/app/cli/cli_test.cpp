@@ -236,7 +236,8 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
        "bad.yaml:3: friction"},
       {"evaluate " + preset("p2-base") + " --voltage 30", "--voltage"},
       {"evaluate " + preset("p2-base") + " --protocol p9", "--protocol"},
-      {"evaluate " + preset("p2-base") + " --physics ode", "--physics: 'ode' is not bullet or mujoco"},
+      {"evaluate " + preset("p2-base") + " --physics ode",
+       "--physics: 'ode' is not bullet or mujoco"},
       {"bench --physics havok", "--physics: 'havok' is not bullet or mujoco"},
       {"evaluate " + preset("p2-base") + " --servo-drive pwm",
        "--servo-drive: 'pwm' is not motor or torque"},
@@ -245,8 +246,7 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
       {"evaluate " + preset("p2-base") + " --seed -1", "--seed"},
       {"evaluate /nonexistent.yaml", "no such file"},
       {"evaluate " + preset("p2-base") + " --robot dyret-2017", "--robot: 'dyret-2017'"},
-      {"evaluate " + preset("p2-base") + " --robot dyret-2018 --morphology 40,0",
-       "--morphology"},
+      {"evaluate " + preset("p2-base") + " --robot dyret-2018 --morphology 40,0", "--morphology"},
       {"evaluate " + (dir / "long-femurs.yaml").string() + " --robot dyret-2018",
        "long-femurs.yaml: morphology: femur extension of leg FL is 40 mm, outside [0, 25] mm "
        "(robot dyret-2018)"},
@@ -268,8 +268,12 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
       {"calibrate " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
            " --out " + (dir / "c.yaml").string() + " --evaluations 0",
        "--evaluations"},
+      {"calibrate " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
+           " --out " + (dir / "c.yaml").string() + " --surfaces lab-carpet,moon-dust",
+       "--surfaces: no cell of the measurements is on 'moon-dust'"},
       {"fidelity " + (dir / "bad.yaml").string(), "bad.yaml:2: name: unknown key"},
-      {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() + " --seeds 1",
+      {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
+           " --seeds 1",
        "--seeds"},
       {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
            " --physics ode",
