@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/eval/calibration.h"
+#include "engine/io/calibration_file.h"
+#include "engine/io/measurements_file.h"
+#include "engine/model/urdf_loader.h"
 #include "tests/support/evaluation_fixtures.h"
+#include "tests/support/test_paths.h"
 
 namespace dyret {
 namespace {
@@ -66,6 +71,39 @@ TEST(Fidelity, TheFiguresDoNotDependOnTheThreads) {
   const FidelityReport one = measureFidelity(test::dyretModel(), walks, noisy, 2, 1);
   const FidelityReport two = measureFidelity(test::dyretModel(), walks, noisy, 2, 2);
   EXPECT_EQ(one.cells[0].speeds, two.cells[0].speeds);
+}
+
+// The shipped calibration is what makes dyret-2018 the robot of P2 on lab carpet: with it (at 3
+// of the README's 10 seeds) every lab cell walks within 30 % of the robot (README: -11.5 to
+// +27.4 % at 10 seeds), none falls, and both voltages keep the measured order of all three pairs.
+TEST(Fidelity, TheShippedP2CalibrationPutsTheLabCellsNearTheRobot) {
+  MeasuredWalks walks = loadMeasurements(test::resources() / "calibration" / "p2-measured.yaml");
+  const Calibration calibration =
+      loadCalibration(test::resources() / "calibration" / "p2-lab-carpet.yaml");
+  EXPECT_EQ(calibration.robot, walks.robot.name);
+  std::vector<MeasuredCell> lab;
+  for (MeasuredCell cell : walks.cells) {
+    if (cell.surface.name == "lab-carpet") {
+      applyCalibration(calibration, cell.surface);
+      lab.push_back(cell);
+    }
+  }
+  ASSERT_EQ(lab.size(), 6U);
+  walks.cells = lab;
+  EvaluationEnvironment environment;
+  environment.noise.enabled = true;
+  applyCalibration(calibration, environment.sim);
+  const FidelityReport r =
+      measureFidelity(loadRobotModel(walks.robot.urdfPath()), walks, environment, 3, 2);
+  for (const CellFidelity& cell : r.cells) {
+    EXPECT_LT(std::abs(cell.rel_err), 0.30) << cell.condition << ", " << cell.label;
+    EXPECT_EQ(cell.falls, 0) << cell.condition << ", " << cell.label;
+  }
+  ASSERT_EQ(r.pairs.size(), 6U);
+  for (const PairFidelity& pair : r.pairs) {
+    EXPECT_TRUE(pair.simulated_same_order)
+        << pair.condition << ": " << pair.faster << " > " << pair.slower;
+  }
 }
 
 }  // namespace
