@@ -10,7 +10,9 @@ femur_extension_mm: [0, 25]
 tibia_extension_mm: [0, 95]
 tall_fraction: 0.8
 # gaitController.cpp and BSplineGait.cpp: rearLegOffset = -30 in every commit until 2019-09-09;
-# a new pose once at least 0.033 s have passed (about 30 Hz; 50 Hz from 2019).
+# a new pose once at least 0.033 s have passed (about 30 Hz, from 2018-11-02; 50 Hz from 2019).
+# In January 2018 (P2) the loop was not throttled (four IK service calls a pose) and its rate was
+# not recorded; at 50 or 125 Hz P2's calibrated lab cells walk within 7 % of 30 Hz's (5 seeds).
 # BSplineGait.cpp of 2017-12-29 to 2018-10-02 takes the gait's liftDuration but times the spline
 # with groundPercentGoal = 0.90: every foot is lifted for 10 % of the period, whatever the gait
 # says (P2's gaits said 20 %).
