@@ -148,6 +148,9 @@ void registerEvaluateCommand(CLI::App& app) {
     }
     const GaitFile file = loadGaitFile(o->file);
     const RobotRevision robot = robotForGait(file, o->file, o->robot);
+    if (o->sense_terrain) {
+      robot.requireTerrainSensors("--sense-terrain");
+    }
     const RobotModel model = loadRobotModel(robot.urdfPath());
     const Candidate candidate = robot.candidate(
         file.gait,

@@ -104,6 +104,7 @@ void registerBaseline(CLI::App& terrain) {
       throw ConfigError("--robot: " + plan.robot.name +
                         "'s legs do not reach the grid's 50 mm femur and 80 mm tibia");
     }
+    plan.robot.requireTerrainSensors("--robot");
     for (const std::string& name : splitOnCommas(o->surfaces)) {
       plan.surfaces.push_back(resolveSurface(name, "surfaces"));
     }

@@ -18,6 +18,20 @@ namespace dyret {
 /// the default-constructed value is the library's built-in robot (the bundled URDF, dyret-2019's
 /// servos and ranges, the thesis' ground rule, no rear-leg offset), which is no real revision:
 /// commands always name one.
+/// What a build could sense. The IMU and the motion capture are simulated at these rates on every
+/// build; the terrain sensors (foot force sensors and the depth camera, P5-P6) only where it had
+/// them.
+struct RobotSensors {
+  double imu_rate_hz{100.0};
+  double imu_noise_sigma{0.01745};  ///< on every IMU channel (rad, rad/s, m/s^2)
+  double mocap_rate_hz{100.0};
+  bool foot_force_sensors{true};
+  bool terrain_camera{true};
+  bool operator==(const RobotSensors&) const = default;
+  /// Both terrain sensors, which sensing the terrain needs.
+  bool sensesTerrain() const { return foot_force_sensors && terrain_camera; }
+};
+
 struct RobotRevision {
   std::string name{"built-in"};
   std::filesystem::path urdf;  ///< empty: the bundled URDF
@@ -30,6 +44,7 @@ struct RobotRevision {
   /// as this build's software wrote them: by default the hardware node's since 2018-06.
   std::array<double, 3> servo_p_gains{double(kCoxaGains.p), double(kFemurTibiaGains.p),
                                       double(kFemurTibiaGains.p)};
+  RobotSensors sensors;
   bool operator==(const RobotRevision&) const = default;
 
   /// The URDF to load: `urdf`, or the bundled one.
@@ -40,8 +55,15 @@ struct RobotRevision {
   /// rule where a gait file names its own.
   Candidate candidate(const GaitParams& gait, const Morphology& morphology,
                       const std::optional<GroundHeightRule>& ground = std::nullopt) const;
-  /// The simulation of this build: its servos, their gains and its controller's rate.
+  /// Why this build cannot sense the terrain ("the robot dyret-2018 has no ..."), empty if it can.
+  std::string missingTerrainSensors() const;
+  /// @throws ConfigError "<what>: " + missingTerrainSensors() when that is not empty.
+  void requireTerrainSensors(const std::string& what) const;
+  /// The simulation of this build: its servos, their gains, its controller's rate, its sensors'.
   void applyTo(SimConfig& sim) const {
+    sim.imu_rate_hz = sensors.imu_rate_hz;
+    sim.imu_noise_sigma = sensors.imu_noise_sigma;
+    sim.mocap_rate_hz = sensors.mocap_rate_hz;
     sim.servos = servos;
     sim.control_rate_hz = control_rate_hz;
     sim.servo_p_gain_coxa = servo_p_gains[0];

@@ -20,10 +20,6 @@ struct ControllerRules {
   /// 2017-12-29 to 2018-10-02 took a lift duration but timed the spline with a fixed 90 % on the
   /// ground (BSplineGait's groundPercentGoal), so it lifted for 0.1. Unset: the gait's own.
   std::optional<double> fixed_lift_duration;
-  /// The lift duration a gait is walked with under these rules.
-  double liftDurationOf(double gait_lift_duration) const {
-    return fixed_lift_duration.value_or(gait_lift_duration);
-  }
   bool operator==(const ControllerRules&) const = default;
 };
 

@@ -197,6 +197,9 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   } else {
     root.optional("order_by_morphology");
   }
+  if (c.sense_terrain && !c.robot.sensors.sensesTerrain()) {
+    root.fail("sense_terrain", c.robot.missingTerrainSensors());
+  }
   if (c.walksInBothEngines() && !physicsEngineBuilt(PhysicsEngine::kMujoco)) {
     root.fail(root.has("max_engine_disagreement") ? "max_engine_disagreement" : "objectives",
               "walks in both physics engines, and this build has no mujoco (install "

@@ -83,6 +83,29 @@ std::array<double, 3> readServoPGains(MapReader& gains) {
   return p2;
 }
 
+// `sensors: {imu_hz, imu_noise, mocap_hz, foot_force_sensors, terrain_camera}`, all optional.
+RobotSensors readSensors(MapReader& map) {
+  map.allowOnly({"imu_hz", "imu_noise", "mocap_hz", "foot_force_sensors", "terrain_camera"});
+  RobotSensors sensors;
+  const auto rate = [&map](const char* key, double fallback) {
+    const double hz = map.optionalNumber(key).value_or(fallback);
+    if (!(hz >= 1.0 && hz <= 1000.0)) {
+      map.fail(key, formatNumber(hz) + " is outside [1, 1000] Hz");
+    }
+    return hz;
+  };
+  sensors.imu_rate_hz = rate("imu_hz", sensors.imu_rate_hz);
+  sensors.mocap_rate_hz = rate("mocap_hz", sensors.mocap_rate_hz);
+  sensors.imu_noise_sigma = map.optionalNumber("imu_noise").value_or(sensors.imu_noise_sigma);
+  if (!(sensors.imu_noise_sigma >= 0.0 && sensors.imu_noise_sigma <= 1.0)) {
+    map.fail("imu_noise", formatNumber(sensors.imu_noise_sigma) + " is outside [0, 1]");
+  }
+  sensors.foot_force_sensors = map.optionalBool("foot_force_sensors").value_or(true);
+  sensors.terrain_camera = map.optionalBool("terrain_camera").value_or(true);
+  map.finish();
+  return sensors;
+}
+
 }  // namespace
 
 RobotRevision parseRobotRevision(const std::string& text, const std::string& source,
@@ -90,7 +113,7 @@ RobotRevision parseRobotRevision(const std::string& text, const std::string& sou
   const YAML::Node document = io_detail::loadDocument(text, source);
   MapReader map(document, "", source);
   map.allowOnly({"format", "name", "description", "urdf", "servos", "femur_extension_mm",
-                 "tibia_extension_mm", "tall_fraction", "controller", "servo_p_gain"});
+                 "tibia_extension_mm", "tall_fraction", "controller", "servo_p_gain", "sensors"});
   const std::string format = map.string("format");
   if (format != kRobotRevisionFormatVersion) {
     map.fail("format", "unknown format version '" + excerpt(format) + "' (this program reads " +
@@ -110,6 +133,10 @@ RobotRevision parseRobotRevision(const std::string& text, const std::string& sou
   revision.servos = {readServo(servos, "coxa"), readServo(servos, "femur"),
                      readServo(servos, "tibia")};
   servos.finish();
+  if (map.has("sensors")) {
+    MapReader sensors(map.require("sensors"), "sensors", source);
+    revision.sensors = readSensors(sensors);
+  }
   if (map.has("servo_p_gain")) {
     MapReader gains(map.require("servo_p_gain"), "servo_p_gain", source);
     revision.servo_p_gains = readServoPGains(gains);

@@ -29,6 +29,9 @@ inline constexpr const char* kDefaultRobotRevision = "dyret-2019";
 ///                                             # optional: the P gain registers the build's
 ///                                             # software wrote, in its servos' protocol
 ///                                             # (default: protocol 2, 1024, 844, 844)
+///   sensors: {imu_hz: 100, imu_noise: 0.01745, mocap_hz: 100, foot_force_sensors: false,
+///             terrain_camera: false}          # optional; each key optional (these values,
+///                                             # the terrain sensors present by default)
 ///   description: "..."                         # optional, free text
 /// The URDF is loaded to check the ranges against its joints.
 /// @throws ConfigError "<file>:<line>: <key>: <reason>"

@@ -9,6 +9,10 @@ servos: {coxa: MX-64AT, femur: MX-64AT, tibia: MX-64AT}
 femur_extension_mm: [0, 25]
 tibia_extension_mm: [0, 95]
 tall_fraction: 0.8
+# An Xsens MTi-30 at 100 Hz (noise as the robot's Gazebo model) and motion capture at 100 Hz; the
+# foot force sensors and the depth camera came with the 2019 robot (P5-P6).
+sensors: {imu_hz: 100, imu_noise: 0.01745, mocap_hz: 100, foot_force_sensors: false,
+          terrain_camera: false}
 # gaitController.cpp and BSplineGait.cpp: rearLegOffset = -30 in every commit until 2019-09-09;
 # a new pose once at least 0.033 s have passed (about 30 Hz, from 2018-11-02; 50 Hz from 2019).
 # In January 2018 (P2) the loop was not throttled (four IK service calls a pose) and its rate was

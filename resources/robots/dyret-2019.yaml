@@ -9,6 +9,10 @@ servos: {coxa: MX-64, femur: MX-106, tibia: MX-106}
 femur_extension_mm: [0, 50]
 tibia_extension_mm: [0, 95]
 tall_fraction: 0.8
+# IMU and motion capture at 100 Hz; OptoForce 3-axis force sensors in the feet (100 Hz) and a
+# depth camera pointing at the ground (6 Hz), as in P5-P6.
+sensors: {imu_hz: 100, imu_noise: 0.01745, mocap_hz: 100, foot_force_sensors: true,
+          terrain_camera: true}
 controller: {ground_height_mm: dyret2019, rear_leg_offset_mm: 0, control_rate_hz: 50}
 # What the hardware node writes since 2018-06 (hardware_manager.cpp setServoPIDs: P 8.0 at the
 # coxa, 6.6 at femur and tibia, x 128; D 0.05 x 16 truncates to 0).

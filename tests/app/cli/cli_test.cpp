@@ -246,6 +246,8 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
       {"evaluate " + preset("p2-base") + " --seed -1", "--seed"},
       {"evaluate /nonexistent.yaml", "no such file"},
       {"evaluate " + preset("p2-base") + " --robot dyret-2017", "--robot: 'dyret-2017'"},
+      {"evaluate " + preset("p2-base") + " --robot dyret-2018 --sense-terrain",
+       "--sense-terrain: the robot dyret-2018 has no foot force sensors and no terrain camera"},
       {"evaluate " + preset("p2-base") + " --robot dyret-2018 --morphology 40,0", "--morphology"},
       {"evaluate " + (dir / "long-femurs.yaml").string() + " --robot dyret-2018",
        "long-femurs.yaml: morphology: femur extension of leg FL is 40 mm, outside [0, 25] mm "

@@ -116,8 +116,11 @@ TEST(ExperimentConfig, BadConfigsNameTheLineAndKey) {
       {head + "voltage: 48\n", "e.yaml:2: voltage: 48 is outside"},
       {head + "physics: ode\n", "e.yaml:2: physics: 'ode' is not one of"},
       {head + "servo_drive: pwm\n", "e.yaml:2: servo_drive: 'pwm' is not one of"},
-      {head + "max_engine_disagreement: 1.5\n", "e.yaml:2: max_engine_disagreement: 1.5 is outside"},
+      {head + "max_engine_disagreement: 1.5\n",
+       "e.yaml:2: max_engine_disagreement: 1.5 is outside"},
       {head + "colour: red\n", "e.yaml:2: colour: unknown key"},
+      {head + "robot: dyret-2018\nsense_terrain: true\n",
+       "e.yaml:3: sense_terrain: the robot dyret-2018 has no foot force sensors"},
       {"problem: zdt1\n", "e.yaml:1: format: missing"},
   };
   for (const auto& c : cases) {

@@ -33,6 +33,21 @@ TEST(RobotRevisionFile, TheBundledRevisionsAreTheRobotsOfTheThesis) {
   EXPECT_EQ(r2019.rules.rear_leg_offset_mm, 0.0);
   EXPECT_EQ(r2019.control_rate_hz, 50.0);
   EXPECT_FALSE(r2019.rules.fixed_lift_duration.has_value());
+  // The terrain sensors came with the 2019 robot.
+  EXPECT_FALSE(r2018.sensors.sensesTerrain());
+  EXPECT_TRUE(r2019.sensors.sensesTerrain());
+  EXPECT_EQ(r2018.sensors.imu_rate_hz, 100.0);
+  try {
+    r2018.requireTerrainSensors("--sense-terrain");
+    ADD_FAILURE();
+  } catch (const ConfigError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("--sense-terrain: the robot dyret-2018 has no foot "
+                        "force sensors and no terrain camera"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_NO_THROW(r2019.requireTerrainSensors("--sense-terrain"));
   // The gains each build's software wrote: P2's Protocol 1.0 registers, the 2019 node's.
   EXPECT_NEAR(r2018.servo_p_gains[0], protocol2PGainFromProtocol1(86), 1e-9);
   EXPECT_NEAR(r2018.servo_p_gains[1], protocol2PGainFromProtocol1(32), 1e-9);
@@ -65,6 +80,13 @@ TEST(RobotRevisionFile, ARevisionSetsTheSimulationsServosAndRate) {
   EXPECT_EQ(sim.control_rate_hz, 30.0);
   EXPECT_NEAR(sim.servo_p_gain_femur, protocol2PGainFromProtocol1(32), 1e-9);
   EXPECT_NEAR(sim.servoPGain(2), protocol2PGainFromProtocol1(36), 1e-9);
+  // A revision's IMU and motion-capture rates are the simulation's.
+  RobotRevision slow = resolveRobotRevision("dyret-2018");
+  slow.sensors.imu_rate_hz = 50.0;
+  slow.sensors.imu_noise_sigma = 0.0;
+  slow.applyTo(sim);
+  EXPECT_EQ(sim.imu_rate_hz, 50.0);
+  EXPECT_EQ(sim.imu_noise_sigma, 0.0);
   const Candidate c = resolveRobotRevision("dyret-2018").candidate(HighLevelGait{}, Morphology{});
   EXPECT_EQ(c.rear_leg_offset_mm, -30.0);
   EXPECT_EQ(c.ground, GroundHeightRule::thesis());
@@ -123,6 +145,12 @@ TEST(RobotRevisionFile, BadFilesAreRefusedNamingTheLineAndField) {
        "servo_p_gain.femur: 1.5 is not a register value 0..16383"},
       {"name: test\n", "name: test\nservo_p_gain: {protocol: 2, coxa: 1, femur: 1}\n",
        "servo_p_gain.tibia: missing"},
+      {"name: test\n", "name: test\nsensors: {imu_hz: 0}\n",
+       "r.yaml:3: sensors.imu_hz: 0 is outside"},
+      {"name: test\n", "name: test\nsensors: {imu_noise: -1}\n",
+       "sensors.imu_noise: -1 is outside"},
+      {"name: test\n", "name: test\nsensors: {terrain_camera: maybe}\n", "sensors.terrain_camera"},
+      {"name: test\n", "name: test\nsensors: {lidar: true}\n", "lidar"},
   };
   for (const Case& c : cases) {
     try {
