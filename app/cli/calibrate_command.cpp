@@ -39,9 +39,7 @@ std::vector<CalibrationParameter> parseFitList(const std::string& text) {
 // Keeps the cells on the named surfaces (comma-separated); every name must have a cell.
 void keepCellsOnSurfaces(MeasuredWalks& walks, const std::string& list) {
   std::vector<MeasuredCell> kept;
-  std::stringstream in(list);
-  std::string name;
-  while (std::getline(in, name, ',')) {
+  for (const std::string& name : splitOnCommas(list)) {
     std::size_t found = 0;
     for (const MeasuredCell& cell : walks.cells) {
       if (cell.surface.name == name) {

@@ -197,8 +197,9 @@ ExperimentConfig parseExperimentConfig(const std::string& text, const std::strin
   } else {
     root.optional("order_by_morphology");
   }
-  if (c.sense_terrain && !c.robot.sensors.sensesTerrain()) {
-    root.fail("sense_terrain", c.robot.missingTerrainSensors());
+  if (const std::string missing = c.robot.missingTerrainSensors();
+      c.sense_terrain && !missing.empty()) {
+    root.fail("sense_terrain", missing);
   }
   if (c.walksInBothEngines() && !physicsEngineBuilt(PhysicsEngine::kMujoco)) {
     root.fail(root.has("max_engine_disagreement") ? "max_engine_disagreement" : "objectives",
