@@ -4,7 +4,6 @@ add_library(dyret::engine ALIAS dyret_engine)
 dyret_configure_target(dyret_engine)
 
 target_sources(dyret_engine PRIVATE
-  core/build_info.cpp
   core/event_kind.cpp
   core/format.cpp
   core/leg.cpp
@@ -158,9 +157,17 @@ target_include_directories(dyret_engine PRIVATE ${RSVG_INCLUDE_DIRS})
 target_compile_definitions(dyret_engine PRIVATE
   DYRET_SOURCE_RESOURCE_DIR="${DYRET_SOURCE_RESOURCE_DIR}"
   DYRET_INSTALL_RESOURCE_DIR="${DYRET_INSTALL_RESOURCE_DIR}")
-# The build's identity changes with every commit: on one file only, or each commit recompiles all.
-set_source_files_properties(core/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
-  "DYRET_VERSION=\"${PROJECT_VERSION}\";DYRET_GIT_COMMIT=\"${DYRET_GIT_COMMIT}\";DYRET_LIBRARY_VERSIONS=\"${DYRET_LIBRARY_VERSIONS}\"")
+# The build's identity changes with every commit. It is compiled in a target of its own: the
+# Makefile generator rebuilds every object of a target whose flags change, so on the engine's
+# own target a new commit would recompile the whole engine.
+add_library(dyret_build_info OBJECT core/build_info.cpp)
+dyret_configure_target(dyret_build_info)
+target_include_directories(dyret_build_info PRIVATE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(dyret_build_info PRIVATE
+  DYRET_VERSION="${PROJECT_VERSION}"
+  DYRET_GIT_COMMIT="${DYRET_GIT_COMMIT}"
+  DYRET_LIBRARY_VERSIONS="${DYRET_LIBRARY_VERSIONS}")
+target_sources(dyret_engine PRIVATE $<TARGET_OBJECTS:dyret_build_info>)
 
 # MuJoCo, the second physics engine (engine/mujoco), where the build has it.
 if(DYRET_WITH_MUJOCO)
