@@ -25,13 +25,13 @@ std::vector<CalibrationParameter> parseFitList(const std::string& text) {
   while (std::getline(in, name, ',')) {
     const auto parameter = parseCalibrationParameter(name);
     if (!parameter) {
-      throw ConfigError("--fit: '" + excerpt(name) +
-                        "' is not friction, contact_stiffness or servo_backlash");
+      throw ConfigError("--fit: '" + excerpt(name) + "' is not one of " +
+                        kCalibrationParameterNames);
     }
     list.push_back(*parameter);
   }
   if (list.empty()) {
-    throw ConfigError("--fit: name at least one of friction, contact_stiffness, servo_backlash");
+    throw ConfigError(std::string("--fit: name at least one of ") + kCalibrationParameterNames);
   }
   return list;
 }
@@ -65,6 +65,7 @@ void registerCalibrateCommand(CLI::App& app) {
     int evaluations = 40;
     int threads = 2;
     std::string surfaces;
+    std::string from;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -76,11 +77,13 @@ void registerCalibrateCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--fit", o->fit,
                   "comma-separated: friction, contact_stiffness (both per surface), "
-                  "servo_backlash");
+                  "servo_backlash, servo_friction (gear friction, N m)");
   cmd->add_option("--out", o->out, "calibration file to write (dyret-calibration/1)")->required();
   cmd->add_option("--seeds", o->seeds, "noise seeds per cell at each step (1..20)");
   cmd->add_option("--evaluations", o->evaluations, "loss evaluations of the optimiser (1..10000)");
   cmd->add_option("--threads", o->threads, "evaluation threads (1..256)");
+  cmd->add_option("--from", o->from,
+                  "start from this calibration's values (refine it); the ones not fitted stay");
   cmd->add_option("--surfaces", o->surfaces,
                   "fit on the cells on these surfaces only (comma-separated, e.g. lab-carpet)");
   cmd->callback([o] {
@@ -95,6 +98,10 @@ void registerCalibrateCommand(CLI::App& app) {
     MeasuredWalks walks = loadMeasurements(o->file);
     if (!o->surfaces.empty()) {
       keepCellsOnSurfaces(walks, o->surfaces);
+    }
+    if (!o->from.empty()) {
+      options.start = loadCalibration(o->from);
+      checkCalibrationRobot(*options.start, walks.robot.name, o->from);
     }
     const RobotModel model = loadRobotModel(walks.robot.urdfPath());
     EvaluationEnvironment environment;

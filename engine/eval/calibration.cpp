@@ -19,6 +19,9 @@ void applyCalibration(const Calibration& calibration, SimConfig& sim) {
   if (calibration.servo_backlash_rad) {
     sim.servo_backlash_rad = *calibration.servo_backlash_rad;
   }
+  if (calibration.servo_friction_nm) {
+    sim.servo_friction_nm = *calibration.servo_friction_nm;
+  }
 }
 
 void applyCalibration(const Calibration& calibration, EvaluationEnvironment& environment) {

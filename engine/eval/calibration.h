@@ -22,6 +22,7 @@ struct Calibration {
   std::string fitted_on;  ///< the measurements file
   std::map<std::string, SurfaceCalibration> surfaces;  ///< by surface name
   std::optional<double> servo_backlash_rad;
+  std::optional<double> servo_friction_nm;  ///< the gear trains' Coulomb friction
   bool operator==(const Calibration&) const = default;
 };
 

@@ -14,10 +14,13 @@ namespace dyret {
 
 namespace {
 
+/// The most gear friction a fit tries (N m): a seventh of the MX-64's stall torque at 14.8 V.
+constexpr double kMaxServoFrictionNm = 1.0;
+
 /// One fitted number: which parameter, on which surface, and its map from [0, 1].
 struct Variable {
   CalibrationParameter parameter;
-  std::string surface;  ///< empty for the servo backlash
+  std::string surface;  ///< empty for the servos' backlash and friction
 
   double value(double x) const {
     switch (parameter) {
@@ -27,6 +30,8 @@ struct Variable {
         return std::pow(10.0, 3.0 + 3.0 * x);
       case CalibrationParameter::kServoBacklash:
         return 0.05 * x;
+      case CalibrationParameter::kServoFriction:
+        return kMaxServoFrictionNm * x;
     }
     return 0.0;
   }
@@ -38,6 +43,8 @@ struct Variable {
         return std::clamp((std::log10(value) - 3.0) / 3.0, 0.0, 1.0);
       case CalibrationParameter::kServoBacklash:
         return std::clamp(value / 0.05, 0.0, 1.0);
+      case CalibrationParameter::kServoFriction:
+        return std::clamp(value / kMaxServoFrictionNm, 0.0, 1.0);
     }
     return 0.0;
   }
@@ -49,6 +56,8 @@ struct Variable {
         return "contact_stiffness." + surface;
       case CalibrationParameter::kServoBacklash:
         return "servo_backlash_rad";
+      case CalibrationParameter::kServoFriction:
+        return "servo_friction_nm";
     }
     return "";
   }
@@ -68,6 +77,9 @@ Calibration calibrationAt(const std::vector<Variable>& variables, const std::vec
         break;
       case CalibrationParameter::kServoBacklash:
         base.servo_backlash_rad = value;
+        break;
+      case CalibrationParameter::kServoFriction:
+        base.servo_friction_nm = value;
         break;
     }
   }
@@ -126,6 +138,8 @@ std::optional<CalibrationParameter> parseCalibrationParameter(const std::string&
   if (name == "friction") return CalibrationParameter::kFriction;
   if (name == "contact_stiffness") return CalibrationParameter::kContactStiffness;
   if (name == "servo_backlash") return CalibrationParameter::kServoBacklash;
+  if (name == "servo_friction")
+    return CalibrationParameter::kServoFriction;
   return std::nullopt;
 }
 
@@ -153,7 +167,11 @@ CalibrationFit fitCalibration(const RobotModel& model, const MeasuredWalks& walk
                               const std::function<void(const std::string&)>& progress) {
   Objective o{&model, &walks, &environment, &options, &progress, {}, {}, 0, 1e300, {}, nullptr,
               nullptr};
+  // A start calibration's values are where the fit begins, and those it does not fit stay.
+  o.base = options.start.value_or(Calibration{});
   o.base.robot = walks.robot.name;
+  SimConfig start_sim = environment.sim;
+  applyCalibration(o.base, start_sim);
   // The variables, in a fixed order: each parameter, then each surface in first-use order.
   std::vector<std::string> surfaces;
   std::set<std::string> seen;
@@ -162,13 +180,16 @@ CalibrationFit fitCalibration(const RobotModel& model, const MeasuredWalks& walk
     if (seen.insert(cell.surface.name).second) {
       surfaces.push_back(cell.surface.name);
       surface_of[cell.surface.name] = cell.surface;
+      applyCalibration(o.base, surface_of[cell.surface.name]);
     }
   }
   std::vector<double> x;
   for (CalibrationParameter p : options.fit) {
-    if (p == CalibrationParameter::kServoBacklash) {
+    if (p == CalibrationParameter::kServoBacklash || p == CalibrationParameter::kServoFriction) {
       o.variables.push_back({p, ""});
-      x.push_back(o.variables.back().position(environment.sim.servo_backlash_rad));
+      x.push_back(o.variables.back().position(p == CalibrationParameter::kServoBacklash
+                                                  ? start_sim.servo_backlash_rad
+                                                  : start_sim.servo_friction_nm));
       continue;
     }
     for (const std::string& s : surfaces) {
@@ -180,7 +201,7 @@ CalibrationFit fitCalibration(const RobotModel& model, const MeasuredWalks& walk
     }
   }
   if (o.variables.empty()) {
-    throw ConfigError("--fit: name at least one of friction, contact_stiffness, servo_backlash");
+    throw ConfigError(std::string("--fit: name at least one of ") + kCalibrationParameterNames);
   }
   CalibrationFit fit;
   fit.start_loss = calibrationLoss(model, walks, environment, calibrationAt(o.variables, x, o.base),

@@ -11,10 +11,13 @@
 namespace dyret {
 
 /// The parameters `calibrate` can fit. Friction and contact stiffness are fitted per surface
-/// of the measurements (one parameter each); backlash is one for all servos.
-enum class CalibrationParameter { kFriction, kContactStiffness, kServoBacklash };
+/// of the measurements (one parameter each); backlash and gear friction are one for all servos.
+enum class CalibrationParameter { kFriction, kContactStiffness, kServoBacklash, kServoFriction };
 
-/// "friction", "contact_stiffness", "servo_backlash"; nullopt for anything else.
+/// The names `--fit` takes, for messages: "friction, contact_stiffness, ...".
+inline constexpr const char* kCalibrationParameterNames =
+    "friction, contact_stiffness, servo_backlash, servo_friction";
+/// "friction", "contact_stiffness", "servo_backlash", "servo_friction"; nullopt otherwise.
 std::optional<CalibrationParameter> parseCalibrationParameter(const std::string& name);
 
 struct CalibrationFitOptions {
@@ -22,6 +25,9 @@ struct CalibrationFitOptions {
   int seeds{3};              ///< noise seeds per cell at every step (the same seeds each time)
   int max_evaluations{40};   ///< objective evaluations (each walks every cell `seeds` times)
   int threads{1};
+  /// Where the fit starts (`calibrate --from`): its values replace the surfaces' and the
+  /// simulation's own, and those it has but the fit does not name are kept in the result.
+  std::optional<Calibration> start;
 };
 
 struct CalibrationFit {
@@ -38,8 +44,9 @@ double calibrationLoss(const RobotModel& model, const MeasuredWalks& walks,
                        int seeds, int threads);
 
 /// Fits the named parameters with Nelder-Mead (NLopt) inside their bounds (friction 0.05-1.5,
-/// contact stiffness 10^3-10^6 N/m on a log scale, backlash 0-0.05 rad), starting from the
-/// surfaces' own values and no backlash. Noise-aware: every loss walks each cell with the same
+/// contact stiffness 10^3-10^6 N/m on a log scale, backlash 0-0.05 rad, gear friction 0-1 N m),
+/// starting from the surfaces' own values and the simulation's backlash and gear friction (or
+/// from `options.start`). Noise-aware: every loss walks each cell with the same
 /// `seeds` noise seeds (common random numbers), so the loss is a deterministic function of the
 /// parameters and the fit is the same at any thread count.
 CalibrationFit fitCalibration(const RobotModel& model, const MeasuredWalks& walks,

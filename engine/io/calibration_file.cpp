@@ -58,8 +58,9 @@ Calibration parseCalibration(const std::string& text, const std::string& source)
   }
   if (const YAML::Node sim = root.optional("sim"); sim.IsDefined()) {
     MapReader settings(sim, "sim", source);
-    settings.allowOnly({"servo_backlash_rad"});
+    settings.allowOnly({"servo_backlash_rad", "servo_friction_nm"});
     c.servo_backlash_rad = numberIn(settings, "servo_backlash_rad", 0.0, 0.1);
+    c.servo_friction_nm = numberIn(settings, "servo_friction_nm", 0.0, 5.0);
     settings.finish();
   }
   root.finish();
@@ -98,10 +99,16 @@ std::string formatCalibration(const Calibration& c) {
     }
     out << YAML::EndMap;
   }
-  if (c.servo_backlash_rad) {
-    out << YAML::Key << "sim" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-        << "servo_backlash_rad" << YAML::Value << formatNumber(*c.servo_backlash_rad)
-        << YAML::EndMap;
+  if (c.servo_backlash_rad || c.servo_friction_nm) {
+    out << YAML::Key << "sim" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    if (c.servo_backlash_rad) {
+      out << YAML::Key << "servo_backlash_rad" << YAML::Value
+          << formatNumber(*c.servo_backlash_rad);
+    }
+    if (c.servo_friction_nm) {
+      out << YAML::Key << "servo_friction_nm" << YAML::Value << formatNumber(*c.servo_friction_nm);
+    }
+    out << YAML::EndMap;
   }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -15,8 +15,9 @@ inline constexpr const char* kCalibrationFormatVersion = "dyret-calibration/1";
 ///   fitted_on: p2-measured.yaml           # optional
 ///   surfaces:                             # optional, by surface name
 ///     lab-carpet: {friction: 0.55, contact_stiffness_n_per_m: 21000}
-///   sim: {servo_backlash_rad: 0.004}      # optional
-/// Ranges: friction 0.01-3, contact stiffness 1e2-1e8 N/m, backlash 0-0.1 rad.
+///   sim: {servo_backlash_rad: 0.004, servo_friction_nm: 0.1}   # optional, each key too
+/// Ranges: friction 0.01-3, contact stiffness 1e2-1e8 N/m, backlash 0-0.1 rad, gear friction
+/// 0-5 N m.
 /// @throws ConfigError "<file>:<line>: <key>: <reason>"
 Calibration parseCalibration(const std::string& text, const std::string& source);
 Calibration loadCalibration(const std::filesystem::path& path);

@@ -209,6 +209,12 @@ void MujocoWorld::Impl::build(const Morphology& morphology, const Eigen::Isometr
       s.dof = m->jnt_dofadr[joint_id];
       s.actuator = actuator_of(joint_id);
       s.sign = signs[j];
+      // The gear train's Coulomb friction: MuJoCo's own joint friction loss, made nearly hard
+      // (impedance 0.999 against the default 0.9) so that a load under the friction does not
+      // creep the joint as a soft constraint lets it.
+      m->dof_frictionloss[s.dof] = config.servo_friction_nm;
+      m->dof_solimp[s.dof * mjNIMP] = 0.999;
+      m->dof_solimp[s.dof * mjNIMP + 1] = 0.999;
       d->qpos[s.qpos] = s.sign * start[j];
     }
     const int extension_joints[2] = {leg.femur_extension_joint, leg.tibia_extension_joint};

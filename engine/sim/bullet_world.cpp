@@ -68,6 +68,9 @@ struct BulletWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;            // [leg * 3 + joint]
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> extension_motors;  // [leg * 2 + k]
+  /// The servos' gear friction: a motor towards zero speed with at most the friction's torque,
+  /// one per servo when SimConfig::servo_friction_nm > 0, none otherwise.
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> friction_motors;
 
   /// One static body of the ground: the whole of a surface's, or one patch of a course's.
   struct GroundBody {
@@ -330,6 +333,15 @@ void BulletWorld::Impl::buildRobot(const Morphology& morphology,
       motor->finalizeMultiDof();  // allocates the impulse buffer read back after each step
       world->addMultiBodyConstraint(motor.get());
       motors.push_back(std::move(motor));
+      if (config.servo_friction_nm > 0.0) {
+        // Coulomb friction as Bullet models joint friction: a row holding the joint's speed at
+        // zero that gives way at the friction's torque (it sticks, then slides against it).
+        auto friction = std::make_unique<btMultiBodyJointMotor>(
+            multibody.get(), joint_link[l][j], 0,
+            btScalar(config.servo_friction_nm * config.time_step_s));
+        world->addMultiBodyConstraint(friction.get());
+        friction_motors.push_back(std::move(friction));
+      }
     }
     for (int k = 0; k < 2; ++k) {
       if (extension_link[l][k] < 0) {
@@ -391,6 +403,9 @@ BulletWorld::~BulletWorld() {
     d.world->removeMultiBodyConstraint(motor.get());
   }
   for (auto& motor : d.extension_motors) {
+    d.world->removeMultiBodyConstraint(motor.get());
+  }
+  for (auto& motor : d.friction_motors) {
     d.world->removeMultiBodyConstraint(motor.get());
   }
   for (auto& collider : d.colliders) {

@@ -52,8 +52,13 @@ struct SimConfig {
                              : (joint_in_leg == 1 ? servo_p_gain_femur : servo_p_gain_tibia);
   }
   /// Gear backlash (rad): a dead band of this width around the goal in which the motor gives no
-  /// torque. A calibration parameter (the datasheets give none).
+  /// torque. A calibration parameter (the datasheets give 0.33 degree for a new MX; a worn gear
+  /// train has more).
   double servo_backlash_rad{0.0};
+  /// Coulomb friction of a servo's gear train at its output shaft (N m): the joint sticks until
+  /// the torque on it exceeds this, and slides against it, with the motor driven or not. A
+  /// calibration parameter: the datasheets give none, so it is 0 unless a calibration sets it.
+  double servo_friction_nm{0.0};
   /// Servo supply voltage (V), 10-16.
   double voltage_v{kNominalSupplyV};
   /// The servo of each joint of a leg (coxa, femur, tibia): the robot revision's.

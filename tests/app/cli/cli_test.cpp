@@ -225,6 +225,8 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
   // Fitted on dyret-2018: not a calibration of dyret-2019.
   std::ofstream(dir / "cal-2018.yaml")
       << "format: dyret-calibration/1\nrobot: dyret-2018\nsim: {servo_backlash_rad: 0.002}\n";
+  std::ofstream(dir / "cal-2019.yaml")
+      << "format: dyret-calibration/1\nrobot: dyret-2019\nsim: {servo_friction_nm: 0.1}\n";
   const std::string experiment =
       (test::resources() / "experiments" / "p4-complexity-0.yaml").string();
   const struct {
@@ -273,6 +275,12 @@ TEST(CliEvaluate, BadArgumentsAndSurfaceFilesExitTwo) {
       {"calibrate " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
            " --out " + (dir / "c.yaml").string() + " --surfaces lab-carpet,moon-dust",
        "--surfaces: no cell of the measurements is on 'moon-dust'"},
+      {"calibrate " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
+           " --out " + (dir / "c.yaml").string() + " --from /nonexistent.yaml",
+       "/nonexistent.yaml: no such file"},
+      {"calibrate " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
+           " --out " + (dir / "c.yaml").string() + " --from " + (dir / "cal-2019.yaml").string(),
+       "cal-2019.yaml: robot: fitted on dyret-2019, not on dyret-2018"},
       {"fidelity " + (dir / "bad.yaml").string(), "bad.yaml:2: name: unknown key"},
       {"fidelity " + (test::resources() / "calibration" / "p2-measured.yaml").string() +
            " --seeds 1",

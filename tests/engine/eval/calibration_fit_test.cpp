@@ -29,6 +29,7 @@ TEST(CalibrationFit, NamesItsParameters) {
   EXPECT_EQ(parseCalibrationParameter("friction"), CalibrationParameter::kFriction);
   EXPECT_EQ(parseCalibrationParameter("contact_stiffness"), CalibrationParameter::kContactStiffness);
   EXPECT_EQ(parseCalibrationParameter("servo_backlash"), CalibrationParameter::kServoBacklash);
+  EXPECT_EQ(parseCalibrationParameter("servo_friction"), CalibrationParameter::kServoFriction);
   EXPECT_FALSE(parseCalibrationParameter("gravity"));
 }
 
@@ -53,6 +54,33 @@ TEST(CalibrationFit, LowersTheLossAndIsTheSameAtAnyThreadCount) {
   // The loss it reports is the loss of the calibration it returns.
   EXPECT_EQ(calibrationLoss(test::dyretModel(), slowBaseWalk(), noisy, one.calibration, 2, 1),
             one.loss);
+}
+
+// `calibrate --from`: the fit begins at a calibration's values and keeps the ones it does not fit.
+TEST(CalibrationFit, StartsFromAGivenCalibrationAndKeepsWhatItDoesNotFit) {
+  EvaluationEnvironment noisy;
+  noisy.noise.enabled = true;
+  Calibration start;
+  start.robot = "dyret-2018";
+  start.surfaces["lab-carpet"].friction = 0.8;
+  start.surfaces["lab-carpet"].contact_stiffness_n_per_m = 20000.0;
+  start.servo_backlash_rad = 0.003;
+  CalibrationFitOptions options;
+  options.fit = {CalibrationParameter::kServoFriction};
+  options.seeds = 1;
+  options.max_evaluations = 3;
+  options.start = start;
+  const CalibrationFit fit = fitCalibration(test::dyretModel(), slowBaseWalk(), noisy, options);
+  Calibration at_start = start;
+  at_start.robot = slowBaseWalk().robot.name;
+  at_start.servo_friction_nm = 0.0;  // the simulation's own gear friction
+  EXPECT_EQ(fit.start_loss,
+            calibrationLoss(test::dyretModel(), slowBaseWalk(), noisy, at_start, 1, 1));
+  EXPECT_EQ(fit.calibration.surfaces.at("lab-carpet"), start.surfaces.at("lab-carpet"));
+  EXPECT_EQ(fit.calibration.servo_backlash_rad, 0.003);
+  ASSERT_TRUE(fit.calibration.servo_friction_nm);
+  EXPECT_GE(fit.objective_evaluations, 2);  // it stepped away from the start
+  EXPECT_LE(fit.loss, fit.start_loss);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ Calibration sample() {
   c.surfaces["lab-carpet"].contact_stiffness_n_per_m = 21000.5;
   c.surfaces["garage-concrete"].friction = 0.2;
   c.servo_backlash_rad = 0.0042;
+  c.servo_friction_nm = 0.125;
   return c;
 }
 
@@ -24,6 +25,9 @@ TEST(CalibrationFile, RoundTripsEveryValueExactly) {
   Calibration bare;
   bare.robot = "dyret-2019";
   EXPECT_EQ(parseCalibration(formatCalibration(bare), "c.yaml"), bare);
+  Calibration friction_only = bare;  // either servo key may come alone
+  friction_only.servo_friction_nm = 0.3;
+  EXPECT_EQ(parseCalibration(formatCalibration(friction_only), "c.yaml"), friction_only);
 }
 
 TEST(CalibrationFile, AppliesToItsSurfacesAndTheServos) {
@@ -39,6 +43,7 @@ TEST(CalibrationFile, AppliesToItsSurfacesAndTheServos) {
   SimConfig sim;
   applyCalibration(c, sim);
   EXPECT_EQ(sim.servo_backlash_rad, 0.0042);
+  EXPECT_EQ(sim.servo_friction_nm, 0.125);
 }
 
 TEST(CalibrationFile, BadFilesAreRefusedNamingTheLineAndField) {
@@ -52,10 +57,14 @@ TEST(CalibrationFile, BadFilesAreRefusedNamingTheLineAndField) {
        "c.yaml:3: surfaces.lab-carpet.friction: 9 is outside [0.01, 3]"},
       {"format: dyret-calibration/1\nrobot: r\nsurfaces: {lab-carpet: {grip: 1}}\n",
        "surfaces.lab-carpet.grip: unknown key"},
-      {"format: dyret-calibration/1\nrobot: r\nsurfaces: [1]\n", "c.yaml:3: surfaces: expected a map"},
+      {"format: dyret-calibration/1\nrobot: r\nsurfaces: [1]\n",
+       "c.yaml:3: surfaces: expected a map"},
       {"format: dyret-calibration/1\nrobot: r\nsim: {servo_backlash_rad: -1}\n",
        "sim.servo_backlash_rad: -1 is outside [0, 0.1]"},
-      {"format: dyret-calibration/1\nrobot: r\nsim: {time_step_s: 1}\n", "sim.time_step_s: unknown key"},
+      {"format: dyret-calibration/1\nrobot: r\nsim: {servo_friction_nm: 7}\n",
+       "c.yaml:3: sim.servo_friction_nm: 7 is outside [0, 5]"},
+      {"format: dyret-calibration/1\nrobot: r\nsim: {time_step_s: 1}\n",
+       "sim.time_step_s: unknown key"},
       {"format: dyret-calibration/1\nrobot: r\ncolour: red\n", "c.yaml:3: colour: unknown key"},
   };
   for (const Case& c : cases) {

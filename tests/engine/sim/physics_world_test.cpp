@@ -162,6 +162,25 @@ TEST_P(PhysicsWorldOnEachEngine, EachServosGainsProfileAndTorqueChangeItsMotion)
   EXPECT_LT(coxaAfter(soft, 0.5).first, moved - 0.02);
 }
 
+// Gear friction is the gear train's, not the motor's: with the torque off it still holds the
+// joints, so a limp robot stands on it where one without friction folds up.
+TEST_P(PhysicsWorldOnEachEngine, GearFrictionHoldsUpALimpRobot) {
+  const auto heightDrop = [this](double friction_nm) {
+    SimConfig config = engineConfig();
+    config.servo_friction_nm = friction_nm;
+    auto world = standingWorld(Morphology{}, config);
+    for (int i = 0; i < int(0.2 / config.time_step_s); ++i)
+      world->step();
+    const double settled = world->state().base_pose.translation().z();
+    world->setTorqueEnabled(false);
+    for (int i = 0; i < int(1.0 / config.time_step_s); ++i)
+      world->step();
+    return settled - world->state().base_pose.translation().z();
+  };
+  EXPECT_GT(heightDrop(0.0), 0.05);
+  EXPECT_LT(heightDrop(3.0), 0.005);
+}
+
 TEST_P(PhysicsWorldOnEachEngine, TheSameInputsGiveTheSameTrajectoryBitForBit) {
   auto a = standingWorld(Morphology{}, engineConfig());
   auto b = standingWorld(Morphology{}, engineConfig());
