@@ -53,15 +53,18 @@ double engineOverheadSPerEvaluation() {
   return seconds / (64.0 * 32.0);
 }
 
-/// The P2 cells on the robot of P2 (dyret-2018): the base gait on short and tall legs, the
-/// extended gait on tall legs, at the paper's two voltages.
-std::vector<ConvergenceCell> p2Cells(const RobotRevision& robot) {
+/// The cells of the convergence and physics-settings tables, on the robot of P2 (dyret-2018) at
+/// the paper's two voltages: P2's base gait on short and tall legs and its extended gait on tall
+/// legs, and, since evolution finds gaits unlike the hand-designed ones, an evolved fast gait
+/// (resources/gaits/p1-evolved-fast.yaml, short legs).
+std::vector<ConvergenceCell> convergenceCells(const RobotRevision& robot) {
   const Morphology tall = robot.tallMorphology();  // 80 % of both ranges
   const auto gait = [&](const char* name) {
     return loadGaitFile(resourceDir() / "gaits" / (std::string(name) + ".yaml"), robot.limits);
   };
   const GaitFile base = gait("p2-base");
   const GaitFile extended = gait("p2-extended");
+  const GaitFile fast = gait("p1-evolved-fast");
   std::vector<ConvergenceCell> cells;
   for (double voltage : {15.0, 10.0}) {
     cells.push_back({"short, base", robot.candidate(base.gait, Morphology{}, base.ground_height),
@@ -69,6 +72,8 @@ std::vector<ConvergenceCell> p2Cells(const RobotRevision& robot) {
     cells.push_back({"tall, base", robot.candidate(base.gait, tall, base.ground_height), voltage});
     cells.push_back({"tall, extended", robot.candidate(extended.gait, tall, extended.ground_height),
                      voltage});
+    cells.push_back({"short, evolved fast",
+                     robot.candidate(fast.gait, fast.morphology, fast.ground_height), voltage});
   }
   return cells;
 }
@@ -210,7 +215,7 @@ void registerBenchCommand(CLI::App& app) {
       noisy.noise.enabled = true;
       p2_robot.applyTo(noisy.sim);
       const PhysicsSettingsComparison table = comparePhysicsSettings(
-          model, p2Cells(p2_robot), *findProtocol("p3"), noisy, candidatePhysicsSettings(),
+          model, convergenceCells(p2_robot), *findProtocol("p3"), noisy, candidatePhysicsSettings(),
           referencePhysicsSetting(), o->settings_seeds, o->bench.repeats,
           [](const std::string& line) { std::cerr << "bench: settings: " << line << "\n"; });
       if (o->json) {
@@ -235,8 +240,8 @@ void registerBenchCommand(CLI::App& app) {
       p2_robot.applyTo(noisy.sim);
       noisy.sim.physics = o->bench.physics;
       convergence = measureStepConvergence(
-          model, p2Cells(p2_robot), *findProtocol("p3"), noisy, o->convergence_seeds, 4,
-          2, [](const std::string& line) { std::cerr << "bench: convergence: " << line << "\n"; });
+          model, convergenceCells(p2_robot), *findProtocol("p3"), noisy, o->convergence_seeds, 4, 2,
+          [](const std::string& line) { std::cerr << "bench: convergence: " << line << "\n"; });
     }
     const double overhead_s = engineOverheadSPerEvaluation();
     EvaluationEnvironment p3_environment;
@@ -290,10 +295,10 @@ void registerBenchCommand(CLI::App& app) {
           "\ntime-step convergence (p3, %s s against %s s, mean of %d noise seeds; target <= 5 %%)\n",
                   formatNumber(convergence->step_s).c_str(),
                   formatNumber(convergence->fine_step_s).c_str(), convergence->seeds);
-      std::printf("  %-16s %6s %12s %12s %8s %10s %10s %10s %7s\n", "cell", "volts",
-                  "speed m/min", "finer", "error", "stability", "finer", "error", "falls");
+      std::printf("  %-20s %6s %12s %12s %8s %10s %10s %10s %7s\n", "cell", "volts", "speed m/min",
+                  "finer", "error", "stability", "finer", "error", "falls");
       for (const ConvergenceRow& r : convergence->rows) {
-        std::printf("  %-16s %6s %12s %12s %7s%% %10s %10s %9s%% %3d/%-3d\n", r.name.c_str(),
+        std::printf("  %-20s %6s %12s %12s %7s%% %10s %10s %9s%% %3d/%-3d\n", r.name.c_str(),
                     formatFixed(r.voltage_v, 1).c_str(), formatFixed(r.speed_m_per_min, 3).c_str(),
                     formatFixed(r.fine_speed_m_per_min, 3).c_str(),
                     formatFixed(100 * r.speed_rel_err, 1).c_str(),

@@ -18,8 +18,9 @@ double smallest(const std::vector<double>& values) {
 
 void printPhysicsSettings(const PhysicsSettingsComparison& table) {
   std::printf(
-      "physics settings (p3 on the P2 cells, %d noise seeds each, one core; %d rounds, min / "
-      "median)\nagainst the reference %s s, %d iterations; error = |a - b| / max(a, b) of the "
+      "physics settings (p3 on the convergence table's cells, %d noise seeds each, one core; %d "
+      "rounds, min / median)\nagainst the reference %s s, %d iterations; error = |a - b| / max(a, "
+      "b) of the "
       "cell means, worst cell (target: speed-up >= 2.5, errors <= 1 %%)\n",
       table.seeds, table.repeats, formatNumber(table.reference.time_step_s).c_str(),
       table.reference.solver_iterations);
@@ -40,7 +41,7 @@ void printPhysicsSettings(const PhysicsSettingsComparison& table) {
   if (!table.rows.empty()) {
     const PhysicsSettingRow& today = table.rows.front();
     for (std::size_t c = 0; c < table.cell_names.size(); ++c) {
-      std::printf("    %-22s %5s %% / %5s %%  (reference %s m/min, stability %s)\n",
+      std::printf("    %-26s %5s %% / %5s %%  (reference %s m/min, stability %s)\n",
                   table.cell_names[c].c_str(),
                   formatFixed(100 * today.cell_speed_rel_err[c], 1).c_str(),
                   formatFixed(100 * today.cell_stability_rel_err[c], 1).c_str(),

@@ -11,8 +11,9 @@
 namespace dyret {
 namespace {
 
-const char* kPresets[] = {"p2-base", "p2-extended", "p2-base-tall", "p4-conservative",
-                          "conservative-individual"};
+const char* kPresets[] = {
+    "p2-base",        "p2-extended", "p2-base-tall", "p4-conservative", "conservative-individual",
+    "p1-evolved-fast"};
 
 TEST(GaitFile, ReadsTheBaseGaitExample) {
   const GaitFile file = loadGaitFile(test::gaitPreset("p2-base"));
