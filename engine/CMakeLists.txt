@@ -4,6 +4,7 @@ add_library(dyret::engine ALIAS dyret_engine)
 dyret_configure_target(dyret_engine)
 
 target_sources(dyret_engine PRIVATE
+  core/content_digest.cpp
   core/event_kind.cpp
   core/format.cpp
   core/leg.cpp

@@ -45,6 +45,9 @@ struct RobotRevision {
   std::array<double, 3> servo_p_gains{double(kCoxaGains.p), double(kFemurTibiaGains.p),
                                       double(kFemurTibiaGains.p)};
   RobotSensors sensors;
+  /// A digest of the revision file and its URDF as read (contentDigest): a run records it, so
+  /// that resuming it on a robot whose files have changed since is refused. Empty: not from files.
+  std::string digest;
   bool operator==(const RobotRevision&) const = default;
 
   /// The URDF to load: `urdf`, or the bundled one.

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "engine/core/content_digest.h"
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
@@ -185,6 +186,10 @@ RobotRevision parseRobotRevision(const std::string& text, const std::string& sou
               revision.urdf.string());
   checkWithin(map, "tibia_extension_mm", revision.limits.tibia, urdf_limits.tibia,
               revision.urdf.string());
+  // What the file says (re-emitted, so that its comments and layout do not count) and the URDF
+  // as it is (just loaded, so readable).
+  revision.digest =
+      contentDigest(YAML::Dump(document) + '\n' + readWholeFile(revision.urdf).value_or(""));
   return revision;
 }
 

@@ -85,6 +85,21 @@ void repairOlderRun(RunStore& store, const ExperimentConfig& config, const Nsga2
   store.repair(missing, generation, message);
 }
 
+// A run walks one robot from start to end: a revision file or URDF edited since the run started
+// (or a newer program's bundled robot) would mix two robots in one run. Runs from before the
+// digest was recorded are not checked.
+void checkSameRobot(const RunStore& store, const RobotRevision& robot) {
+  auto manifest = store.manifest();
+  const std::string& recorded = manifest["robot_digest"];
+  if (!recorded.empty() && recorded != robot.digest) {
+    store.fail("table manifest, field robot_digest: the robot " + robot.name +
+               " has changed since this run started (its revision file or URDF differ from the "
+               "ones it was made with, program " +
+               manifest["program_version"] + ", commit " + manifest["git_commit"] +
+               "); resuming would walk another robot");
+  }
+}
+
 }  // namespace
 
 RunEnding runToTheEnd(RunSession& session, const std::atomic<bool>* stop,
@@ -168,6 +183,7 @@ std::unique_ptr<RunSession> startRun(const std::filesystem::path& path,
       {"backend", session->backend->name()},
       {"problem", config.problem},
       {"robot", config.robot.name},
+      {"robot_digest", config.robot.digest},
       {"libraries", libraryVersions()},
       {"worst_objectives", numbersToJson(config.worstObjectives())},
       {"calibration", config.calibration ? formatCalibration(*config.calibration) : ""}};
@@ -192,6 +208,7 @@ std::unique_ptr<RunSession> resumeRun(const std::filesystem::path& path,
     session->config.threads = *threads;
   }
   const ExperimentConfig& config = session->config;
+  checkSameRobot(store, config.robot);
   const StoredRun stored = readCheckedRun(store, config);
   // The algorithm as it was after the last recorded evaluation (or at its start).
   std::optional<Nsga2State> state = store.latestState(stored.evaluations);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "engine/core/error.h"
 #include "engine/io/experiment_config.h"
 #include "engine/store/run_report_builder.h"
 #include "tests/support/run_file_edit.h"
@@ -100,6 +101,25 @@ TEST(RunSession, ARunOnARevisionFileIsReadBack) {
   const auto store = RunStore::open(dir / "r.db", RunAccess::kRead);
   EXPECT_EQ(runConfig(*store).robot.name, "lab-dyret");
   EXPECT_EQ(buildRunReport(*store).evaluations.size(), 2U);
+
+  // A comment does not change the robot; its rules do, and a run does not mix two robots.
+  std::ofstream(dir / "lab-dyret.yaml") << "# the lab's robot\n" << revision;
+  EXPECT_NO_THROW(resumeRun(dir / "r.db"));
+  const std::string tall = "tall_fraction: 0.8";
+  ASSERT_NE(revision.find(tall), std::string::npos);
+  revision.replace(revision.find(tall), tall.size(), "tall_fraction: 0.7");
+  std::ofstream(dir / "lab-dyret.yaml") << revision;
+  try {
+    resumeRun(dir / "r.db");
+    ADD_FAILURE() << "resumed on another robot";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.db: table manifest, field robot_digest: the robot "
+                                         "lab-dyret has changed since this run started"),
+              std::string::npos)
+        << e.what();
+  }
+  // Reading the run is not refused: it says what was walked.
+  EXPECT_EQ(buildRunReport(*RunStore::open(dir / "r.db", RunAccess::kRead)).evaluations.size(), 2U);
 }
 
 }  // namespace
