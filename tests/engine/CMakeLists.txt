@@ -1,4 +1,5 @@
 dyret_add_gtest(engine_core_tests SOURCES
+  core/content_digest_test.cpp
   core/format_test.cpp
   core/leg_test.cpp
   core/angles_test.cpp
