@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string_view>
 
 #include "engine/core/format.h"
 #include "engine/eval/simulation_benchmark.h"
@@ -24,7 +25,11 @@ void printPhysicsSettings(const PhysicsSettingsComparison& table) {
       "cell means, worst cell (target: speed-up >= 2.5, errors <= 1 %%)\n",
       table.seeds, table.repeats, formatNumber(table.reference.time_step_s).c_str(),
       table.reference.solver_iterations);
-  std::printf("  %-30s %15s %13s %8s %10s %11s %6s\n", "setting", "steps/s", "real-time",
+  std::size_t name_width = std::string_view("setting").size();
+  for (const PhysicsSettingRow& row : table.rows)
+    name_width = std::max(name_width, row.setting.name.size());
+  const int width = int(name_width);
+  std::printf("  %-*s %15s %13s %8s %10s %11s %6s\n", width, "setting", "steps/s", "real-time",
               "speed-up", "iter/step", "speed/stab.", "falls");
   for (const PhysicsSettingRow& row : table.rows) {
     const std::string steps =
@@ -33,8 +38,8 @@ void printPhysicsSettings(const PhysicsSettingsComparison& table) {
                             formatFixed(median(row.real_time_factors), 0);
     const std::string errors = formatFixed(100 * row.worst_speed_rel_err, 1) + "/" +
                                formatFixed(100 * row.worst_stability_rel_err, 1) + "%";
-    std::printf("  %-30s %15s %13s %7sx %10s %11s %6d\n", row.setting.name.c_str(), steps.c_str(),
-                rtf.c_str(), formatFixed(row.speedup_median, 2).c_str(),
+    std::printf("  %-*s %15s %13s %7sx %10s %11s %6d\n", width, row.setting.name.c_str(),
+                steps.c_str(), rtf.c_str(), formatFixed(row.speedup_median, 2).c_str(),
                 formatFixed(row.iterations_per_step, 2).c_str(), errors.c_str(), row.falls);
   }
   std::printf("  per cell, speed / stability error of the default:\n");

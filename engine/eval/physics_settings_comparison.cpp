@@ -33,6 +33,8 @@ std::vector<PhysicsSetting> candidatePhysicsSettings() {
       {"servo torques, 5 iterations", 1.0 / 250.0, 5, 0.0, false, kTorque},
       {"servo torques, early stop 1e-5", 1.0 / 250.0, 10, 1e-5, false, kTorque},
       {"servo torques, 1/300 s", 1.0 / 300.0, 10, 0.0, false, kTorque},
+      // The cheapest step this table has: what a 2.5x gain would cost in fidelity.
+      {"servo torques, 5 iterations, 1/200 s", 1.0 / 200.0, 5, 0.0, false, kTorque},
   };
 }
 
