@@ -32,6 +32,8 @@ double positionLoopDuty(double error_rad, double p_gain) {
 }
 
 double protocol2PGainFromProtocol1(double p_gain_register_28) {
+  // The e-Manual's reading (Kp = P / 8, against an output of 1023). An oscilloscope measurement
+  // of the firmware (Rhoban's BAM) found twice this; P2's measured walks fit this one (README).
   constexpr double kProtocol1OutputLimit = 1023.0;
   return p_gain_register_28 / 8.0 * 128.0 * kPwmLimit / kProtocol1OutputLimit;
 }
