@@ -161,6 +161,7 @@ void registerBenchCommand(CLI::App& app) {
     int settings_seeds = 2;
     std::string physics = "bullet";
     bool engines = false;
+    bool rotor_inertia = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -183,6 +184,9 @@ void registerBenchCommand(CLI::App& app) {
   cmd->add_option("--settings-seeds", o->settings_seeds,
                   "noise seeds per cell with --physics-settings (1..20)");
   cmd->add_option("--physics", o->physics, kPhysicsHelp);
+  cmd->add_flag("--rotor-inertia", o->rotor_inertia,
+                std::string(kRotorInertiaHelp) +
+                    " (the convergence and physics-settings tables walk with it)");
   cmd->add_flag("--engines", o->engines,
                 "instead: Bullet against MuJoCo on the P2 base gait (P3 walk), timed in "
                 "interleaved rounds (--repeats), each against its own 1/1000 s reference");
@@ -214,6 +218,7 @@ void registerBenchCommand(CLI::App& app) {
       EvaluationEnvironment noisy;
       noisy.noise.enabled = true;
       p2_robot.applyTo(noisy.sim);
+      noisy.sim.servo_rotor_inertia = o->rotor_inertia;
       const PhysicsSettingsComparison table = comparePhysicsSettings(
           model, convergenceCells(p2_robot), *findProtocol("p3"), noisy, candidatePhysicsSettings(),
           referencePhysicsSetting(), o->settings_seeds, o->bench.repeats,
@@ -238,6 +243,7 @@ void registerBenchCommand(CLI::App& app) {
       EvaluationEnvironment noisy;
       noisy.noise.enabled = true;  // the seeds spread the walks as the robot's
       p2_robot.applyTo(noisy.sim);
+      noisy.sim.servo_rotor_inertia = o->rotor_inertia;
       noisy.sim.physics = o->bench.physics;
       convergence = measureStepConvergence(
           model, convergenceCells(p2_robot), *findProtocol("p3"), noisy, o->convergence_seeds, 4, 2,

@@ -66,6 +66,7 @@ void registerCalibrateCommand(CLI::App& app) {
     int threads = 2;
     std::string surfaces;
     std::string from;
+    bool rotor_inertia = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -86,6 +87,8 @@ void registerCalibrateCommand(CLI::App& app) {
                   "start from this calibration's values (refine it); the ones not fitted stay");
   cmd->add_option("--surfaces", o->surfaces,
                   "fit on the cells on these surfaces only (comma-separated, e.g. lab-carpet)");
+  cmd->add_flag("--rotor-inertia", o->rotor_inertia,
+                std::string(kRotorInertiaHelp) + "; the calibration then says so, and turns it on");
   cmd->callback([o] {
     checkRange(o->seeds, 1, 20, "--seeds", "");
     checkRange(o->evaluations, 1, 10000, "--evaluations", "");
@@ -106,6 +109,7 @@ void registerCalibrateCommand(CLI::App& app) {
     const RobotModel model = loadRobotModel(walks.robot.urdfPath());
     EvaluationEnvironment environment;
     environment.noise.enabled = true;
+    environment.sim.servo_rotor_inertia = o->rotor_inertia;
     const CalibrationFit fit =
         fitCalibration(model, walks, environment, options,
                        [](const std::string& line) { std::cerr << "calibrate: " << line << "\n"; });

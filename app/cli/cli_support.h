@@ -42,6 +42,10 @@ MorphologyLimits dyretLimits();
 /// A --to value: yaml, json or dyret-ros. @throws ConfigError naming --to.
 GaitFormat requireGaitFormat(const std::string& text);
 
+/// Help for --rotor-inertia.
+inline constexpr const char* kRotorInertiaHelp =
+    "the servos' rotors in the joints (0.012 kg m^2 an MX-64, 0.027 an MX-106, identified; off by "
+    "default): walks that converge with the time step";
 /// Help for --physics.
 inline constexpr const char* kPhysicsHelp =
     "physics engine: bullet (the default) or mujoco (where the build has it)";

@@ -80,6 +80,7 @@ void registerEvaluateCommand(CLI::App& app) {
     bool sense_terrain = false;
     std::string physics = "bullet";
     std::string servo_drive = "motor";
+    bool rotor_inertia = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -117,6 +118,7 @@ void registerEvaluateCommand(CLI::App& app) {
                   "how Bullet drives the servos: motor (a solver row each, the default) or torque "
                   "(the motor's torque as a joint torque where that is stable, the coxa and femur: "
                   "fewer solver rows, faster)");
+  cmd->add_flag("--rotor-inertia", o->rotor_inertia, kRotorInertiaHelp);
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_flag("--deterministic", o->deterministic,
                 "no evaluation noise (friction, start pose, servo position; the IMU's noise "
@@ -172,6 +174,7 @@ void registerEvaluateCommand(CLI::App& app) {
       throw ConfigError("--servo-drive: '" + excerpt(o->servo_drive) + "' is not motor or torque");
     }
     drive.setChoice(environment.sim, o->servo_drive);
+    environment.sim.servo_rotor_inertia = o->rotor_inertia;
     environment.strict_reachability = o->strict_reach;
     environment.noise.enabled = !o->deterministic;
     environment.sense_terrain = o->sense_terrain;

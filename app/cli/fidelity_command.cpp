@@ -93,6 +93,7 @@ void registerFidelityCommand(CLI::App& app) {
     int threads = 2;
     double time_step_s = SimConfig{}.time_step_s;
     bool deterministic = false;
+    bool rotor_inertia = false;
     bool json = false;
     std::string physics = "bullet";
   };
@@ -114,6 +115,7 @@ void registerFidelityCommand(CLI::App& app) {
   cmd->add_option("--physics", o->physics,
                   "physics engine: bullet (the default) or mujoco (uncalibrated: calibrations are "
                   "fitted in bullet)");
+  cmd->add_flag("--rotor-inertia", o->rotor_inertia, kRotorInertiaHelp);
   cmd->add_flag("--json", o->json, "print JSON (progress goes to stderr)");
   cmd->callback([o] {
     checkRange(o->seeds, 2, 100, "--seeds", "");
@@ -132,6 +134,7 @@ void registerFidelityCommand(CLI::App& app) {
     environment.sim.time_step_s = o->time_step_s;
     environment.sim.physics = physics;
     environment.noise.enabled = !o->deterministic;
+    environment.sim.servo_rotor_inertia = o->rotor_inertia;
     if (!o->calibration.empty()) {
       const Calibration calibration = loadCalibration(o->calibration);
       checkCalibrationRobot(calibration, walks.robot.name, o->calibration);

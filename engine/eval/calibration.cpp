@@ -22,6 +22,9 @@ void applyCalibration(const Calibration& calibration, SimConfig& sim) {
   if (calibration.servo_friction_nm) {
     sim.servo_friction_nm = *calibration.servo_friction_nm;
   }
+  if (calibration.servo_rotor_inertia) {
+    sim.servo_rotor_inertia = *calibration.servo_rotor_inertia;
+  }
 }
 
 void applyCalibration(const Calibration& calibration, EvaluationEnvironment& environment) {

@@ -23,6 +23,9 @@ struct Calibration {
   std::map<std::string, SurfaceCalibration> surfaces;  ///< by surface name
   std::optional<double> servo_backlash_rad;
   std::optional<double> servo_friction_nm;  ///< the gear trains' Coulomb friction
+  /// Fitted with the servos' rotor inertia in the joints (SimConfig::servo_rotor_inertia): the
+  /// calibration is for that model, and applying it turns it on.
+  std::optional<bool> servo_rotor_inertia;
   bool operator==(const Calibration&) const = default;
 };
 

@@ -170,6 +170,10 @@ CalibrationFit fitCalibration(const RobotModel& model, const MeasuredWalks& walk
   // A start calibration's values are where the fit begins, and those it does not fit stay.
   o.base = options.start.value_or(Calibration{});
   o.base.robot = walks.robot.name;
+  // The servo model the fit walks is part of what it fits: a fit with the rotors says so.
+  if (environment.sim.servo_rotor_inertia) {
+    o.base.servo_rotor_inertia = true;
+  }
   SimConfig start_sim = environment.sim;
   applyCalibration(o.base, start_sim);
   // The variables, in a fixed order: each parameter, then each surface in first-use order.

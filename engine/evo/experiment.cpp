@@ -16,6 +16,7 @@ EvaluationEnvironment environmentOf(const ExperimentConfig& config) {
   config.robot.applyTo(environment.sim);
   environment.sim.physics = config.physics;
   environment.sim.servo_drive = config.servo_drive;
+  environment.sim.servo_rotor_inertia = config.servo_rotor_inertia;
   if (config.calibration) {
     applyCalibration(*config.calibration, environment);
   }

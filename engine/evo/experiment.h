@@ -55,6 +55,8 @@ struct ExperimentConfig {
   PhysicsEngine physics{PhysicsEngine::kBullet};
   /// How Bullet drives the servos (config key `servo_drive`: motor, the default, or torque).
   ServoDrive servo_drive{ServoDrive::kSolverMotor};
+  /// The servos' rotor inertia in the joints (config key `servo_rotor_inertia`; SimConfig's).
+  bool servo_rotor_inertia{false};
   /// Transferability as a constraint: an evaluation whose walk in the other engine is further
   /// apart than this (relative speed difference) is invalid; 1: no limit.
   double max_engine_disagreement{1.0};

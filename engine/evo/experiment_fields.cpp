@@ -39,7 +39,8 @@ const ConfigFields<ExperimentConfig>& experimentFields() {
                            {{Genome::MorphologyGenes::kUniform, "all"},
                             {Genome::MorphologyGenes::kFrontRear, "front_rear"},
                             {Genome::MorphologyGenes::kNone, "fixed"}})),
-      choiceField("protocol", "Protocol", &Experiment::protocol, words({"p1", "p3", "p4", "final"})),
+      choiceField("protocol", "Protocol", &Experiment::protocol,
+                  words({"p1", "p3", "p4", "final"})),
       numberField("voltage", "Voltage", "V", kMinSupplyV, kMaxSupplyV, 1, &Experiment::voltage_v),
       integerField("population", "Population", 2, 10000, &Experiment::population),
       flagField("population_by_complexity", "Population by complexity",
@@ -58,6 +59,7 @@ const ConfigFields<ExperimentConfig>& experimentFields() {
                    {PhysicsEngine::kMujoco, physicsEngineName(PhysicsEngine::kMujoco)}}),
       choiceField("servo_drive", "Servo drive (Bullet)", &Experiment::servo_drive,
                   {{ServoDrive::kSolverMotor, "motor"}, {ServoDrive::kJointTorque, "torque"}}),
+      flagField("servo_rotor_inertia", "Servo rotor inertia", &Experiment::servo_rotor_inertia),
       numberField("max_engine_disagreement", "Most disagreement between the physics engines", "",
                   0.0, 1.0, 3, &Experiment::max_engine_disagreement),
   };

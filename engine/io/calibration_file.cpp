@@ -58,9 +58,10 @@ Calibration parseCalibration(const std::string& text, const std::string& source)
   }
   if (const YAML::Node sim = root.optional("sim"); sim.IsDefined()) {
     MapReader settings(sim, "sim", source);
-    settings.allowOnly({"servo_backlash_rad", "servo_friction_nm"});
+    settings.allowOnly({"servo_backlash_rad", "servo_friction_nm", "servo_rotor_inertia"});
     c.servo_backlash_rad = numberIn(settings, "servo_backlash_rad", 0.0, 0.1);
     c.servo_friction_nm = numberIn(settings, "servo_friction_nm", 0.0, 5.0);
+    c.servo_rotor_inertia = settings.optionalBool("servo_rotor_inertia");
     settings.finish();
   }
   root.finish();
@@ -99,7 +100,7 @@ std::string formatCalibration(const Calibration& c) {
     }
     out << YAML::EndMap;
   }
-  if (c.servo_backlash_rad || c.servo_friction_nm) {
+  if (c.servo_backlash_rad || c.servo_friction_nm || c.servo_rotor_inertia) {
     out << YAML::Key << "sim" << YAML::Value << YAML::Flow << YAML::BeginMap;
     if (c.servo_backlash_rad) {
       out << YAML::Key << "servo_backlash_rad" << YAML::Value
@@ -107,6 +108,9 @@ std::string formatCalibration(const Calibration& c) {
     }
     if (c.servo_friction_nm) {
       out << YAML::Key << "servo_friction_nm" << YAML::Value << formatNumber(*c.servo_friction_nm);
+    }
+    if (c.servo_rotor_inertia) {
+      out << YAML::Key << "servo_rotor_inertia" << YAML::Value << *c.servo_rotor_inertia;
     }
     out << YAML::EndMap;
   }

@@ -16,6 +16,7 @@ inline constexpr const char* kCalibrationFormatVersion = "dyret-calibration/1";
 ///   surfaces:                             # optional, by surface name
 ///     lab-carpet: {friction: 0.55, contact_stiffness_n_per_m: 21000}
 ///   sim: {servo_backlash_rad: 0.004, servo_friction_nm: 0.1}   # optional, each key too
+///   (and `servo_rotor_inertia: true` when it was fitted with the rotors in the joints)
 /// Ranges: friction 0.01-3, contact stiffness 1e2-1e8 N/m, backlash 0-0.1 rad, gear friction
 /// 0-5 N m.
 /// @throws ConfigError "<file>:<line>: <key>: <reason>"

@@ -16,6 +16,9 @@ struct ServoSpec {
   double no_load_rpm_at_14v8;
   double stall_current_a_at_12v;
   double stall_current_a_at_14v8;
+  /// The motor's rotor seen at the output shaft through the gears (kg m^2): the datasheets give
+  /// none, so it is an identified value (SimConfig::servo_rotor_inertia).
+  double rotor_inertia_kg_m2;
 
   static constexpr double interpolate(double at_12v, double at_14v8, double voltage_v) {
     return std::max(0.0, at_12v + (at_14v8 - at_12v) * (voltage_v - 12.0) / (14.8 - 12.0));
@@ -31,10 +34,12 @@ struct ServoSpec {
   }
 };
 
-/// MX-64AT (thesis, P3 table): every joint of dyret-2018, the coxa of dyret-2019.
-inline constexpr ServoSpec kMx64at{"MX-64AT", 6.0, 7.3, 63.0, 78.0, 4.1, 5.2};
-/// MX-106 (datasheet values as given in the thesis brief): femur and tibia of dyret-2019.
-inline constexpr ServoSpec kMx106{"MX-106", 8.4, 10.0, 45.0, 55.0, 5.2, 6.3};
+/// MX-64AT (thesis, P3 table): every joint of dyret-2018, the coxa of dyret-2019. Rotor inertia:
+/// Rhoban's pendulum identification of the MX-64 (BAM, params/mx64/m1.json).
+inline constexpr ServoSpec kMx64at{"MX-64AT", 6.0, 7.3, 63.0, 78.0, 4.1, 5.2, 0.01195};
+/// MX-106 (datasheet values as given in the thesis brief): femur and tibia of dyret-2019. Rotor
+/// inertia: the same identification (params/mx106/m1.json).
+inline constexpr ServoSpec kMx106{"MX-106", 8.4, 10.0, 45.0, 55.0, 5.2, 6.3, 0.02661};
 
 /// The servos a robot revision names, by name ("MX-64AT", "MX-64" is the same motor on the 2.0
 /// firmware, "MX-106"); nullptr for any other name.

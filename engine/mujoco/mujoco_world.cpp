@@ -213,6 +213,9 @@ void MujocoWorld::Impl::build(const Morphology& morphology, const Eigen::Isometr
       // (impedance 0.999 against the default 0.9) so that a load under the friction does not
       // creep the joint as a soft constraint lets it.
       m->dof_frictionloss[s.dof] = config.servo_friction_nm;
+      // The rotor through the gears: MuJoCo's joint armature, exactly what it is.
+      m->dof_armature[s.dof] =
+          config.servo_rotor_inertia ? config.servos[std::size_t(j)]->rotor_inertia_kg_m2 : 0.0;
       m->dof_solimp[s.dof * mjNIMP] = 0.999;
       m->dof_solimp[s.dof * mjNIMP + 1] = 0.999;
       d->qpos[s.qpos] = s.sign * start[j];

@@ -213,6 +213,9 @@ void BulletWorld::Impl::buildRobot(const Morphology& morphology,
                                     const Eigen::Isometry3d& base_pose,
                                     const std::array<LegAngles, 4>& angles) {
   bodies = splitIntoBodies(*model, morphology, config.extensions_as_joints, body_of_link);
+  if (config.servo_rotor_inertia) {
+    addRotorInertiaToBodies(bodies, *model, config.servos);
+  }
   const int link_count = static_cast<int>(bodies.size()) - 1;
   const RigidBody& base = bodies[0];
   multibody = std::make_unique<btMultiBody>(link_count, btScalar(base.mass_kg),

@@ -90,4 +90,22 @@ std::vector<RigidBody> splitIntoBodies(const RobotModel& model, const Morphology
   return bodies;
 }
 
+void addRotorInertiaToBodies(std::vector<RigidBody>& bodies, const RobotModel& model,
+                             const LegServos& servos) {
+  for (const auto& leg : model.legs()) {
+    const int joints[3] = {leg.coxa_joint, leg.femur_joint, leg.tibia_joint};
+    for (int j = 0; j < 3; ++j) {
+      const auto body = std::find_if(bodies.begin(), bodies.end(),
+                                     [&](const RigidBody& b) { return b.joint == joints[j]; });
+      if (body == bodies.end()) {
+        continue;
+      }
+      // The principal inertia is about the body's own axes: the diagonal of J a a^T, exact for
+      // the robot's axis-aligned joints.
+      const Eigen::Vector3d axis = model.joints()[std::size_t(joints[j])].axis.normalized();
+      body->principal_inertia += servos[std::size_t(j)]->rotor_inertia_kg_m2 * axis.cwiseAbs2();
+    }
+  }
+}
+
 }  // namespace dyret

@@ -6,6 +6,7 @@
 
 #include "engine/model/morphology.h"
 #include "engine/model/robot_model.h"
+#include "engine/model/servo_spec.h"
 
 namespace dyret {
 
@@ -28,5 +29,11 @@ struct RigidBody {
 /// parents first; `body_of_link` gets each URDF link's body.
 std::vector<RigidBody> splitIntoBodies(const RobotModel& model, const Morphology& morphology,
                                        bool extensions_as_joints, std::vector<int>& body_of_link);
+
+/// Adds each servo's rotor inertia (`servos`: coxa, femur, tibia of every leg) to the body its
+/// joint turns, about the joint's axis, for an engine without joint-space armature (Bullet). The
+/// rotor then also turns with the body when its parent rotates, which a geared rotor barely does.
+void addRotorInertiaToBodies(std::vector<RigidBody>& bodies, const RobotModel& model,
+                             const LegServos& servos);
 
 }  // namespace dyret

@@ -59,6 +59,14 @@ struct SimConfig {
   /// the torque on it exceeds this, and slides against it, with the motor driven or not. A
   /// calibration parameter: the datasheets give none, so it is 0 unless a calibration sets it.
   double servo_friction_nm{0.0};
+  /// The servos' rotors, seen through their gears, as inertia of the joints they turn
+  /// (ServoSpec::rotor_inertia_kg_m2, 0.012 kg m^2 on an MX-64: three times a tibia's own). Off
+  /// by default, since the tables and calibrations of the README were measured without it; on,
+  /// the walks converge with the time step far better (a light tibia against the motor's stiff
+  /// damping is what a 4 ms step resolves worst), but walk further from P2's measured speeds. MuJoCo: the joint's armature; Bullet has none, so there it is added to the turned
+  /// link's inertia about the joint axis, which also adds it to that link's rotation with its
+  /// parent.
+  bool servo_rotor_inertia{false};
   /// Servo supply voltage (V), 10-16.
   double voltage_v{kNominalSupplyV};
   /// The servo of each joint of a leg (coxa, femur, tibia): the robot revision's.

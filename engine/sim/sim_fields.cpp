@@ -26,6 +26,7 @@ const ConfigFields<SimConfig>& simFields() {
                   &S::servo_backlash_rad),
       numberField("servo_friction_nm", "Servo gear friction", "N m", 0.0, 5.0, 3,
                   &S::servo_friction_nm),
+      flagField("servo_rotor_inertia", "Servo rotor inertia", &S::servo_rotor_inertia),
       flagField("all_links_collide", "All links collide", &S::all_links_collide),
       numberField("imu_rate_hz", "IMU rate", "Hz", 1.0, 1000.0, 1, &S::imu_rate_hz),
       numberField("imu_noise_sigma", "IMU noise (sd)", "", 0.0, 1.0, 5, &S::imu_noise_sigma),

@@ -46,6 +46,7 @@ dyret_add_gtest(engine_sim_tests SOURCES
   sim/imu_model_test.cpp
   sim/physics_world_test.cpp
   sim/servo_model_test.cpp
+  sim/rigid_bodies_test.cpp
   sim/surface_test.cpp
   sim/depth_camera_test.cpp
   sim/course_test.cpp

@@ -28,6 +28,12 @@ TEST(CalibrationFile, RoundTripsEveryValueExactly) {
   Calibration friction_only = bare;  // either servo key may come alone
   friction_only.servo_friction_nm = 0.3;
   EXPECT_EQ(parseCalibration(formatCalibration(friction_only), "c.yaml"), friction_only);
+  Calibration with_rotors = bare;  // fitted with the servos' rotor inertia
+  with_rotors.servo_rotor_inertia = true;
+  EXPECT_EQ(parseCalibration(formatCalibration(with_rotors), "c.yaml"), with_rotors);
+  SimConfig sim;
+  applyCalibration(with_rotors, sim);
+  EXPECT_TRUE(sim.servo_rotor_inertia);
 }
 
 TEST(CalibrationFile, AppliesToItsSurfacesAndTheServos) {
@@ -63,6 +69,8 @@ TEST(CalibrationFile, BadFilesAreRefusedNamingTheLineAndField) {
        "sim.servo_backlash_rad: -1 is outside [0, 0.1]"},
       {"format: dyret-calibration/1\nrobot: r\nsim: {servo_friction_nm: 7}\n",
        "c.yaml:3: sim.servo_friction_nm: 7 is outside [0, 5]"},
+      {"format: dyret-calibration/1\nrobot: r\nsim: {servo_rotor_inertia: 0.01}\n",
+       "c.yaml:3: sim.servo_rotor_inertia: expected true or false"},
       {"format: dyret-calibration/1\nrobot: r\nsim: {time_step_s: 1}\n",
        "sim.time_step_s: unknown key"},
       {"format: dyret-calibration/1\nrobot: r\ncolour: red\n", "c.yaml:3: colour: unknown key"},

@@ -52,13 +52,17 @@ TEST(ExperimentConfig, PhysicsNamesTheEngineEveryEvaluationStepsIn) {
   }
 }
 
-TEST(ExperimentConfig, ServoDriveChoosesHowBulletDrivesTheServos) {
+TEST(ExperimentConfig, TheServoKeysChooseHowTheServosAreSimulated) {
   const ExperimentConfig plain = parseExperimentConfig("format: dyret-experiment/1\n", "e.yaml");
   EXPECT_EQ(environmentOf(plain).sim.servo_drive, ServoDrive::kSolverMotor);
   const ExperimentConfig c =
       parseExperimentConfig("format: dyret-experiment/1\nservo_drive: torque\n", "e.yaml");
   EXPECT_EQ(c.servo_drive, ServoDrive::kJointTorque);
   EXPECT_EQ(environmentOf(c).sim.servo_drive, ServoDrive::kJointTorque);
+  EXPECT_FALSE(environmentOf(c).sim.servo_rotor_inertia);
+  const ExperimentConfig rotors =
+      parseExperimentConfig("format: dyret-experiment/1\nservo_rotor_inertia: true\n", "e.yaml");
+  EXPECT_TRUE(environmentOf(rotors).sim.servo_rotor_inertia);
 }
 
 TEST(ExperimentConfig, TheIssueExampleAndBudgets) {

@@ -181,6 +181,36 @@ TEST_P(PhysicsWorldOnEachEngine, GearFrictionHoldsUpALimpRobot) {
   EXPECT_LT(heightDrop(3.0), 0.005);
 }
 
+// The rotor seen through the gears is most of a light link's inertia: with it a lifted tibia
+// swings to a new goal more slowly, and still gets there.
+TEST_P(PhysicsWorldOnEachEngine, RotorInertiaSlowsALiftedTibiasSwing) {
+  const auto tibiaAfter = [this](bool rotor_inertia, double seconds) {
+    SimConfig config = engineConfig();
+    config.servo_rotor_inertia = rotor_inertia;
+    const auto angles = restAngles(Morphology{});
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // held 10 cm up: the feet in the air
+    base.translation().z() = standingBaseHeightM(dyretModel(), Morphology{}, angles) + 0.1;
+    auto world = makePhysicsWorld(dyretModel(), Morphology{}, *findSurfacePreset("lab-carpet"), 1,
+                                  config, base, angles);
+    world->setJointTargets(angles);
+    world->setBaseHeld(true);
+    for (int i = 0; i < int(0.2 / config.time_step_s); ++i)
+      world->step();
+    const double start = world->state().joints[0][2].position_rad;
+    auto targets = restAngles(Morphology{});
+    targets[0].tibia_rad += 0.4;
+    world->setJointTargets(targets);
+    for (int i = 0; i < int(seconds / config.time_step_s); ++i)
+      world->step();
+    return world->state().joints[0][2].position_rad - start;
+  };
+  const double without = tibiaAfter(false, 0.04);
+  const double with = tibiaAfter(true, 0.04);
+  EXPECT_GT(without, 0.05);
+  EXPECT_LT(with, 0.8 * without);
+  EXPECT_NEAR(tibiaAfter(true, 1.0), 0.4, 0.05);
+}
+
 TEST_P(PhysicsWorldOnEachEngine, TheSameInputsGiveTheSameTrajectoryBitForBit) {
   auto a = standingWorld(Morphology{}, engineConfig());
   auto b = standingWorld(Morphology{}, engineConfig());
