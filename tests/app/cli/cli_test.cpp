@@ -197,6 +197,19 @@ TEST(CliEvaluate, PrintsTheJsonKeys) {
   EXPECT_EQ(first, again);
 }
 
+// --rotor-inertia walks the servos with their rotors: another walk, as deterministic.
+TEST(CliEvaluate, RotorInertiaWalksTheServosWithTheirRotors) {
+  const std::string args = "evaluate " + preset("p2-base") + " --protocol p4 --json --seed 3";
+  const auto plain = nlohmann::json::parse(cli(args).out);
+  const CliRun run = cli(args + " --rotor-inertia");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto rotors = nlohmann::json::parse(run.out);
+  EXPECT_EQ(rotors["status"], "ok");
+  EXPECT_NE(rotors["speed_m_per_min"], plain["speed_m_per_min"]);
+  EXPECT_EQ(nlohmann::json::parse(cli(args + " --rotor-inertia").out)["speed_m_per_min"],
+            rotors["speed_m_per_min"]);
+}
+
 // Both engines' walks side by side: the P2 base gait agrees within 10 % in speed.
 TEST(CliEvaluate, PhysicsBothPrintsEachEnginesWalkAndTheirDifference) {
   const CliRun probe = cli("evaluate " + preset("p2-base") + " --physics mujoco --protocol p4");

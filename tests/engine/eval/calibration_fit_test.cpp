@@ -83,5 +83,22 @@ TEST(CalibrationFit, StartsFromAGivenCalibrationAndKeepsWhatItDoesNotFit) {
   EXPECT_LE(fit.loss, fit.start_loss);
 }
 
+// A fit walked with the servos' rotors is a calibration of that model: it says so.
+TEST(CalibrationFit, AFitWithTheRotorsRecordsThem) {
+  EvaluationEnvironment noisy;
+  noisy.noise.enabled = true;
+  noisy.sim.servo_rotor_inertia = true;
+  CalibrationFitOptions options;
+  options.fit = {CalibrationParameter::kServoBacklash};
+  options.seeds = 1;
+  options.max_evaluations = 2;
+  const CalibrationFit fit = fitCalibration(test::dyretModel(), slowBaseWalk(), noisy, options);
+  EXPECT_EQ(fit.calibration.servo_rotor_inertia, true);
+  // Without them the same fit names none.
+  noisy.sim.servo_rotor_inertia = false;
+  EXPECT_FALSE(fitCalibration(test::dyretModel(), slowBaseWalk(), noisy, options)
+                   .calibration.servo_rotor_inertia);
+}
+
 }  // namespace
 }  // namespace dyret
