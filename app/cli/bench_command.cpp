@@ -186,7 +186,7 @@ void registerBenchCommand(CLI::App& app) {
   cmd->add_option("--physics", o->physics, kPhysicsHelp);
   cmd->add_flag("--rotor-inertia", o->rotor_inertia,
                 std::string(kRotorInertiaHelp) +
-                    " (the convergence and physics-settings tables walk with it)");
+                    " (the convergence, physics-settings and engine tables walk with it)");
   cmd->add_flag("--engines", o->engines,
                 "instead: Bullet against MuJoCo on the P2 base gait (P3 walk), timed in "
                 "interleaved rounds (--repeats), each against its own 1/1000 s reference");
@@ -206,9 +206,11 @@ void registerBenchCommand(CLI::App& app) {
     checkRange(o->settings_seeds, 1, 20, "--settings-seeds", "");
     o->bench.physics = requirePhysicsOption(o->physics, "--physics");
     if (o->engines) {
+      SimConfig sim;
+      sim.servo_rotor_inertia = o->rotor_inertia;
       const EngineBenchmark table = compareEngineSpeed(
           loadRobotModel(bundledRobotUrdf()), resolveRobotRevision("dyret-2018"), o->bench.repeats,
-          [](const std::string& line) { std::cerr << "bench: engines: " << line << "\n"; });
+          [](const std::string& line) { std::cerr << "bench: engines: " << line << "\n"; }, sim);
       printEngineBenchmark(table, o->json);
       return;
     }

@@ -13,7 +13,8 @@
 namespace dyret {
 
 EngineBenchmark compareEngineSpeed(const RobotModel& model, const RobotRevision& robot, int repeats,
-                                   const std::function<void(const std::string&)>& progress) {
+                                   const std::function<void(const std::string&)>& progress,
+                                   const SimConfig& sim) {
   requirePhysicsEngine(PhysicsEngine::kMujoco, "--engines");
   const Candidate base_gait = robot.candidate(HighLevelGait{}, Morphology{});
   const EvaluationProtocol& p3 = *findProtocol("p3");
@@ -27,6 +28,7 @@ EngineBenchmark compareEngineSpeed(const RobotModel& model, const RobotRevision&
     double round[2] = {0.0, 0.0};
     for (int e = 0; e < 2; ++e) {
       EvaluationEnvironment environment;
+      environment.sim = sim;
       robot.applyTo(environment.sim);
       environment.sim.physics = engines[e];
       const auto start = std::chrono::steady_clock::now();
@@ -54,6 +56,7 @@ EngineBenchmark compareEngineSpeed(const RobotModel& model, const RobotRevision&
     row.stability = last[e].stability;
     // Each engine against its own fine reference.
     EvaluationEnvironment fine;
+    fine.sim = sim;
     robot.applyTo(fine.sim);
     fine.sim.physics = engines[e];
     fine.sim.time_step_s = 1.0 / 1000.0;

@@ -36,8 +36,11 @@ struct EngineBenchmark {
 };
 
 /// @param robot the revision walked (the P2 robot: dyret-2018)
+/// @param sim the settings both engines walk with (the revision's are applied on top; the
+///   engine, step and iterations are the comparison's own)
 /// @throws ConfigError when this build has no MuJoCo
 EngineBenchmark compareEngineSpeed(const RobotModel& model, const RobotRevision& robot, int repeats,
-                                   const std::function<void(const std::string&)>& progress = {});
+                                   const std::function<void(const std::string&)>& progress = {},
+                                   const SimConfig& sim = {});
 
 }  // namespace dyret
