@@ -63,9 +63,9 @@ struct SimConfig {
   /// (ServoSpec::rotor_inertia_kg_m2, 0.012 kg m^2 on an MX-64: three times a tibia's own). Off
   /// by default, since the tables and calibrations of the README were measured without it; on,
   /// the walks converge with the time step far better (a light tibia against the motor's stiff
-  /// damping is what a 4 ms step resolves worst), but walk further from P2's measured speeds. MuJoCo: the joint's armature; Bullet has none, so there it is added to the turned
-  /// link's inertia about the joint axis, which also adds it to that link's rotation with its
-  /// parent.
+  /// damping is what a 4 ms step resolves worst), but walk further from P2's measured speeds.
+  /// MuJoCo: the joint's armature. Bullet has none, so there it is added to the turned link's
+  /// inertia about the joint axis, which also adds it to that link's rotation with its parent.
   bool servo_rotor_inertia{false};
   /// Servo supply voltage (V), 10-16.
   double voltage_v{kNominalSupplyV};
