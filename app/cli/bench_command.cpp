@@ -78,6 +78,16 @@ std::vector<ConvergenceCell> convergenceCells(const RobotRevision& robot) {
   return cells;
 }
 
+/// Where those cells walk: the robot of P2 with the evaluation noise on (the seeds spread the
+/// walks as the robot's), with or without the servos' rotors.
+EvaluationEnvironment p2Environment(const RobotRevision& robot, bool rotor_inertia) {
+  EvaluationEnvironment noisy;
+  noisy.noise.enabled = true;
+  robot.applyTo(noisy.sim);
+  noisy.sim.servo_rotor_inertia = rotor_inertia;
+  return noisy;
+}
+
 nlohmann::ordered_json convergenceJson(const StepConvergence& c) {
   nlohmann::ordered_json json;
   json["step_s"] = c.step_s;
@@ -217,12 +227,9 @@ void registerBenchCommand(CLI::App& app) {
     if (o->physics_settings) {
       const RobotModel model = loadRobotModel(bundledRobotUrdf());
       const RobotRevision p2_robot = resolveRobotRevision("dyret-2018");
-      EvaluationEnvironment noisy;
-      noisy.noise.enabled = true;
-      p2_robot.applyTo(noisy.sim);
-      noisy.sim.servo_rotor_inertia = o->rotor_inertia;
       const PhysicsSettingsComparison table = comparePhysicsSettings(
-          model, convergenceCells(p2_robot), *findProtocol("p3"), noisy, candidatePhysicsSettings(),
+          model, convergenceCells(p2_robot), *findProtocol("p3"),
+          p2Environment(p2_robot, o->rotor_inertia), candidatePhysicsSettings(),
           referencePhysicsSetting(), o->settings_seeds, o->bench.repeats,
           [](const std::string& line) { std::cerr << "bench: settings: " << line << "\n"; });
       if (o->json) {
@@ -242,10 +249,7 @@ void registerBenchCommand(CLI::App& app) {
     if (o->convergence_seeds > 0) {
       // The P2 protocol (1.5 m there and back) at the default step and a 4x finer one.
       const RobotRevision p2_robot = resolveRobotRevision("dyret-2018");
-      EvaluationEnvironment noisy;
-      noisy.noise.enabled = true;  // the seeds spread the walks as the robot's
-      p2_robot.applyTo(noisy.sim);
-      noisy.sim.servo_rotor_inertia = o->rotor_inertia;
+      EvaluationEnvironment noisy = p2Environment(p2_robot, o->rotor_inertia);
       noisy.sim.physics = o->bench.physics;
       convergence = measureStepConvergence(
           model, convergenceCells(p2_robot), *findProtocol("p3"), noisy, o->convergence_seeds, 4, 2,

@@ -20,9 +20,9 @@ double smallest(const std::vector<double>& values) {
 void printPhysicsSettings(const PhysicsSettingsComparison& table) {
   std::printf(
       "physics settings (p3 on the convergence table's cells, %d noise seeds each, one core; %d "
-      "rounds, min / median)\nagainst the reference %s s, %d iterations; error = |a - b| / max(a, "
-      "b) of the "
-      "cell means, worst cell (target: speed-up >= 2.5, errors <= 1 %%)\n",
+      "rounds, min / median)\n"
+      "against the reference %s s, %d iterations; error = |a - b| / max(a, b) of the cell means, "
+      "worst cell (target: speed-up >= 2.5, errors <= 1 %%)\n",
       table.seeds, table.repeats, formatNumber(table.reference.time_step_s).c_str(),
       table.reference.solver_iterations);
   std::size_t name_width = std::string_view("setting").size();

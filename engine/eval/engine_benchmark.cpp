@@ -20,6 +20,14 @@ EngineBenchmark compareEngineSpeed(const RobotModel& model, const RobotRevision&
   const EvaluationProtocol& p3 = *findProtocol("p3");
   const PhysicsEngine engines[2] = {PhysicsEngine::kBullet, PhysicsEngine::kMujoco};
 
+  // Both engines walk the same settings with the revision's on top.
+  const auto environmentFor = [&](PhysicsEngine engine) {
+    EvaluationEnvironment environment;
+    environment.sim = sim;
+    robot.applyTo(environment.sim);
+    environment.sim.physics = engine;
+    return environment;
+  };
   EngineBenchmark bench;
   bench.repeats = repeats;
   std::vector<double> wall[2], steps[2], speedups;
@@ -27,10 +35,7 @@ EngineBenchmark compareEngineSpeed(const RobotModel& model, const RobotRevision&
   for (int r = 0; r < repeats; ++r) {
     double round[2] = {0.0, 0.0};
     for (int e = 0; e < 2; ++e) {
-      EvaluationEnvironment environment;
-      environment.sim = sim;
-      robot.applyTo(environment.sim);
-      environment.sim.physics = engines[e];
+      const EvaluationEnvironment environment = environmentFor(engines[e]);
       const auto start = std::chrono::steady_clock::now();
       last[e] = evaluateInSimulation(model, base_gait, p3, environment, 1);
       round[e] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -55,10 +60,7 @@ EngineBenchmark compareEngineSpeed(const RobotModel& model, const RobotRevision&
     row.speed_m_per_min = last[e].speed_m_per_min;
     row.stability = last[e].stability;
     // Each engine against its own fine reference.
-    EvaluationEnvironment fine;
-    fine.sim = sim;
-    robot.applyTo(fine.sim);
-    fine.sim.physics = engines[e];
+    EvaluationEnvironment fine = environmentFor(engines[e]);
     fine.sim.time_step_s = 1.0 / 1000.0;
     fine.sim.solver_iterations = 50;
     const EvaluationResult reference = evaluateInSimulation(model, base_gait, p3, fine, 1);

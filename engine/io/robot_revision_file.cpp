@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "engine/core/content_digest.h"
 #include "engine/core/error.h"
@@ -174,9 +176,14 @@ RobotRevision parseRobotRevision(const std::string& text, const std::string& sou
   map.finish();
 
   // The ranges must be ones the model can build.
+  // Read once: for the model, and for the digest below.
+  const std::optional<std::string> urdf_text = readWholeFile(revision.urdf);
   RobotModel model = [&] {
     try {
-      return loadRobotModel(revision.urdf);
+      if (!urdf_text) {
+        throw ModelError(revision.urdf.string() + ": no such file or not readable");
+      }
+      return parseRobotModel(*urdf_text, revision.urdf.string());
     } catch (const Error& error) {
       map.fail("urdf", error.what());
     }
@@ -186,10 +193,8 @@ RobotRevision parseRobotRevision(const std::string& text, const std::string& sou
               revision.urdf.string());
   checkWithin(map, "tibia_extension_mm", revision.limits.tibia, urdf_limits.tibia,
               revision.urdf.string());
-  // What the file says (re-emitted, so that its comments and layout do not count) and the URDF
-  // as it is (just loaded, so readable).
-  revision.digest =
-      contentDigest(YAML::Dump(document) + '\n' + readWholeFile(revision.urdf).value_or(""));
+  // What the file says (re-emitted, so that its comments and layout do not count) and the URDF.
+  revision.digest = contentDigest(YAML::Dump(document) + '\n' + *urdf_text);
   return revision;
 }
 
