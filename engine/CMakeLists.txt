@@ -121,6 +121,7 @@ target_sources(dyret_engine PRIVATE
   store/run_json.cpp
   raster/svg_to_png.cpp
   stats/nonparametric.cpp
+  stats/paired_difference.cpp
   stats/discriminant.cpp
   terrain/plane_fit_roughness.cpp
   terrain/force_hardness.cpp

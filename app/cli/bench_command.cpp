@@ -94,6 +94,7 @@ nlohmann::ordered_json convergenceJson(const StepConvergence& c) {
   json["fine_step_s"] = c.fine_step_s;
   json["seeds"] = c.seeds;
   json["worst_speed_rel_err"] = c.worst_speed_rel_err;
+  json["worst_speed_rel_err_upper95"] = c.worst_speed_rel_err_upper95;
   json["cells"] = nlohmann::ordered_json::array();
   for (const ConvergenceRow& r : c.rows) {
     json["cells"].push_back({{"cell", r.name},
@@ -104,6 +105,8 @@ nlohmann::ordered_json convergenceJson(const StepConvergence& c) {
                              {"stability", r.stability},
                              {"fine_stability", r.fine_stability},
                              {"stability_rel_err", r.stability_rel_err},
+                             {"speed_difference", seededDifferenceJson(r.speed_difference)},
+                             {"stability_difference", seededDifferenceJson(r.stability_difference)},
                              {"falls", r.falls},
                              {"fine_falls", r.fine_falls}});
   }
@@ -304,21 +307,27 @@ void registerBenchCommand(CLI::App& app) {
         formatFixed(1000 * overhead_s, 3).c_str(), formatFixed(100 * overhead_rel, 3).c_str());
     if (convergence) {
       std::printf(
-          "\ntime-step convergence (p3, %s s against %s s, mean of %d noise seeds; target <= 5 %%)\n",
-                  formatNumber(convergence->step_s).c_str(),
-                  formatNumber(convergence->fine_step_s).c_str(), convergence->seeds);
-      std::printf("  %-20s %6s %12s %12s %8s %10s %10s %10s %7s\n", "cell", "volts", "speed m/min",
-                  "finer", "error", "stability", "finer", "error", "falls");
+          "\ntime-step convergence (p3, %s s against %s s, mean of %d noise seeds; target <= 5 %%;"
+          "\n95 %% bound from the seeds' paired differences, * where they show the steps apart)\n",
+          formatNumber(convergence->step_s).c_str(), formatNumber(convergence->fine_step_s).c_str(),
+          convergence->seeds);
+      std::printf("  %-20s %6s %12s %12s %8s %9s %10s %10s %8s %9s %7s\n", "cell", "volts",
+                  "speed m/min", "finer", "error", "bound", "stability", "finer", "error", "bound",
+                  "falls");
       for (const ConvergenceRow& r : convergence->rows) {
-        std::printf("  %-20s %6s %12s %12s %7s%% %10s %10s %9s%% %3d/%-3d\n", r.name.c_str(),
-                    formatFixed(r.voltage_v, 1).c_str(), formatFixed(r.speed_m_per_min, 3).c_str(),
+        std::printf("  %-20s %6s %12s %12s %7s%% %9s %10s %10s %7s%% %9s %3d/%-3d\n",
+                    r.name.c_str(), formatFixed(r.voltage_v, 1).c_str(),
+                    formatFixed(r.speed_m_per_min, 3).c_str(),
                     formatFixed(r.fine_speed_m_per_min, 3).c_str(),
                     formatFixed(100 * r.speed_rel_err, 1).c_str(),
-                    formatFixed(r.stability, 4).c_str(), formatFixed(r.fine_stability, 4).c_str(),
-                    formatFixed(100 * r.stability_rel_err, 1).c_str(), r.falls, r.fine_falls);
+                    upperBoundText(r.speed_difference).c_str(), formatFixed(r.stability, 4).c_str(),
+                    formatFixed(r.fine_stability, 4).c_str(),
+                    formatFixed(100 * r.stability_rel_err, 1).c_str(),
+                    upperBoundText(r.stability_difference).c_str(), r.falls, r.fine_falls);
       }
-      std::printf("  worst cell: %s %% (target <= 5 %%)\n",
-                  formatFixed(100 * convergence->worst_speed_rel_err, 1).c_str());
+      std::printf("  worst cell: %s %%, 95 %% bound %s %% (target <= 5 %%)\n",
+                  formatFixed(100 * convergence->worst_speed_rel_err, 1).c_str(),
+                  formatFixed(100 * convergence->worst_speed_rel_err_upper95, 1).c_str());
     }
   });
 }

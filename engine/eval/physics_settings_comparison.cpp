@@ -1,10 +1,12 @@
 #include "engine/eval/physics_settings_comparison.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/core/format.h"
 #include "engine/eval/batch_evaluator.h"
 #include "engine/eval/simulation_benchmark.h"
+#include "engine/stats/nonparametric.h"
 
 namespace dyret {
 
@@ -44,15 +46,16 @@ PhysicsSetting referencePhysicsSetting() {
 
 namespace {
 
-struct CellMeans {
-  double speed{0.0};
-  double stability{0.0};
+/// A cell's walks at a setting, one per seed.
+struct CellWalks {
+  std::vector<double> speeds;
+  std::vector<double> stabilities;
   int falls{0};
 };
 
-/// One pass over every cell at a setting: the cells' means and the pass's speed.
+/// One pass over every cell at a setting: the cells' walks and the pass's speed.
 struct Pass {
-  std::vector<CellMeans> cells;
+  std::vector<CellWalks> cells;
   double wall_s{0.0};
   std::int64_t steps{0};
   std::int64_t iterations{0};
@@ -71,17 +74,17 @@ Pass walkCells(const RobotModel& model, const std::vector<ConvergenceCell>& cell
     EvaluationEnvironment env = environment;
     env.voltage_v = cell.voltage_v;
     setting.applyTo(env.sim);
-    CellMeans means;
+    CellWalks walks;
     for (const EvaluationResult& r : evaluateBatch(model, batch, protocol, env, 1)) {
-      means.speed += r.speed_m_per_min / seeds;
-      means.stability += r.stability / seeds;
-      means.falls += r.status == EvaluationStatus::kFell ? 1 : 0;
+      walks.speeds.push_back(r.speed_m_per_min);
+      walks.stabilities.push_back(r.stability);
+      walks.falls += r.status == EvaluationStatus::kFell ? 1 : 0;
       pass.wall_s += r.wall_s;
       pass.steps += r.sim_steps;
       pass.iterations += r.solver_iterations;
       pass.simulated_s += double(r.sim_steps) * setting.time_step_s;
     }
-    pass.cells.push_back(means);
+    pass.cells.push_back(walks);
   }
   return pass;
 }
@@ -101,10 +104,13 @@ PhysicsSettingsComparison comparePhysicsSettings(
     table.cell_names.push_back(cell.name + " " + formatFixed(cell.voltage_v, 0) + " V");
   }
   const Pass fine = walkCells(model, cells, protocol, environment, reference, seeds);
-  for (const CellMeans& m : fine.cells) {
-    table.reference_speed.push_back(m.speed);
-    table.reference_stability.push_back(m.stability);
-    table.reference_falls += m.falls;
+  for (const CellWalks& walks : fine.cells) {
+    const SampleSummary speed = summarize(walks.speeds);
+    table.reference_speed.push_back(speed.mean);
+    table.reference_stability.push_back(summarize(walks.stabilities).mean);
+    table.reference_speed_scatter.push_back(speed.mean != 0.0 ? speed.sd / std::abs(speed.mean)
+                                                              : 0.0);
+    table.reference_falls += walks.falls;
   }
   if (progress) {
     progress("reference walked (" + formatFixed(fine.wall_s, 1) + " s)");
@@ -133,14 +139,21 @@ PhysicsSettingsComparison comparePhysicsSettings(
         row.iterations_per_step =
             double(pass.iterations) / double(std::max<std::int64_t>(1, pass.steps));
         for (std::size_t c = 0; c < cells.size(); ++c) {
-          const double speed_err =
-              relativeDifference(pass.cells[c].speed, table.reference_speed[c]);
-          const double stability_err =
-              relativeDifference(pass.cells[c].stability, table.reference_stability[c]);
-          row.cell_speed_rel_err.push_back(speed_err);
-          row.cell_stability_rel_err.push_back(stability_err);
-          row.worst_speed_rel_err = std::max(row.worst_speed_rel_err, speed_err);
-          row.worst_stability_rel_err = std::max(row.worst_stability_rel_err, stability_err);
+          const SeededDifference speed =
+              seededDifference(pass.cells[c].speeds, fine.cells[c].speeds);
+          const SeededDifference stability =
+              seededDifference(pass.cells[c].stabilities, fine.cells[c].stabilities);
+          row.cell_speed.push_back(speed);
+          row.cell_stability.push_back(stability);
+          row.cell_speed_rel_err.push_back(speed.rel_err);
+          row.cell_stability_rel_err.push_back(stability.rel_err);
+          row.worst_speed_rel_err = std::max(row.worst_speed_rel_err, speed.rel_err);
+          row.worst_stability_rel_err = std::max(row.worst_stability_rel_err, stability.rel_err);
+          row.worst_speed_rel_err_upper95 =
+              std::max(row.worst_speed_rel_err_upper95, speed.rel_err_upper95);
+          row.worst_stability_rel_err_upper95 =
+              std::max(row.worst_stability_rel_err_upper95, stability.rel_err_upper95);
+          row.cells_apart += speed.apart || stability.apart ? 1 : 0;
           row.falls += pass.cells[c].falls;
         }
       }

@@ -41,9 +41,18 @@ struct PhysicsSettingRow {
   double iterations_per_step{0.0};
   double worst_speed_rel_err{0.0};  ///< over the cells, mean speed against the reference's
   double worst_stability_rel_err{0.0};
+  /// The worst cell's 95 % upper bound on those errors (seededDifference): what the seeds walked
+  /// show the setting to be within. Equal to the errors with one seed.
+  double worst_speed_rel_err_upper95{0.0};
+  double worst_stability_rel_err_upper95{0.0};
+  /// Cells where the setting's speed or stability differs from the reference's by more than the
+  /// seeds' scatter explains (the paired 95 % interval leaves out 0).
+  int cells_apart{0};
   int falls{0};  ///< walks that fell, over all cells and seeds
   std::vector<double> cell_speed_rel_err;
   std::vector<double> cell_stability_rel_err;
+  std::vector<SeededDifference> cell_speed;
+  std::vector<SeededDifference> cell_stability;
 };
 
 struct PhysicsSettingsComparison {
@@ -52,6 +61,9 @@ struct PhysicsSettingsComparison {
   PhysicsSetting reference;
   std::vector<double> reference_speed;  ///< per cell, mean over the seeds
   std::vector<double> reference_stability;
+  /// Per cell, the reference's seed-to-seed standard deviation of the speed, relative to its
+  /// mean: how chaotic the cell is, and so how many seeds a 1 % figure would need.
+  std::vector<double> reference_speed_scatter;
   int reference_falls{0};
   std::vector<std::string> cell_names;  ///< "short, base 15 V"
   std::vector<PhysicsSettingRow> rows;  ///< rows[0] is the default
@@ -59,7 +71,8 @@ struct PhysicsSettingsComparison {
 
 /// Walks every cell with `seeds` noise seeds at each setting (one thread, so the time is one
 /// core's) and at the reference. Speed and stability errors are those of the means over the
-/// seeds, |a - b| / max(|a|, |b|) as the convergence table's. Each setting is timed `repeats`
+/// seeds, |a - b| / max(|a|, |b|) as the convergence table's, with their 95 % bounds from the
+/// seeds' paired differences. Each setting is timed `repeats`
 /// times, interleaved with the default, and the results of the first repeat are kept (they are
 /// deterministic).
 PhysicsSettingsComparison comparePhysicsSettings(

@@ -5,28 +5,32 @@
 
 #include "engine/core/format.h"
 #include "engine/eval/batch_evaluator.h"
+#include "engine/stats/nonparametric.h"
+#include "engine/stats/paired_difference.h"
 
 namespace dyret {
 
 namespace {
 
-struct Means {
-  double speed{0.0};
+/// A cell's walks, one per seed.
+struct Walks {
+  std::vector<double> speeds;
+  std::vector<double> stabilities;
+  double speed{0.0};  ///< means
   double stability{0.0};
   int falls{0};
 };
 
-Means meansOf(const std::vector<EvaluationResult>& results) {
-  Means m;
+Walks walksOf(const std::vector<EvaluationResult>& results) {
+  Walks w;
   for (const EvaluationResult& r : results) {
-    m.speed += r.speed_m_per_min;
-    m.stability += r.stability;
-    m.falls += r.status == EvaluationStatus::kFell ? 1 : 0;
+    w.speeds.push_back(r.speed_m_per_min);
+    w.stabilities.push_back(r.stability);
+    w.falls += r.status == EvaluationStatus::kFell ? 1 : 0;
   }
-  const double n = std::max<double>(1.0, double(results.size()));
-  m.speed /= n;
-  m.stability /= n;
-  return m;
+  w.speed = summarize(w.speeds).mean;
+  w.stability = summarize(w.stabilities).mean;
+  return w;
 }
 
 }  // namespace
@@ -34,6 +38,22 @@ Means meansOf(const std::vector<EvaluationResult>& results) {
 double relativeDifference(double a, double b) {
   const double scale = std::max(std::abs(a), std::abs(b));
   return scale > 0.0 ? std::abs(a - b) / scale : 0.0;
+}
+
+SeededDifference seededDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  const PairedDifference d = pairedDifference(a, b);
+  const double mean_a = summarize(a).mean;
+  const double mean_b = summarize(b).mean;
+  const double scale = std::max(std::abs(mean_a), std::abs(mean_b));
+  SeededDifference out;
+  out.rel_err = relativeDifference(mean_a, mean_b);
+  out.rel_err_upper95 = out.rel_err;
+  out.has_interval = d.has_interval;
+  if (d.has_interval && scale > 0.0) {
+    out.rel_err_upper95 = (std::abs(d.mean) + d.half_width_95) / scale;
+    out.apart = std::abs(d.mean) > d.half_width_95;
+  }
+  return out;
 }
 
 StepConvergence measureStepConvergence(const RobotModel& model,
@@ -55,8 +75,8 @@ StepConvergence measureStepConvergence(const RobotModel& model,
     coarse.voltage_v = cell.voltage_v;
     EvaluationEnvironment fine = coarse;
     fine.sim.time_step_s = table.fine_step_s;
-    const Means a = meansOf(evaluateBatch(model, batch, protocol, coarse, threads));
-    const Means b = meansOf(evaluateBatch(model, batch, protocol, fine, threads));
+    const Walks a = walksOf(evaluateBatch(model, batch, protocol, coarse, threads));
+    const Walks b = walksOf(evaluateBatch(model, batch, protocol, fine, threads));
     ConvergenceRow row;
     row.name = cell.name;
     row.voltage_v = cell.voltage_v;
@@ -68,7 +88,11 @@ StepConvergence measureStepConvergence(const RobotModel& model,
     row.fine_falls = b.falls;
     row.speed_rel_err = relativeDifference(a.speed, b.speed);
     row.stability_rel_err = relativeDifference(a.stability, b.stability);
+    row.speed_difference = seededDifference(a.speeds, b.speeds);
+    row.stability_difference = seededDifference(a.stabilities, b.stabilities);
     table.worst_speed_rel_err = std::max(table.worst_speed_rel_err, row.speed_rel_err);
+    table.worst_speed_rel_err_upper95 =
+        std::max(table.worst_speed_rel_err_upper95, row.speed_difference.rel_err_upper95);
     table.rows.push_back(row);
     if (progress) {
       progress(cell.name + " at " + formatFixed(cell.voltage_v, 1) + " V: " +

@@ -11,6 +11,23 @@
 
 namespace dyret {
 
+/// |a - b| relative to the larger of the two: 0 when equal (both fell: 0 and 0), 100 % when one
+/// walked and the other fell, so a cell's error stays readable.
+double relativeDifference(double a, double b);
+
+/// How far the mean of `a` is from the mean of `b`, the same noise seeds walked two ways:
+/// relativeDifference of the means, with the 95 % upper bound of that distance (from the paired
+/// differences' Student-t interval) and whether the interval leaves out 0, i.e. the two differ by
+/// more than the seeds' scatter explains. A few seeds of a chaotic walk do not pin a mean down
+/// to 1 %; the bound says how far they do.
+struct SeededDifference {
+  double rel_err{0.0};
+  double rel_err_upper95{0.0};  ///< equal to rel_err when there is no interval (one seed)
+  bool apart{false};
+  bool has_interval{false};
+};
+SeededDifference seededDifference(const std::vector<double>& a, const std::vector<double>& b);
+
 /// One cell of the convergence table: a gait on a morphology at a supply voltage.
 struct ConvergenceCell {
   std::string name;  ///< "short, base"
@@ -30,6 +47,8 @@ struct ConvergenceRow {
   int fine_falls{0};
   double speed_rel_err{0.0};  ///< |default - fine| / max(|default|, |fine|) of the mean speeds
   double stability_rel_err{0.0};
+  SeededDifference speed_difference;  ///< the same errors with their 95 % bounds
+  SeededDifference stability_difference;
 };
 
 struct StepConvergence {
@@ -38,11 +57,8 @@ struct StepConvergence {
   int seeds{0};
   std::vector<ConvergenceRow> rows;
   double worst_speed_rel_err{0.0};  ///< over the rows
+  double worst_speed_rel_err_upper95{0.0};
 };
-
-/// |a - b| relative to the larger of the two: 0 when equal (both fell: 0 and 0), 100 % when one
-/// walked and the other fell, so a cell's error stays readable.
-double relativeDifference(double a, double b);
 
 /// Measures how far each cell's result at `environment`'s physics step is from the result at a
 /// step `fine_factor` times finer (speed and stability means over `seeds` noise seeds, falls

@@ -89,7 +89,8 @@ dyret_add_gtest(engine_evo_tests SOURCES
 
 dyret_add_gtest(engine_stats_tests SOURCES
   stats/discriminant_test.cpp
-  stats/nonparametric_test.cpp)
+  stats/nonparametric_test.cpp
+  stats/paired_difference_test.cpp)
 
 dyret_add_gtest(engine_terrain_tests SOURCES
   terrain/plane_fit_roughness_test.cpp

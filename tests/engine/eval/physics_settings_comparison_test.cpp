@@ -24,19 +24,26 @@ TEST(PhysicsSettingsComparison, TheReferenceItselfHasNoErrorAndACoarserStepIsMea
       {"same as the reference", 1.0 / 500.0, 20, 0.0, false},
   };
   const PhysicsSettingsComparison table = comparePhysicsSettings(
-      test::dyretModel(), cells, shortWalk(), test::labCarpet(), settings, reference, 1, 2);
+      test::dyretModel(), cells, shortWalk(), test::labCarpet(), settings, reference, 2, 2);
   ASSERT_EQ(table.rows.size(), 2U);
   ASSERT_EQ(table.cell_names.size(), 1U);
   EXPECT_EQ(table.cell_names[0], "short, base 15 V");
   const PhysicsSettingRow& same = table.rows[1];
   EXPECT_EQ(same.worst_speed_rel_err, 0.0);
   EXPECT_EQ(same.worst_stability_rel_err, 0.0);
+  EXPECT_EQ(same.worst_speed_rel_err_upper95, 0.0);
+  EXPECT_EQ(same.cells_apart, 0);
   // All iterations, but for steps where nothing pushes (a residual of exactly 0 stops it too).
   EXPECT_LE(same.iterations_per_step, 20.0);
   EXPECT_GT(same.iterations_per_step, 19.5);
   const PhysicsSettingRow& coarse = table.rows[0];
   EXPECT_GT(coarse.worst_speed_rel_err + coarse.worst_stability_rel_err, 0.0);
   EXPECT_DOUBLE_EQ(coarse.worst_speed_rel_err, coarse.cell_speed_rel_err[0]);
+  ASSERT_EQ(coarse.cell_speed.size(), 1U);
+  EXPECT_TRUE(coarse.cell_speed[0].has_interval);
+  EXPECT_DOUBLE_EQ(coarse.worst_speed_rel_err_upper95, coarse.cell_speed[0].rel_err_upper95);
+  EXPECT_GE(coarse.worst_speed_rel_err_upper95, coarse.worst_speed_rel_err);
+  EXPECT_GE(table.reference_speed_scatter[0], 0.0);
   EXPECT_LE(coarse.iterations_per_step, 10.0);
   EXPECT_GT(coarse.iterations_per_step, 9.5);
   EXPECT_EQ(coarse.steps_per_s.size(), 2U);  // one per round

@@ -1,6 +1,6 @@
 // The convergence table walks every cell at both steps over the seeds: identical steps agree
 // exactly, a cell's figures are the means of its evaluations, and the thread count changes
-// nothing.
+// nothing. A seeded difference bounds the error by what the seeds' scatter leaves open.
 #include "engine/eval/step_convergence.h"
 
 #include <gtest/gtest.h>
@@ -39,6 +39,32 @@ TEST(StepConvergence, ACellAtTheSameStepAgreesExactlyAndThreadsChangeNothing) {
   }
   EXPECT_DOUBLE_EQ(one.rows[0].fine_speed_m_per_min, sum / 2);
   EXPECT_GE(one.worst_speed_rel_err, one.rows[0].speed_rel_err);
+  // Two seeds give an interval, and the bound is never below the error it bounds.
+  EXPECT_TRUE(one.rows[0].speed_difference.has_interval);
+  EXPECT_DOUBLE_EQ(one.rows[0].speed_difference.rel_err, one.rows[0].speed_rel_err);
+  EXPECT_GE(one.rows[0].speed_difference.rel_err_upper95, one.rows[0].speed_rel_err);
+  EXPECT_GE(one.worst_speed_rel_err_upper95, one.rows[0].speed_difference.rel_err_upper95);
+  EXPECT_FALSE(same.rows[0].speed_difference.apart);
+  EXPECT_EQ(same.rows[0].speed_difference.rel_err_upper95, 0.0);
+}
+
+TEST(SeededDifference, BoundsTheRelativeErrorOfTheMeansAndSaysWhenTheSeedsShowThemApart) {
+  // Every seed 0.05 faster: the pairing sees it exactly, the two are apart.
+  const SeededDifference shifted = seededDifference({1.05, 2.05, 3.05}, {1.0, 2.0, 3.0});
+  EXPECT_NEAR(shifted.rel_err, 0.05 / 2.05, 1e-12);
+  EXPECT_NEAR(shifted.rel_err_upper95, shifted.rel_err, 1e-9);
+  EXPECT_TRUE(shifted.apart);
+  EXPECT_GE(shifted.rel_err_upper95, shifted.rel_err);
+  // Seeds that scatter either way around the same mean: not apart, and a wide bound.
+  const SeededDifference scattered = seededDifference({1.1, 0.9, 1.05, 0.95}, {1, 1, 1, 1});
+  EXPECT_NEAR(scattered.rel_err, 0.0, 1e-12);
+  EXPECT_FALSE(scattered.apart);
+  EXPECT_GT(scattered.rel_err_upper95, 0.05);
+  // One seed: the error, and no interval to bound it with.
+  const SeededDifference one = seededDifference({1.1}, {1.0});
+  EXPECT_FALSE(one.has_interval);
+  EXPECT_FALSE(one.apart);
+  EXPECT_DOUBLE_EQ(one.rel_err_upper95, one.rel_err);
 }
 
 }  // namespace
