@@ -58,6 +58,12 @@ void MainWindow::onSimulation(Change change) {
 namespace {
 /// Bump when the docks change, so an old saved layout is not restored onto new widgets.
 constexpr int kLayoutVersion = 3;
+
+QString rotorsTip() {
+  return QObject::tr(
+      "The servos' rotor inertia in the joints: the walk converges with the time "
+      "step; off by default, as the shipped calibration was fitted without it");
+}
 }  // namespace
 
 MainWindow::MainWindow(const QString& urdf_path, const RobotRevision& robot, QWidget* parent)
@@ -195,6 +201,15 @@ void MainWindow::setCalibration(const std::optional<Calibration>& calibration,
 void MainWindow::pushCalibration() {
   const bool fits = calibration_ && calibration_->robot == revision_.name;
   const std::optional<Calibration> live = fits ? calibration_ : std::nullopt;
+  // A calibration fitted with (or without) the rotors decides them: the toggle shows its choice.
+  if (rotors_ != nullptr) {
+    const bool decided = live && live->servo_rotor_inertia;
+    if (decided) {
+      rotors_->setChecked(*live->servo_rotor_inertia);  // the worker follows it, as a click would
+    }
+    rotors_->setEnabled(!decided);
+    rotors_->setToolTip(decided ? tr("Servo rotor inertia: set by the calibration") : rotorsTip());
+  }
   onSimulation([live](SimulationWorker& w) { w.setCalibration(live); });
   if (evolution_ != nullptr) {
     evolution_->setCalibration(calibration_);
@@ -220,9 +235,7 @@ void MainWindow::setRobotRevision(const RobotRevision& revision) {
   undo_->clear();
   const Candidate candidate =
       revision_.candidate(gait_panel_->gait(), morphology_panel_->morphology());
-  SimConfig config;
-  revision_.applyTo(config);
-  config.physics = livePhysics();
+  const SimConfig config = liveConfig();
   onSimulation([candidate, config](SimulationWorker& w) { w.setRobot(candidate, config); });
   pushCalibration();  // it fits this robot or not
   editorChanged();
@@ -515,6 +528,15 @@ void MainWindow::buildToolBar() {
     statusBar()->showMessage(
         tr("Physics: %1").arg(QString::fromStdString(physicsEngineName(engine))));
   });
+  // Off by default: every shipped calibration and table was measured without them.
+  rotors_ = bar->addAction(tr("Rotors"));
+  rotors_->setObjectName("rotor_inertia");
+  rotors_->setCheckable(true);
+  rotors_->setToolTip(rotorsTip());
+  connect(rotors_, &QAction::toggled, this, [this](bool on) {
+    onSimulation([on](SimulationWorker& w) { w.setRotorInertia(on); });
+    statusBar()->showMessage(on ? tr("Servo rotors in the joints") : tr("No servo rotors"));
+  });
   bar->addSeparator();
   QAction* follow = bar->addAction(tr("Follow"));
   follow->setCheckable(true);
@@ -558,6 +580,14 @@ PhysicsEngine MainWindow::livePhysics() const {
                              : PhysicsEngine::kBullet;
 }
 
+SimConfig MainWindow::liveConfig() const {
+  SimConfig config;
+  revision_.applyTo(config);
+  config.physics = livePhysics();
+  config.servo_rotor_inertia = rotors_ != nullptr && rotors_->isChecked();
+  return config;
+}
+
 void MainWindow::setPhysics(PhysicsEngine engine) {
   const int index = physics_->findData(int(engine));
   if (index < 0) return;
@@ -570,10 +600,7 @@ void MainWindow::setPhysics(PhysicsEngine engine) {
 void MainWindow::startSimulation() {
   const Candidate candidate =
       revision_.candidate(gait_panel_->gait(), morphology_panel_->morphology());
-  SimConfig config;
-  revision_.applyTo(config);
-  config.physics = livePhysics();
-  worker_ = new SimulationWorker(*robot_, candidate, config);
+  worker_ = new SimulationWorker(*robot_, candidate, liveConfig());
   worker_->moveToThread(&simulation_thread_);
   connect(&simulation_thread_, &QThread::started, worker_, &SimulationWorker::start);
   connect(&simulation_thread_, &QThread::finished, worker_, &QObject::deleteLater);

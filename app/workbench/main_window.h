@@ -145,7 +145,10 @@ class MainWindow : public QMainWindow {
   QAction* play_{nullptr};
   QComboBox* surface_{nullptr};
   QComboBox* physics_{nullptr};  ///< the engine the live robot walks in
+  QAction* rotors_{nullptr};     ///< the servos' rotor inertia in the live robot's joints
   PhysicsEngine livePhysics() const;
+  /// The live simulation's config for the revision: its servos, the engine and the rotors chosen.
+  SimConfig liveConfig() const;
   QDoubleSpinBox* voltage_{nullptr};
   QThread simulation_thread_;
   SimulationWorker* worker_{nullptr};

@@ -192,6 +192,15 @@ void SimulationWorker::setPhysics(PhysicsEngine engine) {
   });
 }
 
+void SimulationWorker::setRotorInertia(bool on) {
+  guard([&] {
+    config_.servo_rotor_inertia = on;
+    if (simulation_) {
+      restart();
+    }
+  });
+}
+
 Surface SimulationWorker::simulatedSurface() const {
   Surface surface = surface_;
   if (calibration_) {

@@ -48,6 +48,9 @@ class SimulationWorker : public QObject {
   void setCalibration(const std::optional<dyret::Calibration>& calibration);
   /// The engine the robot walks in: a fresh robot in it, at once.
   void setPhysics(dyret::PhysicsEngine engine);
+  /// The servos' rotor inertia in the joints (SimConfig::servo_rotor_inertia); a calibration
+  /// that records it still decides. A fresh robot, at once.
+  void setRotorInertia(bool on);
 
  signals:
   void frame(const dyret::SceneSnapshot& scene, const dyret::LiveReadout& readout);

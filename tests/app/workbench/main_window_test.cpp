@@ -122,6 +122,44 @@ class MainWindowTest : public QObject {
     QVERIFY(window.close());
   }
 
+  // The toolbar's Rotors puts the servos' rotor inertia in the live robot's joints: a fresh robot
+  // that walks; a calibration that records the rotors decides them and locks the toggle.
+  void theRotorsToggleRestartsTheRobotAndACalibrationDecidesIt() {
+    dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf",
+                             dyret::resolveRobotRevision("dyret-2018"));
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene() != nullptr, 10000);
+    auto* rotors = window.findChild<QAction*>("rotor_inertia");
+    QVERIFY(rotors != nullptr);
+    QVERIFY(rotors->isCheckable());
+    QVERIFY(!rotors->isChecked());
+    QVERIFY(rotors->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene()->time_s > 1.0, 10000);
+    rotors->trigger();
+    QVERIFY(rotors->isChecked());
+    QVERIFY(window.statusBar()->currentMessage().contains("rotors"));
+    QTRY_VERIFY_WITH_TIMEOUT(window.robotView()->scene()->time_s < 1.0, 10000);
+    const double start_y = window.robotView()->scene()->base_pose.translation().y();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window.robotView()->scene()->base_pose.translation().y() > start_y + 0.05, 20000);
+
+    dyret::Calibration without;
+    without.robot = "dyret-2018";
+    without.servo_rotor_inertia = false;
+    window.setCalibration(without, "no-rotors.yaml");
+    QVERIFY(!rotors->isChecked());
+    QVERIFY(!rotors->isEnabled());
+    QVERIFY(rotors->toolTip().contains("calibration"));
+    // A calibration silent on the rotors leaves them to the toggle again.
+    dyret::Calibration silent;
+    silent.robot = "dyret-2018";
+    window.setCalibration(silent, "lab.yaml");
+    QVERIFY(rotors->isEnabled());
+    QVERIFY(!rotors->isChecked());
+    QVERIFY(window.close());
+  }
+
   void gaitSliderReachesTheFeasibilityPanel() {
     dyret::MainWindow window(DYRET_RESOURCE_DIR_FOR_TESTS "/robots/dyret/dyret.urdf");
     window.show();
