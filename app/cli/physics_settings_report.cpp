@@ -89,8 +89,7 @@ void printPhysicsSettings(const PhysicsSettingsComparison& table) {
   }
   std::printf(
       "  per cell (c1, c2, ...), speed / stability error of the default (95 %% bound; * apart), "
-      "and the "
-      "reference's seed-to-seed scatter of the speed (sd / mean):\n");
+      "and the reference's seed-to-seed scatter of the speed (sd / mean):\n");
   if (!table.rows.empty()) {
     const PhysicsSettingRow& today = table.rows.front();
     for (std::size_t c = 0; c < table.cell_names.size(); ++c) {
