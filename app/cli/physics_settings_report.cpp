@@ -15,6 +15,13 @@ double smallest(const std::vector<double>& values) {
   return values.empty() ? 0.0 : *std::min_element(values.begin(), values.end());
 }
 
+std::vector<double> relativeErrors(const std::vector<SeededDifference>& cells) {
+  std::vector<double> errors;
+  for (const SeededDifference& cell : cells)
+    errors.push_back(cell.rel_err);
+  return errors;
+}
+
 std::string percent(double fraction) {
   return formatFixed(100 * fraction, 1);
 }
@@ -96,9 +103,9 @@ void printPhysicsSettings(const PhysicsSettingsComparison& table) {
       std::printf(
           "    c%-2zu %-26s %5s %% %-9s / %5s %% %-9s (reference %s m/min, stability %s, "
           "scatter %s %%)\n",
-          c + 1, table.cell_names[c].c_str(), percent(today.cell_speed_rel_err[c]).c_str(),
+          c + 1, table.cell_names[c].c_str(), percent(today.cell_speed[c].rel_err).c_str(),
           upperBoundText(today.cell_speed[c]).c_str(),
-          percent(today.cell_stability_rel_err[c]).c_str(),
+          percent(today.cell_stability[c].rel_err).c_str(),
           upperBoundText(today.cell_stability[c]).c_str(),
           formatFixed(table.reference_speed[c], 3).c_str(),
           formatFixed(table.reference_stability[c], 4).c_str(),
@@ -138,8 +145,8 @@ nlohmann::ordered_json physicsSettingsJson(const PhysicsSettingsComparison& tabl
          {"worst_speed_rel_err_upper95", row.worst_speed_rel_err_upper95},
          {"worst_stability_rel_err_upper95", row.worst_stability_rel_err_upper95},
          {"cells_apart", row.cells_apart},
-         {"cell_speed_rel_err", row.cell_speed_rel_err},
-         {"cell_stability_rel_err", row.cell_stability_rel_err},
+         {"cell_speed_rel_err", relativeErrors(row.cell_speed)},
+         {"cell_stability_rel_err", relativeErrors(row.cell_stability)},
          {"falls", row.falls}});
   }
   return json;

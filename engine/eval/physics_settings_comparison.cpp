@@ -46,16 +46,9 @@ PhysicsSetting referencePhysicsSetting() {
 
 namespace {
 
-/// A cell's walks at a setting, one per seed.
-struct CellWalks {
-  std::vector<double> speeds;
-  std::vector<double> stabilities;
-  int falls{0};
-};
-
 /// One pass over every cell at a setting: the cells' walks and the pass's speed.
 struct Pass {
-  std::vector<CellWalks> cells;
+  std::vector<SeedWalks> cells;
   double wall_s{0.0};
   std::int64_t steps{0};
   std::int64_t iterations{0};
@@ -67,24 +60,18 @@ Pass walkCells(const RobotModel& model, const std::vector<ConvergenceCell>& cell
                const PhysicsSetting& setting, int seeds) {
   Pass pass;
   for (const ConvergenceCell& cell : cells) {
-    std::vector<BatchItem> batch;
-    for (int s = 0; s < seeds; ++s) {
-      batch.push_back({cell.candidate, static_cast<std::uint64_t>(s + 1)});
-    }
     EvaluationEnvironment env = environment;
     env.voltage_v = cell.voltage_v;
     setting.applyTo(env.sim);
-    CellWalks walks;
-    for (const EvaluationResult& r : evaluateBatch(model, batch, protocol, env, 1)) {
-      walks.speeds.push_back(r.speed_m_per_min);
-      walks.stabilities.push_back(r.stability);
-      walks.falls += r.status == EvaluationStatus::kFell ? 1 : 0;
+    const std::vector<EvaluationResult> results =
+        evaluateBatch(model, seededBatch(cell.candidate, seeds), protocol, env, 1);
+    for (const EvaluationResult& r : results) {
       pass.wall_s += r.wall_s;
       pass.steps += r.sim_steps;
       pass.iterations += r.solver_iterations;
       pass.simulated_s += double(r.sim_steps) * setting.time_step_s;
     }
-    pass.cells.push_back(walks);
+    pass.cells.push_back(seedWalks(results));
   }
   return pass;
 }
@@ -104,7 +91,7 @@ PhysicsSettingsComparison comparePhysicsSettings(
     table.cell_names.push_back(cell.name + " " + formatFixed(cell.voltage_v, 0) + " V");
   }
   const Pass fine = walkCells(model, cells, protocol, environment, reference, seeds);
-  for (const CellWalks& walks : fine.cells) {
+  for (const SeedWalks& walks : fine.cells) {
     const SampleSummary speed = summarize(walks.speeds);
     table.reference_speed.push_back(speed.mean);
     table.reference_stability.push_back(summarize(walks.stabilities).mean);
@@ -145,8 +132,6 @@ PhysicsSettingsComparison comparePhysicsSettings(
               seededDifference(pass.cells[c].stabilities, fine.cells[c].stabilities);
           row.cell_speed.push_back(speed);
           row.cell_stability.push_back(stability);
-          row.cell_speed_rel_err.push_back(speed.rel_err);
-          row.cell_stability_rel_err.push_back(stability.rel_err);
           row.worst_speed_rel_err = std::max(row.worst_speed_rel_err, speed.rel_err);
           row.worst_stability_rel_err = std::max(row.worst_stability_rel_err, stability.rel_err);
           row.worst_speed_rel_err_upper95 =

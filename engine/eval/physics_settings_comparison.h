@@ -49,9 +49,7 @@ struct PhysicsSettingRow {
   /// seeds' scatter explains (the paired 95 % interval leaves out 0).
   int cells_apart{0};
   int falls{0};  ///< walks that fell, over all cells and seeds
-  std::vector<double> cell_speed_rel_err;
-  std::vector<double> cell_stability_rel_err;
-  std::vector<SeededDifference> cell_speed;
+  std::vector<SeededDifference> cell_speed;  ///< per cell: the error and its 95 % bound
   std::vector<SeededDifference> cell_stability;
 };
 

@@ -10,34 +10,27 @@
 
 namespace dyret {
 
-namespace {
-
-/// A cell's walks, one per seed.
-struct Walks {
-  std::vector<double> speeds;
-  std::vector<double> stabilities;
-  double speed{0.0};  ///< means
-  double stability{0.0};
-  int falls{0};
-};
-
-Walks walksOf(const std::vector<EvaluationResult>& results) {
-  Walks w;
-  for (const EvaluationResult& r : results) {
-    w.speeds.push_back(r.speed_m_per_min);
-    w.stabilities.push_back(r.stability);
-    w.falls += r.status == EvaluationStatus::kFell ? 1 : 0;
-  }
-  w.speed = summarize(w.speeds).mean;
-  w.stability = summarize(w.stabilities).mean;
-  return w;
-}
-
-}  // namespace
-
 double relativeDifference(double a, double b) {
   const double scale = std::max(std::abs(a), std::abs(b));
   return scale > 0.0 ? std::abs(a - b) / scale : 0.0;
+}
+
+std::vector<BatchItem> seededBatch(const Candidate& candidate, int seeds) {
+  std::vector<BatchItem> batch;
+  for (int s = 0; s < seeds; ++s) {
+    batch.push_back({candidate, static_cast<std::uint64_t>(s + 1)});
+  }
+  return batch;
+}
+
+SeedWalks seedWalks(const std::vector<EvaluationResult>& results) {
+  SeedWalks walks;
+  for (const EvaluationResult& r : results) {
+    walks.speeds.push_back(r.speed_m_per_min);
+    walks.stabilities.push_back(r.stability);
+    walks.falls += r.status == EvaluationStatus::kFell ? 1 : 0;
+  }
+  return walks;
 }
 
 SeededDifference seededDifference(const std::vector<double>& a, const std::vector<double>& b) {
@@ -67,37 +60,33 @@ StepConvergence measureStepConvergence(const RobotModel& model,
   table.fine_step_s = environment.sim.time_step_s / fine_factor;
   table.seeds = seeds;
   for (const ConvergenceCell& cell : cells) {
-    std::vector<BatchItem> batch;
-    for (int s = 0; s < seeds; ++s) {
-      batch.push_back({cell.candidate, static_cast<std::uint64_t>(s + 1)});
-    }
+    const std::vector<BatchItem> batch = seededBatch(cell.candidate, seeds);
     EvaluationEnvironment coarse = environment;
     coarse.voltage_v = cell.voltage_v;
     EvaluationEnvironment fine = coarse;
     fine.sim.time_step_s = table.fine_step_s;
-    const Walks a = walksOf(evaluateBatch(model, batch, protocol, coarse, threads));
-    const Walks b = walksOf(evaluateBatch(model, batch, protocol, fine, threads));
+    const SeedWalks a = seedWalks(evaluateBatch(model, batch, protocol, coarse, threads));
+    const SeedWalks b = seedWalks(evaluateBatch(model, batch, protocol, fine, threads));
     ConvergenceRow row;
     row.name = cell.name;
     row.voltage_v = cell.voltage_v;
-    row.speed_m_per_min = a.speed;
-    row.fine_speed_m_per_min = b.speed;
-    row.stability = a.stability;
-    row.fine_stability = b.stability;
+    row.speed_m_per_min = summarize(a.speeds).mean;
+    row.fine_speed_m_per_min = summarize(b.speeds).mean;
+    row.stability = summarize(a.stabilities).mean;
+    row.fine_stability = summarize(b.stabilities).mean;
     row.falls = a.falls;
     row.fine_falls = b.falls;
-    row.speed_rel_err = relativeDifference(a.speed, b.speed);
-    row.stability_rel_err = relativeDifference(a.stability, b.stability);
     row.speed_difference = seededDifference(a.speeds, b.speeds);
     row.stability_difference = seededDifference(a.stabilities, b.stabilities);
-    table.worst_speed_rel_err = std::max(table.worst_speed_rel_err, row.speed_rel_err);
+    table.worst_speed_rel_err = std::max(table.worst_speed_rel_err, row.speed_difference.rel_err);
     table.worst_speed_rel_err_upper95 =
         std::max(table.worst_speed_rel_err_upper95, row.speed_difference.rel_err_upper95);
     table.rows.push_back(row);
     if (progress) {
-      progress(cell.name + " at " + formatFixed(cell.voltage_v, 1) + " V: " +
-               formatFixed(a.speed, 2) + " vs " + formatFixed(b.speed, 2) + " m/min (" +
-               formatFixed(100 * row.speed_rel_err, 1) + " %)");
+      progress(cell.name + " at " + formatFixed(cell.voltage_v, 1) +
+               " V: " + formatFixed(row.speed_m_per_min, 2) + " vs " +
+               formatFixed(row.fine_speed_m_per_min, 2) + " m/min (" +
+               formatFixed(100 * row.speed_difference.rel_err, 1) + " %)");
     }
   }
   return table;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/eval/batch_evaluator.h"
 #include "engine/eval/evaluation.h"
 #include "engine/eval/protocol.h"
 #include "engine/gait/candidate.h"
@@ -28,6 +29,17 @@ struct SeededDifference {
 };
 SeededDifference seededDifference(const std::vector<double>& a, const std::vector<double>& b);
 
+/// A cell's candidate once for each of the noise seeds 1..seeds: both tables walk these.
+std::vector<BatchItem> seededBatch(const Candidate& candidate, int seeds);
+
+/// A cell's walks, one per noise seed in the batch's order: what seededDifference compares.
+struct SeedWalks {
+  std::vector<double> speeds;
+  std::vector<double> stabilities;
+  int falls{0};
+};
+SeedWalks seedWalks(const std::vector<EvaluationResult>& results);
+
 /// One cell of the convergence table: a gait on a morphology at a supply voltage.
 struct ConvergenceCell {
   std::string name;  ///< "short, base"
@@ -45,9 +57,8 @@ struct ConvergenceRow {
   double fine_stability{0.0};
   int falls{0};  ///< seeds that fell, default step
   int fine_falls{0};
-  double speed_rel_err{0.0};  ///< |default - fine| / max(|default|, |fine|) of the mean speeds
-  double stability_rel_err{0.0};
-  SeededDifference speed_difference;  ///< the same errors with their 95 % bounds
+  /// |default - fine| / max(|default|, |fine|) of the mean speeds, with its 95 % bound
+  SeededDifference speed_difference;
   SeededDifference stability_difference;
 };
 

@@ -38,7 +38,7 @@ TEST(PhysicsSettingsComparison, TheReferenceItselfHasNoErrorAndACoarserStepIsMea
   EXPECT_GT(same.iterations_per_step, 19.5);
   const PhysicsSettingRow& coarse = table.rows[0];
   EXPECT_GT(coarse.worst_speed_rel_err + coarse.worst_stability_rel_err, 0.0);
-  EXPECT_DOUBLE_EQ(coarse.worst_speed_rel_err, coarse.cell_speed_rel_err[0]);
+  EXPECT_DOUBLE_EQ(coarse.worst_speed_rel_err, coarse.cell_speed[0].rel_err);
   ASSERT_EQ(coarse.cell_speed.size(), 1U);
   EXPECT_TRUE(coarse.cell_speed[0].has_interval);
   EXPECT_DOUBLE_EQ(coarse.worst_speed_rel_err_upper95, coarse.cell_speed[0].rel_err_upper95);

@@ -17,7 +17,7 @@ TEST(StepConvergence, ACellAtTheSameStepAgreesExactlyAndThreadsChangeNothing) {
   const StepConvergence same =
       measureStepConvergence(test::dyretModel(), cells, short_walk, test::labCarpet(), 2, 1, 1);
   ASSERT_EQ(same.rows.size(), 1U);
-  EXPECT_EQ(same.rows[0].speed_rel_err, 0.0);
+  EXPECT_EQ(same.rows[0].speed_difference.rel_err, 0.0);
   EXPECT_EQ(same.rows[0].speed_m_per_min, same.rows[0].fine_speed_m_per_min);
   EXPECT_GT(same.rows[0].speed_m_per_min, 0.5);
   EXPECT_EQ(same.fine_step_s, same.step_s);
@@ -38,11 +38,10 @@ TEST(StepConvergence, ACellAtTheSameStepAgreesExactlyAndThreadsChangeNothing) {
                .speed_m_per_min;
   }
   EXPECT_DOUBLE_EQ(one.rows[0].fine_speed_m_per_min, sum / 2);
-  EXPECT_GE(one.worst_speed_rel_err, one.rows[0].speed_rel_err);
+  EXPECT_GE(one.worst_speed_rel_err, one.rows[0].speed_difference.rel_err);
   // Two seeds give an interval, and the bound is never below the error it bounds.
   EXPECT_TRUE(one.rows[0].speed_difference.has_interval);
-  EXPECT_DOUBLE_EQ(one.rows[0].speed_difference.rel_err, one.rows[0].speed_rel_err);
-  EXPECT_GE(one.rows[0].speed_difference.rel_err_upper95, one.rows[0].speed_rel_err);
+  EXPECT_GE(one.rows[0].speed_difference.rel_err_upper95, one.rows[0].speed_difference.rel_err);
   EXPECT_GE(one.worst_speed_rel_err_upper95, one.rows[0].speed_difference.rel_err_upper95);
   EXPECT_FALSE(same.rows[0].speed_difference.apart);
   EXPECT_EQ(same.rows[0].speed_difference.rel_err_upper95, 0.0);
