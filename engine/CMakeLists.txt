@@ -28,6 +28,7 @@ target_sources(dyret_engine PRIVATE
   gait/gait_planner.cpp
   gait/ground_height.cpp
   gait/leg_phases.cpp
+  gait/stance_speed.cpp
   gait/start_pose_adjuster.cpp
   gait/looping_spline.cpp
   gait/wag.cpp
@@ -68,6 +69,7 @@ target_sources(dyret_engine PRIVATE
   eval/calibration.cpp
   eval/calibration_fit.cpp
   eval/fall_rule.cpp
+  eval/foot_trace.cpp
   eval/fidelity.cpp
   eval/measured_walks.cpp
   eval/objectives.cpp

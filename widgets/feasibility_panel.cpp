@@ -77,11 +77,15 @@ void FeasibilityPanel::showAnalysis(const GaitAnalysis& a) {
                     .arg(a.guideline_rpm));
   }
   paint(speed_,
-        tr("%1 m/min (cap %2)")
+        tr("%1 m/min (cap %2); %3 if no foot slips")
             .arg(a.theoretical_speed_m_per_min, 0, 'f', 2)
-            .arg(a.speed_cap_m_per_min),
+            .arg(a.speed_cap_m_per_min)
+            .arg(a.stance_speed_m_per_min, 0, 'f', 2),
         a.within_speed_cap ? 0 : 2,
-        tr("Step length x frequency above the experiments' 10 m/min cap."));
+        a.within_speed_cap
+            ? tr("Step length x frequency; the second figure is the body's speed with every "
+                 "foot on the ground holding still (the stroke over the time on the ground).")
+            : tr("Step length x frequency above the experiments' 10 m/min cap."));
 }
 
 QString FeasibilityPanel::summary() const {

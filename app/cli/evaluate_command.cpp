@@ -6,24 +6,26 @@
 
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
-#include "engine/sim/sim_fields.h"
-#include "engine/eval/environment_fields.h"
 #include "engine/core/error.h"
 #include "engine/core/format.h"
 #include "engine/core/resource_paths.h"
 #include "engine/core/text_file.h"
 #include "engine/eval/cross_engine.h"
+#include "engine/eval/environment_fields.h"
 #include "engine/eval/evaluation.h"
+#include "engine/eval/foot_trace.h"
 #include "engine/eval/physics_factory.h"
+#include "engine/gait/stance_speed.h"
+#include "engine/io/calibration_file.h"
+#include "engine/io/course_file.h"
 #include "engine/io/gait_file.h"
+#include "engine/io/gait_robot.h"
 #include "engine/io/json_reports.h"
 #include "engine/io/morphology_option.h"
-#include "engine/io/calibration_file.h"
-#include "engine/io/gait_robot.h"
-#include "engine/io/course_file.h"
 #include "engine/io/surface_file.h"
 #include "engine/model/supply_voltage.h"
 #include "engine/model/urdf_loader.h"
+#include "engine/sim/sim_fields.h"
 
 namespace dyret::cli {
 
@@ -81,6 +83,7 @@ void registerEvaluateCommand(CLI::App& app) {
     std::string physics = "bullet";
     std::string servo_drive = "motor";
     bool rotor_inertia = false;
+    std::string trace;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -120,6 +123,11 @@ void registerEvaluateCommand(CLI::App& app) {
                   "fewer solver rows, faster)");
   cmd->add_flag("--rotor-inertia", o->rotor_inertia, kRotorInertiaHelp);
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_option("--trace", o->trace,
+                  "write the body and the feet at every control period to this CSV (world frame, "
+                  "m; contact and ground force per foot) and print how far the feet slid on the "
+                  "ground")
+      ->check(nonEmpty());
   cmd->add_flag("--deterministic", o->deterministic,
                 "no evaluation noise (friction, start pose, servo position; the IMU's noise "
                 "stays): the walk depends on the gait alone");
@@ -183,14 +191,33 @@ void registerEvaluateCommand(CLI::App& app) {
       checkCalibrationRobot(calibration, robot.name, o->calibration);
       applyCalibration(calibration, environment);
     }
+    if (both_engines && !o->trace.empty()) {
+      throw ConfigError("--trace: one engine's walk at a time (not with --physics both)");
+    }
     if (both_engines) {
       const EngineAgreement agreement = evaluateInBothEngines(
           model, candidate, *protocol, environment, static_cast<std::uint64_t>(o->seed));
       printEngineAgreement(agreement, robot.name, o->json);
       return;
     }
-    const EvaluationResult result = evaluateInSimulation(model, candidate, *protocol, environment,
-                                                         static_cast<std::uint64_t>(o->seed));
+    std::vector<FootTraceRow> trace;
+    bool walking = false;
+    EvaluationObserver observer;
+    EvaluationStageObserver stage_observer;
+    if (!o->trace.empty()) {
+      observer = [&](const PhysicsWorld& world, const SensorSuite&) {
+        trace.push_back(footTraceRow(world, walking));
+      };
+      stage_observer = [&](ProtocolStage stage, WalkDirection) {
+        walking = stage == ProtocolStage::kWalk;
+      };
+    }
+    const EvaluationResult result =
+        evaluateInSimulation(model, candidate, *protocol, environment,
+                             static_cast<std::uint64_t>(o->seed), observer, stage_observer);
+    if (!o->trace.empty()) {
+      writeFileAtomically(o->trace, footTraceCsv(trace));
+    }
     if (o->json) {
       std::cout << evaluationResultJson(result) << "\n";
       return;
@@ -200,7 +227,15 @@ void registerEvaluateCommand(CLI::App& app) {
     std::printf("status             %s%s%s\n", std::string(statusName(result.status)).c_str(),
                 result.reason.empty() ? "" : ": ", result.reason.c_str());
     std::printf("ended by           %s\n", std::string(walkEndName(result.ended_by)).c_str());
-    std::printf("speed              %s m/min\n", formatFixed(result.speed_m_per_min, 3).c_str());
+    const double stance_speed =
+        stanceSpeedMPerMin(GaitPlanner(candidate.gait, candidate.morphology, candidate.rules()));
+    std::printf("speed              %s m/min", formatFixed(result.speed_m_per_min, 3).c_str());
+    if (stance_speed > 0.0) {
+      std::printf(" (%s %% of the gait's stance speed, %s)",
+                  formatFixed(100.0 * result.speed_m_per_min / stance_speed, 0).c_str(),
+                  formatFixed(stance_speed, 3).c_str());
+    }
+    std::printf("\n");
     std::printf("stability          %s\n", formatFixed(result.stability, 4).c_str());
     std::printf("cost of transport  %s\n",
                 result.cost_of_transport ? formatFixed(*result.cost_of_transport, 3).c_str() : "-");
@@ -213,6 +248,17 @@ void registerEvaluateCommand(CLI::App& app) {
     if (result.skipped_periods > 0) {
       std::printf("skipped            %d control periods (a foot target out of reach)\n",
                   result.skipped_periods);
+    }
+    if (!o->trace.empty()) {
+      const StanceSlip slip = stanceSlip(trace);
+      std::printf("feet slid          the body's way while on the ground, share of its %s m:",
+                  formatFixed(slip.body_travel_m, 3).c_str());
+      for (int leg = 0; leg < 4; ++leg) {
+        std::printf(" %s %s %%", std::string(legCode(kAllLegs[std::size_t(leg)])).c_str(),
+                    formatFixed(100.0 * slip.shareOfTravel(leg), 1).c_str());
+      }
+      std::printf("\ntrace              %zu control periods in %s\n", trace.size(),
+                  o->trace.c_str());
     }
     for (const WalkMeasurement& w : result.walks) {
       if (w.terrain) {

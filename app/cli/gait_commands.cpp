@@ -69,6 +69,8 @@ void printGait(const GaitFile& file, const RobotRevision& robot, const Morpholog
               formatFixed(analysis.theoretical_speed_m_per_min, 3).c_str(),
               formatNumber(analysis.speed_cap_m_per_min).c_str(),
               analysis.within_speed_cap ? "ok" : "OVER THE CAP");
+  std::printf("  stance speed       %s m/min (the body's if no foot slipped)\n",
+              formatFixed(analysis.stance_speed_m_per_min, 3).c_str());
   if (analysis.reachable) {
     std::printf("  reachability       every foot target reachable\n");
   } else {

@@ -39,11 +39,29 @@ std::string_view walkEndName(WalkEnd end) {
   return "timeout";
 }
 
+namespace {
+
+/// A simulated evaluation needs no hooks; this one only tells a stage observer where it is.
+class StageHooks : public ProtocolHooks {
+ public:
+  explicit StageHooks(const EvaluationStageObserver& observer) : observer_(observer) {}
+  void enter(ProtocolStage stage, WalkDirection direction) override {
+    if (observer_) {
+      observer_(stage, direction);
+    }
+  }
+
+ private:
+  const EvaluationStageObserver& observer_;
+};
+
+}  // namespace
+
 EvaluationResult evaluateInSimulation(const RobotModel& model, const Candidate& candidate,
                                       const EvaluationProtocol& protocol,
                                       const EvaluationEnvironment& environment,
-                                      std::uint64_t noise_seed,
-                                      const EvaluationObserver& observer) {
+                                      std::uint64_t noise_seed, const EvaluationObserver& observer,
+                                      const EvaluationStageObserver& stage_observer) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&start] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -81,8 +99,8 @@ EvaluationResult evaluateInSimulation(const RobotModel& model, const Candidate& 
 
   const FallRule fall_rule(protocol.fall_tilt_rad);
   SimulationBackend robot(model, candidate, environment, noise_seed, fall_rule, observer);
-  ProtocolHooks no_hooks;
-  ProtocolRunner runner(robot, model, protocol, no_hooks, environment.keep_samples);
+  StageHooks hooks(stage_observer);
+  ProtocolRunner runner(robot, model, protocol, hooks, environment.keep_samples);
   runner.setJointAngles(robot.startAngles());
   EvaluationResult result = runner.run(candidate).result;
   result.sim_steps = robot.physicsSteps();

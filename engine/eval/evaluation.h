@@ -118,6 +118,8 @@ struct EvaluationResult {
 
 /// Watches an evaluation (the 3D view replaying an individual); called every control tick.
 using EvaluationObserver = std::function<void(const PhysicsWorld&, const SensorSuite&)>;
+/// Told when the evaluation enters a stage of its protocol (before that stage's first tick).
+using EvaluationStageObserver = std::function<void(ProtocolStage, WalkDirection)>;
 
 /// Evaluates a candidate in a fresh simulated world (a SimulationBackend walked by the
 /// ProtocolRunner): stand, settle, move the legs one at a time to the start pose, walk (and walk
@@ -127,6 +129,7 @@ EvaluationResult evaluateInSimulation(const RobotModel& model, const Candidate& 
                                       const EvaluationProtocol& protocol,
                                       const EvaluationEnvironment& environment,
                                       std::uint64_t noise_seed,
-                                      const EvaluationObserver& observer = {});
+                                      const EvaluationObserver& observer = {},
+                                      const EvaluationStageObserver& stage_observer = {});
 
 }  // namespace dyret

@@ -11,6 +11,9 @@ namespace dyret {
 /// The thesis' fall: the body tilting further than this from upright (rad).
 inline constexpr double kFallTiltRad = 0.6;
 
+/// The steps of a protocol, as the protocol runner enters them.
+enum class ProtocolStage { kSettle, kStartPose, kWalk, kScore };
+
 /// How one candidate is walked and measured.
 struct EvaluationProtocol {
   std::string name{"p3"};

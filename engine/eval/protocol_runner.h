@@ -15,9 +15,6 @@
 
 namespace dyret {
 
-/// The steps of the protocol, as the runner enters them.
-enum class ProtocolStage { kSettle, kStartPose, kWalk, kScore };
-
 /// What the runner reports and asks on the way. A simulated evaluation needs none of it; the
 /// supervisor puts its safety gates and its operator here.
 class ProtocolHooks {

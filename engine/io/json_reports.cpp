@@ -106,6 +106,7 @@ std::string robotModelJson(const RobotModel& model, const Morphology& morphology
 std::string gaitAnalysisJson(const GaitAnalysis& a) {
   Json json;
   json["theoretical_speed_m_per_min"] = a.theoretical_speed_m_per_min;
+  json["stance_speed_m_per_min"] = a.stance_speed_m_per_min;
   json["speed_cap_m_per_min"] = a.speed_cap_m_per_min;
   json["within_speed_cap"] = a.within_speed_cap;
   json["reachable"] = a.reachable;

@@ -6,6 +6,7 @@
 
 #include "engine/core/angles.h"
 #include "engine/core/format.h"
+#include "engine/gait/stance_speed.h"
 #include "engine/model/servo_spec.h"
 
 namespace dyret {
@@ -38,6 +39,7 @@ GaitAnalysis analyzeGait(const GaitPlanner& planner, const std::array<LegGeometr
     analysis.servo_limit_rpm[joint] = servos[std::size_t(joint)]->noLoadRpm(voltage_v);
   }
   analysis.theoretical_speed_m_per_min = theoreticalSpeedMPerMin(planner.gait());
+  analysis.stance_speed_m_per_min = stanceSpeedMPerMin(planner);
   analysis.speed_cap_m_per_min = kTheoreticalSpeedCapMPerMin;
   analysis.within_speed_cap =
       analysis.theoretical_speed_m_per_min <= kTheoreticalSpeedCapMPerMin + 1e-9;

@@ -46,6 +46,8 @@ struct GaitAnalysis {
   bool within_servo_limits{true};
 
   double theoretical_speed_m_per_min{0.0};  ///< step length x frequency
+  /// The body's speed if no foot slipped (stanceSpeedMPerMin): what a walk's speed is judged by.
+  double stance_speed_m_per_min{0.0};
   double speed_cap_m_per_min{0.0};          ///< 10 m/min
   bool within_speed_cap{true};
 

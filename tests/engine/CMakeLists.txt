@@ -21,6 +21,7 @@ dyret_add_gtest(engine_gait_tests SOURCES
   gait/foot_path_test.cpp
   gait/gait_fields_test.cpp
   gait/gait_planner_test.cpp
+  gait/stance_speed_test.cpp
   gait/ground_height_test.cpp
   gait/leg_phases_test.cpp
   gait/looping_spline_test.cpp
@@ -63,6 +64,7 @@ dyret_add_gtest(engine_eval_tests SOURCES
   eval/terrain_sensing_test.cpp
   eval/physics_settings_comparison_test.cpp
   eval/fidelity_test.cpp
+  eval/foot_trace_test.cpp
   eval/calibration_fit_test.cpp
   eval/protocol_test.cpp
   eval/cross_engine_test.cpp)

@@ -3,7 +3,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -101,6 +103,8 @@ TEST(Cli, GaitShowAnalysesThePreset) {
   const CliRun run = cli("gait show " + preset("p2-base"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("theoretical speed  3.053 m/min"), std::string::npos) << run.out;
+  // dyret-2018's controller lifted each foot for 10 % of the period: 185 mm in 90 % of it.
+  EXPECT_NE(run.out.find("stance speed       3.382 m/min"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("every foot target reachable"), std::string::npos) << run.out;
   const CliRun json = cli("gait show " + preset("p2-base") + " --json --voltage 12");
   ASSERT_EQ(json.exit_code, 0) << json.err;
@@ -208,6 +212,33 @@ TEST(CliEvaluate, RotorInertiaWalksTheServosWithTheirRotors) {
   EXPECT_NE(rotors["speed_m_per_min"], plain["speed_m_per_min"]);
   EXPECT_EQ(nlohmann::json::parse(cli(args + " --rotor-inertia").out)["speed_m_per_min"],
             rotors["speed_m_per_min"]);
+}
+
+// --trace writes every control period of the walk as CSV and tells how far the feet slid; the
+// speed line compares the walk with the gait's stance speed.
+TEST(CliEvaluate, TraceWritesTheFeetAndTellsHowFarTheySlid) {
+  const auto dir = test::scratchDir("cli-trace");
+  const auto csv = dir / "walk.csv";
+  const CliRun run =
+      cli("evaluate " + preset("p2-base") + " --protocol p4 --trace " + csv.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("of the gait's stance speed, 3.382)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("feet slid          the body's way"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(" FL "), std::string::npos) << run.out;
+  const std::string text = slurp(csv.string());
+  EXPECT_EQ(text.rfind("time_s,walking,body_x_m,", 0), 0U);
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 300);  // 10 s walk at 30 Hz and more
+
+  // Nowhere to write it, or two engines at once: exit 2, and nothing left behind.
+  const CliRun nowhere =
+      cli("evaluate " + preset("p2-base") + " --protocol p4 --trace /nonexistent/dir/walk.csv");
+  EXPECT_EQ(nowhere.exit_code, 2);
+  EXPECT_NE(nowhere.err.find("/nonexistent/dir/walk.csv"), std::string::npos) << nowhere.err;
+  const CliRun both = cli("evaluate " + preset("p2-base") + " --physics both --trace " +
+                          (dir / "both.csv").string());
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--trace"), std::string::npos) << both.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "both.csv"));
 }
 
 // Both engines' walks side by side: the P2 base gait agrees within 10 % in speed.
