@@ -30,17 +30,20 @@ nlohmann::ordered_json fidelityJson(const FidelityReport& r, PhysicsEngine physi
   for (const CellFidelity& c : r.cells) {
     json["cells"].push_back({{"condition", c.condition},
                              {"label", c.label},
-                             {"measured", {{"n", c.measured_n},
-                                           {"mean", c.measured_mean},
-                                           {"min", c.measured_min},
-                                           {"max", c.measured_max}}},
-                             {"simulated", {{"speeds", c.speeds},
-                                            {"falls", c.falls},
-                                            {"mean", c.mean},
-                                            {"min", c.min},
-                                            {"max", c.max}}},
+                             {"measured",
+                              {{"n", c.measured_n},
+                               {"mean", c.measured_mean},
+                               {"min", c.measured_min},
+                               {"max", c.measured_max}}},
+                             {"simulated",
+                              {{"speeds", c.speeds},
+                               {"falls", c.falls},
+                               {"mean", c.mean},
+                               {"min", c.min},
+                               {"max", c.max}}},
                              {"rel_err", c.rel_err},
-                             {"spread_ratio", c.spread_ratio}});
+                             {"spread_ratio", c.spread_ratio},
+                             {"stance_speed_m_per_min", c.stance_speed_m_per_min}});
   }
   json["pairs"] = nlohmann::ordered_json::array();
   for (const PairFidelity& p : r.pairs) {
@@ -59,17 +62,25 @@ nlohmann::ordered_json fidelityJson(const FidelityReport& r, PhysicsEngine physi
 void printTable(const FidelityReport& r, PhysicsEngine physics) {
   std::printf("robot %s in %s, %d noise seeds per cell; measured: %s\n\n", r.robot.c_str(),
               physicsEngineName(physics).c_str(), r.seeds, r.source.c_str());
-  std::printf("%-28s %-15s %-26s %-26s %8s %6s %6s\n", "condition", "cell", "measured mean [range]",
-              "simulated mean [range]", "error", "spread", "falls");
+  std::printf("%-28s %-15s %-26s %-26s %8s %6s %6s  %s\n", "condition", "cell",
+              "measured mean [range]", "simulated mean [range]", "error", "spread", "falls",
+              "of stance speed (robot / sim)");
   for (const CellFidelity& c : r.cells) {
     const std::string measured = formatFixed(c.measured_mean, 3) + " [" +
                                  formatFixed(c.measured_min, 3) + ", " +
                                  formatFixed(c.measured_max, 3) + "]";
     const std::string simulated = formatFixed(c.mean, 3) + " [" + formatFixed(c.min, 3) + ", " +
                                   formatFixed(c.max, 3) + "]";
-    std::printf("%-28s %-15s %-26s %-26s %7s%% %5sx %3d/%d\n", c.condition.c_str(), c.label.c_str(),
-                measured.c_str(), simulated.c_str(), formatFixed(100 * c.rel_err, 1).c_str(),
-                formatFixed(c.spread_ratio, 1).c_str(), c.falls, int(c.speeds.size()));
+    const auto of_stance = [&c](double speed) {
+      return c.stance_speed_m_per_min > 0.0
+                 ? formatFixed(100.0 * speed / c.stance_speed_m_per_min, 0) + " %"
+                 : std::string("-");
+    };
+    std::printf("%-28s %-15s %-26s %-26s %7s%% %5sx %3d/%d  %s / %s of %s\n", c.condition.c_str(),
+                c.label.c_str(), measured.c_str(), simulated.c_str(),
+                formatFixed(100 * c.rel_err, 1).c_str(), formatFixed(c.spread_ratio, 1).c_str(),
+                c.falls, int(c.speeds.size()), of_stance(c.measured_mean).c_str(),
+                of_stance(c.mean).c_str(), formatFixed(c.stance_speed_m_per_min, 3).c_str());
   }
   std::printf("\n%-28s %-34s %-10s %-10s %9s\n", "condition", "measured order", "ranges",
               "simulated", "MWU+Holm p");

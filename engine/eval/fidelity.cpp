@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/core/format.h"
+#include "engine/gait/stance_speed.h"
 #include "engine/stats/nonparametric.h"
 
 namespace dyret {
@@ -20,6 +21,8 @@ CellFidelity walkCell(const RobotModel& model, const MeasuredWalks& walks,
   f.measured_mean = cell.mean_m_per_min;
   f.measured_min = cell.min_m_per_min;
   f.measured_max = cell.max_m_per_min;
+  f.stance_speed_m_per_min = stanceSpeedMPerMin(
+      GaitPlanner(cell.candidate.gait, cell.candidate.morphology, cell.candidate.rules()));
   for (const EvaluationResult& r :
        walkMeasuredCell(model, walks, cell, environment, seeds, threads)) {
     f.speeds.push_back(r.speed_m_per_min);

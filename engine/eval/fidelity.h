@@ -20,6 +20,9 @@ struct CellFidelity {
   double mean{0.0}, min{0.0}, max{0.0};
   double rel_err{0.0};       ///< (simulated - measured) / measured mean
   double spread_ratio{0.0};  ///< simulated range / measured range (0 when the measured is 0)
+  /// The cell's gait's stance speed on its morphology (the body's if no foot slipped): the
+  /// measured and the simulated mean are each read against it.
+  double stance_speed_m_per_min{0.0};
 };
 
 /// Two cells of one condition, in the measured order (the faster first).

@@ -49,6 +49,9 @@ TEST(Fidelity, ComparesEachCellAndEachPairsOrder) {
     EXPECT_DOUBLE_EQ(c.rel_err, (c.mean - c.measured_mean) / c.measured_mean);
     EXPECT_DOUBLE_EQ(c.spread_ratio, (c.max - c.min) / (c.measured_max - c.measured_min));
   }
+  // Each cell is read against its gait's stance speed: the presets' 20 % lift (within 1 %).
+  EXPECT_NEAR(r.cells[0].stance_speed_m_per_min, 185.0 * 0.275 / 0.8 * 0.06, 0.04);
+  EXPECT_NEAR(r.cells[1].stance_speed_m_per_min, 215.0 * 0.35 / 0.8 * 0.06, 0.06);
   ASSERT_EQ(r.pairs.size(), 1U);
   const PairFidelity& p = r.pairs[0];
   EXPECT_EQ(p.faster, "extended");
