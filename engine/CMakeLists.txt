@@ -53,6 +53,7 @@ target_sources(dyret_engine PRIVATE
   sim/physics_world.cpp
   sim/rigid_bodies.cpp
   sim/servo_loop.cpp
+  sim/control_ticks.cpp
   sim/servo_commands.cpp
   sim/world_ground.cpp
   sim/sensor_suite.cpp

@@ -33,8 +33,7 @@ Simulation::Simulation(const RobotModel& model, const Candidate& candidate, cons
                        const SimConfig& config, std::uint64_t seed)
     : model_(model), candidate_(candidate), surface_(surface), config_(config), seed_(seed) {
   config_ = withExtensionJoints(config_);
-  steps_per_tick_ = std::max(
-      1, static_cast<int>(std::lround(1.0 / (config_.control_rate_hz * config_.time_step_s))));
+  ticks_ = ControlTicks(config_.control_rate_hz, config_.time_step_s);
   build(nullptr);
 }
 
@@ -160,7 +159,7 @@ double Simulation::timeS() const {
   return world_->state().time_s;
 }
 double Simulation::tickS() const {
-  return steps_per_tick_ * config_.time_step_s;
+  return ticks_.periodS();
 }
 
 int Simulation::advance(double wall_seconds) {
@@ -210,7 +209,8 @@ void Simulation::stepTick() {
   }
   solveRobotIk(model_, measured_, feet_, angles_);
   world_->setJointTargets(angles_);
-  for (int s = 0; s < steps_per_tick_; ++s) {
+  const int steps = ticks_.nextTickSteps();
+  for (int s = 0; s < steps; ++s) {
     world_->step();
     sensors_->update(world_->state());
   }

@@ -9,6 +9,7 @@
 #include "engine/eval/live_readout.h"
 #include "engine/gait/gait_planner.h"
 #include "engine/gait/start_pose_adjuster.h"
+#include "engine/sim/control_ticks.h"
 #include "engine/sim/physics_world.h"
 #include "engine/sim/scene_snapshot.h"
 #include "engine/sim/sensor_suite.h"
@@ -81,7 +82,7 @@ class Simulation {
   bool paused_{false};
   double speed_factor_{1.0};
   double pending_s_{0.0};
-  int steps_per_tick_{5};
+  ControlTicks ticks_{50.0, 0.004};  ///< set from the config in the constructor
   struct WindowSample {
     double time_s;
     Eigen::Vector3d position_m;

@@ -75,15 +75,14 @@ SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& c
   if (environment.sense_terrain) {
     terrain_.emplace(noise_seed ^ 0x8cb92ba72f3d8dd7ULL);  // the depth noise's own stream
   }
-  steps_per_period_ = std::max(
-      1, static_cast<int>(std::lround(1.0 / (config_.control_rate_hz * config_.time_step_s))));
+  ticks_ = ControlTicks(config_.control_rate_hz, config_.time_step_s);
   sensors_.setRecording(true);  // cleared at every read()
 }
 
 SimulationBackend::~SimulationBackend() = default;
 
 double SimulationBackend::controlPeriodS() const {
-  return steps_per_period_ * config_.time_step_s;
+  return ticks_.periodS();
 }
 
 void SimulationBackend::setTorque(bool on) {
@@ -102,7 +101,8 @@ void SimulationBackend::commandJoints(const std::array<LegAngles, 4>& goals) {
   } else {
     world_->setJointTargets(goals);
   }
-  for (int s = 0; s < steps_per_period_ && !fallen_; ++s) {
+  const int steps = ticks_.nextTickSteps();
+  for (int s = 0; s < steps && !fallen_; ++s) {
     world_->step();
     ++steps_;
     const PhysicsState& state = world_->state();

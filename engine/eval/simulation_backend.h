@@ -10,6 +10,7 @@
 #include "engine/eval/terrain_sensing.h"
 #include "engine/gait/candidate.h"
 #include "engine/model/robot_model.h"
+#include "engine/sim/control_ticks.h"
 #include "engine/sim/physics_world.h"
 #include "engine/sim/sensor_suite.h"
 
@@ -55,7 +56,7 @@ class SimulationBackend : public RobotBackend {
   std::vector<TiltSample> tilt_;
   EvaluationNoise noise_;
   std::mt19937_64 noise_rng_;  ///< the evaluation noise's own stream
-  int steps_per_period_{1};
+  ControlTicks ticks_{50.0, 0.004};  ///< set from the config in the constructor
   std::int64_t steps_{0};
   std::int64_t solver_iterations_{0};
   bool fallen_{false};

@@ -16,15 +16,14 @@ SimulatedRobot::SimulatedRobot(const RobotModel& model, const Surface& surface, 
   config_ = withExtensionJoints(config_);
   config_.voltage_v = voltage_v;
   config_.servos = servos;
-  steps_per_period_ =
-      std::max(1, int(std::lround(1.0 / (config_.control_rate_hz * config_.time_step_s))));
+  ticks_ = ControlTicks(config_.control_rate_hz, config_.time_step_s);
   place({});
 }
 
 SimulatedRobot::~SimulatedRobot() = default;
 
 double SimulatedRobot::controlPeriodS() const {
-  return steps_per_period_ * config_.time_step_s;
+  return ticks_.periodS();
 }
 
 void SimulatedRobot::place(const std::array<LegAngles, 4>& angles) {
@@ -82,7 +81,8 @@ void SimulatedRobot::push(const Eigen::Vector3d& force_n) {
 
 void SimulatedRobot::commandJoints(const std::array<LegAngles, 4>& goals) {
   world_->setJointTargets(goals);
-  for (int s = 0; s < steps_per_period_; ++s) {
+  const int steps = ticks_.nextTickSteps();
+  for (int s = 0; s < steps; ++s) {
     world_->step();
     sensors_->update(world_->state());
   }

@@ -5,6 +5,7 @@
 
 #include "engine/eval/robot_backend.h"
 #include "engine/model/robot_model.h"
+#include "engine/sim/control_ticks.h"
 #include "engine/sim/physics_world.h"
 #include "engine/sim/sensor_suite.h"
 #include "engine/sim/sim_config.h"
@@ -53,7 +54,7 @@ class SimulatedRobot : public RobotBackend {
   Morphology goal_lengths_;
   bool torque_on_{true};
   std::array<std::array<std::optional<ServoSettings>, 3>, 4> servo_settings_{};
-  int steps_per_period_{5};
+  ControlTicks ticks_{50.0, 0.004};  ///< set from the config in the constructor
 };
 
 }  // namespace dyret::hw

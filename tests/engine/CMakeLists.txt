@@ -44,6 +44,7 @@ dyret_add_gtest(engine_io_tests SOURCES
   io/calibration_file_test.cpp)
 
 dyret_add_gtest(engine_sim_tests SOURCES
+  sim/control_ticks_test.cpp
   sim/imu_model_test.cpp
   sim/physics_world_test.cpp
   sim/servo_model_test.cpp

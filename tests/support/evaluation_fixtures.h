@@ -30,12 +30,12 @@ inline EvaluationEnvironment labCarpet() {
 
 /// A gait the robot cannot follow: 300 mm steps at 2 Hz with the feet 25 ms in the air, on
 /// dyret-2018's tall legs (20 / 76 mm) and rear-leg offset; walked with weakRobotAt10V() it falls
-/// in Bullet. MuJoCo's robot walks it on, unless it also wags 60 mm sideways: then it falls in
-/// either engine.
-inline Candidate unfollowableGait(double wag_y_mm = HighLevelGait{}.wag_amplitude_y_mm) {
+/// in either engine. At 1.75 Hz it still falls in Bullet, and MuJoCo's robot walks it on.
+inline Candidate unfollowableGait(double wag_y_mm = HighLevelGait{}.wag_amplitude_y_mm,
+                                  double frequency_hz = 2.0) {
   HighLevelGait wild;
   wild.step_length_mm = 300;
-  wild.frequency_hz = 2.0;
+  wild.frequency_hz = frequency_hz;
   wild.step_height_mm = 100;
   wild.lift_duration = 0.05;
   wild.wag_amplitude_y_mm = wag_y_mm;

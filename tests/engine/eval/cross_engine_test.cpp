@@ -62,8 +62,9 @@ TEST(CrossEngine, TheP2GaitsAgreeAndAFastTinyStepGaitIsFlagged) {
 // One engine's robot falls, the other's walks on: as far apart as two walks can be.
 TEST(CrossEngine, AFallInOneEngineOnlyIsTheWholeDisagreement) {
   if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";
-  const EngineAgreement a = evaluateInBothEngines(dyretModel(), test::unfollowableGait(),
-                                                  *findProtocol("p3"), test::weakRobotAt10V(), 1);
+  const EngineAgreement a = evaluateInBothEngines(
+      dyretModel(), test::unfollowableGait(HighLevelGait{}.wag_amplitude_y_mm, 1.75),
+      *findProtocol("p3"), test::weakRobotAt10V(), 1);
   EXPECT_NE(a.bullet.status, a.mujoco.status);
   EXPECT_EQ(a.disagreement, 1.0);
 }

@@ -58,7 +58,7 @@ TEST(ProtocolRunner, SimulatedEvaluationsGiveTheSameBitsAsBefore) {
       {"p2-base-tall p4", baseOnBuiltInTallLegs(), "p4", labCarpet(), 3, 0xeff99283c26b52edULL},
       {"p2-extended p3 10 V", preset("p2-extended"), "p3", at(10.0), 2, 0x5b2e058b3459c7c7ULL},
       {"falling p3", test::unfollowableGait(), "p3", test::weakRobotAt10V(), 1,
-       0x47864f97ff3d95fdULL},
+       0xa2b4fb42251d65abULL},
       {"p2-base final gravel samples", preset("p2-base"), "final", gravelWithSamples(), 5,
        0xfe9329bcf899a253ULL},
   };
