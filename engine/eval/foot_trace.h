@@ -30,8 +30,8 @@ std::string footTraceCsv(const std::vector<FootTraceRow>& rows);
 /// How far the feet slid while on the ground along the way the body was walking (its heading,
 /// forwards or backwards as it went over the second either side), over the periods of the walks
 /// in which it went at least `min_body_speed` that way: positive when a foot slid along with the
-/// body, negative when it slipped back. A walk faster than its gait's stance speed has feet sliding
-/// its way.
+/// body, negative when it slipped back. A walk faster than its gait's stance speed has feet that
+/// slide its way, or a longer stride than the gait's (feet that land early).
 struct StanceSlip {
   std::array<double, 4> slid_m{};    ///< per leg, FL FR BR BL
   std::array<double, 4> stance_s{};  ///< time each foot was on the ground in those periods
