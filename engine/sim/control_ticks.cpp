@@ -7,7 +7,7 @@ namespace dyret {
 
 ControlTicks::ControlTicks(double rate_hz, double step_s) {
   steps_per_tick_ = 1.0 / (rate_hz * step_s);
-  // 50 Hz at 0.004 s is 5 steps, not 4.999999999999999.
+  // 50 Hz at 1/300 s is 6 steps, not 5.999999999999999.
   if (std::abs(steps_per_tick_ - std::round(steps_per_tick_)) < 1e-9) {
     steps_per_tick_ = std::round(steps_per_tick_);
   }

@@ -41,10 +41,14 @@ TEST(ControlTicks, DoNotDriftFromTheNominalTimes) {
 }
 
 TEST(ControlTicks, AWholeNumberOfStepsIsThatNumberEveryTick) {
-  ControlTicks ticks(50.0, 0.004);  // 1 / (50 x 0.004) is 4.999999999999999 in doubles
+  ControlTicks ticks(50.0, 0.004);
   EXPECT_DOUBLE_EQ(ticks.periodS(), 0.02);
   for (int i = 0; i < 1000; ++i) {
     ASSERT_EQ(ticks.nextTickSteps(), 5) << i;
+  }
+  ControlTicks sixths(50.0, 1.0 / 300.0);  // 1 / (50 / 300) is 5.999999999999999 in doubles
+  for (int i = 0; i < 100000; ++i) {
+    ASSERT_EQ(sixths.nextTickSteps(), 6) << i;
   }
 }
 
