@@ -1,38 +1,35 @@
 #include "engine/gait/stance_speed.h"
 
 #include <algorithm>
-#include <cmath>
+#include <array>
 
 namespace dyret {
-
-namespace {
-
-/// On the ground at this phase: the planner clamps a foot on the ground to the ground height.
-bool onGround(const GaitPlanner& planner, Leg leg, double phase) {
-  return planner.footTarget(leg, phase).z() <= planner.groundHeightMm(leg) + 1e-9;
-}
-
-}  // namespace
 
 double stanceSpeedMPerMin(const GaitPlanner& planner, int samples) {
   const int n = std::max(samples, 8);
   const double forward = planner.direction() == WalkDirection::kForward ? 1.0 : -1.0;
+  // A foot on the ground is clamped to the ground height by the planner.
+  const auto onGround = [&planner](Leg leg, const Eigen::Vector3d& target) {
+    return target.z() <= planner.groundHeightMm(leg) + 1e-9;
+  };
   double body_travel_mm = 0.0;  // over one period
-  for (int i = 0; i < n; ++i) {
-    const double a = double(i) / n;
-    const double b = double(i + 1) / n;
+  std::array<Eigen::Vector3d, 4> before = planner.footTargets(0.0);
+  for (int i = 1; i <= n; ++i) {
+    const std::array<Eigen::Vector3d, 4> after = planner.footTargets(double(i) / n);
     double backwards_mm = 0.0;
     int stance_legs = 0;
     for (Leg leg : kAllLegs) {
-      if (!onGround(planner, leg, a) || !onGround(planner, leg, b)) {
-        continue;
+      const Eigen::Vector3d& a = before[std::size_t(legIndex(leg))];
+      const Eigen::Vector3d& b = after[std::size_t(legIndex(leg))];
+      if (onGround(leg, a) && onGround(leg, b)) {
+        backwards_mm -= forward * (b.y() - a.y());
+        ++stance_legs;
       }
-      backwards_mm -= forward * (planner.footTarget(leg, b).y() - planner.footTarget(leg, a).y());
-      ++stance_legs;
     }
     if (stance_legs > 0) {
       body_travel_mm += backwards_mm / stance_legs;
     }
+    before = after;
   }
   const double mm_per_s = body_travel_mm * planner.frequencyHz();
   return std::max(0.0, mm_per_s * 60.0 / 1000.0);
