@@ -60,7 +60,7 @@ void writeContact(Mjcf& x, const MujocoContact& c) {
     << kGroundAffinity << "\"";
 }
 
-void writeGround(Mjcf& x, const WorldGround& ground, double foot_mass_kg) {
+void writeGround(Mjcf& x, const WorldGround& ground, double foot_mass_kg, double time_step_s) {
   if (const CourseGround* course = ground.course()) {
     for (std::size_t p = 0; p < course->patches.size(); ++p) {
       const GroundPatch& patch = course->patches[p];
@@ -77,7 +77,7 @@ void writeGround(Mjcf& x, const WorldGround& ground, double foot_mass_kg) {
         x << " type=\"hfield\" hfield=\"" << mujocoHeightfieldName(int(p)) << "\" pos=\""
           << centre.x() << ' ' << centre.y() << ' ' << double(lo) << "\"";
       }
-      writeContact(x, mujocoContact(patch.surface, foot_mass_kg));
+      writeContact(x, mujocoContact(patch.surface, foot_mass_kg, time_step_s));
       x << "/>\n";
     }
     return;
@@ -89,7 +89,7 @@ void writeGround(Mjcf& x, const WorldGround& ground, double foot_mass_kg) {
   } else {
     x << " type=\"plane\" size=\"50 50 0.1\"";
   }
-  writeContact(x, mujocoContact(ground.surface(), foot_mass_kg));
+  writeContact(x, mujocoContact(ground.surface(), foot_mass_kg, time_step_s));
   x << "/>\n";
 }
 
@@ -155,14 +155,19 @@ std::pair<float, float> patchHeightRange(const CourseGround& course, const Groun
   return {lo, hi};
 }
 
-MujocoContact mujocoContact(const Surface& surface, double foot_mass_kg) {
+MujocoContact mujocoContact(const Surface& surface, double foot_mass_kg, double time_step_s) {
   MujocoContact c;
   c.friction = surface.friction;
   // MuJoCo's soft contact: a = -(d / (1 - d)) (b v + k r) / m beyond the free motion, so a
   // spring of K (N/m) on a mass m is k = K (1 - d) / (d m).
   const double scale = (1.0 - c.impedance) / (c.impedance * foot_mass_kg);
-  c.stiffness_per_kg = surface.contact_stiffness_n_per_m * scale;
-  c.damping_per_kg = surface.contact_damping_n_s_per_m * scale;
+  const double stiffness = surface.contact_stiffness_n_per_m;
+  // An implicit step of the spring removes dt K / (B + dt K) of the penetration. Past a half
+  // the soft contact chatters, so a stiffer spring gets the damping that holds it there; that
+  // damping shrinks with the step, and at a fine enough step the surface is as asked.
+  const double damping = std::max(surface.contact_damping_n_s_per_m, time_step_s * stiffness);
+  c.stiffness_per_kg = stiffness * scale;
+  c.damping_per_kg = damping * scale;
   return c;
 }
 
@@ -208,7 +213,7 @@ std::string writeMjcf(const RobotModel& model, const std::vector<RigidBody>& bod
     << "  <asset>\n";
   writeHeightfieldAssets(x, ground);
   x << "  </asset>\n  <worldbody>\n";
-  writeGround(x, ground, robot_mass / 4.0);
+  writeGround(x, ground, robot_mass / 4.0, config.time_step_s);
 
   // Bodies nested as their parents are; each one's frame is its joint's (the base's: the body
   // plate's), where the members' poses are given.

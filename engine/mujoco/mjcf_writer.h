@@ -21,8 +21,14 @@ struct MujocoContact {
   double damping_per_kg{0.0};    ///< solref[1] = -this
   double impedance{0.9};         ///< solimp's d, constant
 };
+/// A spring stiffer than the step resolves is damped at least enough that one implicit step
+/// removes no more than half of its penetration (damping >= step x stiffness): past that,
+/// MuJoCo's soft contact chatters and the feet creep. None of the bundled surfaces reaches it at
+/// the default step; a 10^6 N/m, 10^3 N s/m one did (the P2 base gait walked 0.99 m/min at 4 ms,
+/// 4.0 at 0.5 ms; Bullet 4.38 at both).
 /// @param foot_mass_kg the mass over one foot: the robot's a quarter
-MujocoContact mujocoContact(const Surface& surface, double foot_mass_kg);
+/// @param time_step_s the physics step
+MujocoContact mujocoContact(const Surface& surface, double foot_mass_kg, double time_step_s);
 
 /// The lowest and the highest samples of a course's patch: a heightfield's elevations are
 /// given between them.

@@ -59,6 +59,29 @@ TEST(CrossEngine, TheP2GaitsAgreeAndAFastTinyStepGaitIsFlagged) {
       << "bullet " << a.bullet.speed_m_per_min << ", mujoco " << a.mujoco.speed_m_per_min;
 }
 
+// A hard, lightly damped floor (10^6 N/m, 10^3 N s/m): its spring is stiffer than MuJoCo's
+// 4 ms step resolves, and before MuJoCo's contact was damped to remove at most half its
+// penetration a step, the soft contact chattered and the feet crept back (here 0.71 m/min
+// against Bullet's 4.40). Now they are within 10 %.
+TEST(CrossEngine, AHardLightlyDampedFloorWalksAlikeInBothEngines) {
+  if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
+    GTEST_SKIP() << "no MuJoCo in this build";
+  const RobotRevision robot = resolveRobotRevision("dyret-2018");
+  EvaluationEnvironment environment = labCarpet();
+  robot.applyTo(environment.sim);
+  environment.surface.name = "hard-floor";
+  environment.surface.friction = 0.2;
+  environment.surface.contact_stiffness_n_per_m = 1.0e6;
+  environment.surface.contact_damping_n_s_per_m = 1.0e3;
+  const Candidate p2 = preset("p2-base");
+  const EngineAgreement a = evaluateInBothEngines(
+      dyretModel(), robot.candidate(p2.gait, p2.morphology), *findProtocol("p3"), environment, 1);
+  ASSERT_EQ(a.bullet.status, EvaluationStatus::kOk);
+  ASSERT_EQ(a.mujoco.status, EvaluationStatus::kOk);
+  EXPECT_LT(a.disagreement, 0.15) << "bullet " << a.bullet.speed_m_per_min << ", mujoco "
+                                  << a.mujoco.speed_m_per_min;
+}
+
 // One engine's robot falls, the other's walks on: as far apart as two walks can be.
 TEST(CrossEngine, AFallInOneEngineOnlyIsTheWholeDisagreement) {
   if (!physicsEngineBuilt(PhysicsEngine::kMujoco)) GTEST_SKIP() << "no MuJoCo in this build";

@@ -8,6 +8,7 @@
 
 #include "engine/mujoco/mjcf_writer.h"
 #include "engine/sim/rigid_bodies.h"
+#include "engine/sim/surface.h"
 #include "tests/support/rest_pose.h"
 
 namespace dyret {
@@ -44,12 +45,37 @@ TEST(MujocoWorld, ContactParametersAreTheSurfacesSpringPerKilogramOverAFoot) {
   carpet.contact_stiffness_n_per_m = 3.0e4;
   carpet.contact_damping_n_s_per_m = 1.0e3;
   carpet.friction = 0.8;
-  const MujocoContact c = mujocoContact(carpet, 1.5);
+  const MujocoContact c = mujocoContact(carpet, 1.5, 1.0 / 250.0);
   EXPECT_EQ(c.friction, 0.8);
   // With a constant impedance d the contact is K / m scaled by (1 - d) / d.
   const double k_per_kg = c.stiffness_per_kg * c.impedance / (1.0 - c.impedance);
   EXPECT_NEAR(k_per_kg * 1.5, 3.0e4, 1e-6);
   EXPECT_NEAR(c.damping_per_kg * c.impedance / (1.0 - c.impedance) * 1.5, 1.0e3, 1e-9);
+}
+
+/// A spring stiffer than the step resolves is damped so that one step removes at most half of
+/// its penetration; the bundled surfaces are as they are at the default step.
+TEST(MujocoWorld, AContactStifferThanTheStepResolvesIsDampedToHalfItsPenetrationAStep) {
+  Surface hard;
+  hard.contact_stiffness_n_per_m = 1.0e6;
+  hard.contact_damping_n_s_per_m = 1.0e3;
+  const auto newtons = [](const MujocoContact& c, double per_kg) {
+    return per_kg * c.impedance / (1.0 - c.impedance) * 1.5;
+  };
+  const double dt = 1.0 / 250.0;
+  const MujocoContact c = mujocoContact(hard, 1.5, dt);
+  EXPECT_NEAR(newtons(c, c.stiffness_per_kg), 1.0e6, 1e-3);  // the spring is as asked
+  const double damping = newtons(c, c.damping_per_kg);
+  EXPECT_NEAR(damping, dt * 1.0e6, 1e-6);
+  EXPECT_NEAR(dt * 1.0e6 / (damping + dt * 1.0e6), 0.5, 1e-12);
+  // A step fine enough resolves it as asked.
+  const MujocoContact fine = mujocoContact(hard, 1.5, 1.0e-4);
+  EXPECT_NEAR(newtons(fine, fine.damping_per_kg), 1.0e3, 1e-9);
+  for (const Surface& s : surfacePresets()) {
+    const MujocoContact preset = mujocoContact(s, 1.5, SimConfig{}.time_step_s);
+    EXPECT_NEAR(newtons(preset, preset.damping_per_kg), s.contact_damping_n_s_per_m, 1e-6)
+        << s.name;
+  }
 }
 
 /// The heightfield's rows and columns are the ground's: each foot rests on the height the
