@@ -37,6 +37,8 @@ std::vector<PhysicsSetting> candidatePhysicsSettings() {
       {"servo torques, 1/300 s", 1.0 / 300.0, 10, 0.0, false, kTorque},
       // The cheapest step this table has: what a 2.5x gain would cost in fidelity.
       {"servo torques, 5 iterations, 1/200 s", 1.0 / 200.0, 5, 0.0, false, kTorque},
+      // The cheapest step at the step the walks converge at: what 1 % would cost in speed.
+      {"servo torques, 5 iterations, 1/500 s", 1.0 / 500.0, 5, 0.0, false, kTorque},
   };
 }
 
