@@ -162,9 +162,10 @@ MujocoContact mujocoContact(const Surface& surface, double foot_mass_kg, double 
   // spring of K (N/m) on a mass m is k = K (1 - d) / (d m).
   const double scale = (1.0 - c.impedance) / (c.impedance * foot_mass_kg);
   const double stiffness = surface.contact_stiffness_n_per_m;
-  // An implicit step of the spring removes dt K / (B + dt K) of the penetration. Past a half
-  // the soft contact chatters, so a stiffer spring gets the damping that holds it there; that
-  // damping shrinks with the step, and at a fine enough step the surface is as asked.
+  // An implicit step of the spring removes dt K / (B + dt K) of the penetration. At 0.8 (10^6
+  // N/m, 10^3 N s/m at 4 ms) the soft contact chatters; the bundled stiff surfaces, at 0.44, do
+  // not. So a stiffer spring gets the damping that holds it at a half; that damping shrinks with
+  // the step, and at a fine enough step the surface is as asked.
   const double damping = std::max(surface.contact_damping_n_s_per_m, time_step_s * stiffness);
   c.stiffness_per_kg = stiffness * scale;
   c.damping_per_kg = damping * scale;

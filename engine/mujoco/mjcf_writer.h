@@ -25,7 +25,7 @@ struct MujocoContact {
 /// removes no more than half of its penetration (damping >= step x stiffness): past that,
 /// MuJoCo's soft contact chatters and the feet creep. None of the bundled surfaces reaches it at
 /// the default step; a 10^6 N/m, 10^3 N s/m one did (the P2 base gait walked 0.99 m/min at 4 ms,
-/// 4.0 at 0.5 ms; Bullet 4.38 at both).
+/// 4.05 at 0.5 ms; Bullet 4.38 at both).
 /// @param foot_mass_kg the mass over one foot: the robot's a quarter
 /// @param time_step_s the physics step
 MujocoContact mujocoContact(const Surface& surface, double foot_mass_kg, double time_step_s);

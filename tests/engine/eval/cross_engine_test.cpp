@@ -62,7 +62,7 @@ TEST(CrossEngine, TheP2GaitsAgreeAndAFastTinyStepGaitIsFlagged) {
 // A hard, lightly damped floor (10^6 N/m, 10^3 N s/m): its spring is stiffer than MuJoCo's
 // 4 ms step resolves, and before MuJoCo's contact was damped to remove at most half its
 // penetration a step, the soft contact chattered and the feet crept back (here 0.71 m/min
-// against Bullet's 4.40). Now they are within 10 %.
+// against Bullet's 4.40). Now they are 9.4 % apart.
 TEST(CrossEngine, AHardLightlyDampedFloorWalksAlikeInBothEngines) {
   if (!physicsEngineBuilt(PhysicsEngine::kMujoco))
     GTEST_SKIP() << "no MuJoCo in this build";
