@@ -33,7 +33,6 @@ Simulation::Simulation(const RobotModel& model, const Candidate& candidate, cons
                        const SimConfig& config, std::uint64_t seed)
     : model_(model), candidate_(candidate), surface_(surface), config_(config), seed_(seed) {
   config_ = withExtensionJoints(config_);
-  ticks_ = ControlTicks(config_.control_rate_hz, config_.time_step_s);
   build(nullptr);
 }
 
@@ -69,6 +68,7 @@ void Simulation::build(const Eigen::Isometry3d* keep_pose) {
     world_ = makePhysicsWorld(model_, measured_, surface_, seed_, config_, base, angles_);
   }
   world_->setJointTargets(angles_);
+  ticks_ = ControlTicks(config_.control_rate_hz, config_.time_step_s);  // its clock starts at 0
   sensors_ = std::make_unique<SensorSuite>(config_, seed_);
   phase_ = 0.0;
   adjuster_.reset();

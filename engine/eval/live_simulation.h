@@ -82,7 +82,7 @@ class Simulation {
   bool paused_{false};
   double speed_factor_{1.0};
   double pending_s_{0.0};
-  ControlTicks ticks_{50.0, 0.004};  ///< set from the config in the constructor
+  ControlTicks ticks_{config_.control_rate_hz, config_.time_step_s};  ///< restarted with each world
   struct WindowSample {
     double time_s;
     Eigen::Vector3d position_m;

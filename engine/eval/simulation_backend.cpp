@@ -31,7 +31,8 @@ SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& c
       observer_(observer),
       sensors_(config_, noise_seed),
       noise_(environment.noise),
-      noise_rng_(noise_seed ^ 0xd1b54a32d192ed03ULL) {
+      noise_rng_(noise_seed ^ 0xd1b54a32d192ed03ULL),
+      ticks_(config_.control_rate_hz, config_.time_step_s) {
   solveRobotIk(model, candidate.morphology, ProtocolRunner::restFeet(candidate), start_angles_);
   // Standing on the ground, clear of the roughest bumps.
   double roughness_rms_m = environment.surface.roughness_rms_m;
@@ -75,7 +76,6 @@ SimulationBackend::SimulationBackend(const RobotModel& model, const Candidate& c
   if (environment.sense_terrain) {
     terrain_.emplace(noise_seed ^ 0x8cb92ba72f3d8dd7ULL);  // the depth noise's own stream
   }
-  ticks_ = ControlTicks(config_.control_rate_hz, config_.time_step_s);
   sensors_.setRecording(true);  // cleared at every read()
 }
 

@@ -56,7 +56,7 @@ class SimulationBackend : public RobotBackend {
   std::vector<TiltSample> tilt_;
   EvaluationNoise noise_;
   std::mt19937_64 noise_rng_;  ///< the evaluation noise's own stream
-  ControlTicks ticks_{50.0, 0.004};  ///< set from the config in the constructor
+  ControlTicks ticks_;
   std::int64_t steps_{0};
   std::int64_t solver_iterations_{0};
   bool fallen_{false};

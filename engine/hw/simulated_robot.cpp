@@ -16,7 +16,6 @@ SimulatedRobot::SimulatedRobot(const RobotModel& model, const Surface& surface, 
   config_ = withExtensionJoints(config_);
   config_.voltage_v = voltage_v;
   config_.servos = servos;
-  ticks_ = ControlTicks(config_.control_rate_hz, config_.time_step_s);
   place({});
 }
 
@@ -48,6 +47,7 @@ void SimulatedRobot::place(const std::array<LegAngles, 4>& angles) {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = standingBaseHeightM(model_, current, angles, 0.002);
   world_ = makePhysicsWorld(model_, current, surface_, 1, config_, base, angles);
+  ticks_ = ControlTicks(config_.control_rate_hz, config_.time_step_s);  // its clock starts at 0
   world_->setExtensionTargets(goal_lengths_);
   world_->setTorqueEnabled(torque_on_);
   for (int l = 0; l < 4; ++l) {

@@ -54,7 +54,7 @@ class SimulatedRobot : public RobotBackend {
   Morphology goal_lengths_;
   bool torque_on_{true};
   std::array<std::array<std::optional<ServoSettings>, 3>, 4> servo_settings_{};
-  ControlTicks ticks_{50.0, 0.004};  ///< set from the config in the constructor
+  ControlTicks ticks_{config_.control_rate_hz, config_.time_step_s};  ///< restarted with each world
 };
 
 }  // namespace dyret::hw

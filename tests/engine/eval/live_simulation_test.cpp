@@ -46,6 +46,25 @@ TEST(Simulation, PauseStepSpeedAndReset) {
   EXPECT_DOUBLE_EQ(sim.timeS(), 0.0);
 }
 
+// At 30 Hz on 4 ms steps the ticks last 8, 9, 8 ... steps from the world's start; a world built
+// anew (reset, another surface) starts that count again, as a fresh simulation does.
+TEST(Simulation, AWorldBuiltAnewStartsTheControlTicksAgain) {
+  SimConfig config;
+  config.control_rate_hz = 30.0;
+  config.time_step_s = 0.004;
+  Simulation sim(dyretModel(), Candidate{}, *findSurfacePreset("lab-carpet"), config);
+  sim.stepTick();
+  EXPECT_NEAR(sim.timeS(), 8 * 0.004, 1e-9);
+  sim.reset();
+  sim.stepTick();
+  EXPECT_NEAR(sim.timeS(), 8 * 0.004, 1e-9);
+  sim.stepTick();
+  EXPECT_NEAR(sim.timeS(), 17 * 0.004, 1e-9);
+  sim.setSurface(*findSurfacePreset("concrete"));
+  sim.stepTick();
+  EXPECT_NEAR(sim.timeS(), 8 * 0.004, 1e-9);
+}
+
 TEST(Simulation, LegLengthsMoveAtAboutOneMillimetrePerSecond) {
   Simulation sim(dyretModel(), Candidate{}, *findSurfacePreset("lab-carpet"));
   sim.setWalking(false);
