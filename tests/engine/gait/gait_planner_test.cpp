@@ -3,19 +3,15 @@
 #include <gtest/gtest.h>
 
 #include "engine/gait/wag.h"
+#include "tests/support/gait_fixtures.h"
 
 namespace dyret {
 namespace {
 
-HighLevelGait withoutWag() {
-  HighLevelGait gait;
-  gait.wag_amplitude_x_mm = 0;
-  gait.wag_amplitude_y_mm = 0;
-  return gait;
-}
+using test::gaitWithoutWag;
 
 TEST(GaitPlanner, SpreadsAndMirrorsTheFeet) {
-  const GaitPlanner planner(withoutWag(), Morphology{});
+  const GaitPlanner planner(gaitWithoutWag(), Morphology{});
   // FL at leg phase 0 sits on the front ground point, 80 mm outwards.
   const Eigen::Vector3d fl = planner.footTarget(Leg::kFrontLeft, 0.0);
   EXPECT_NEAR(fl.x(), -80.0, 1e-9);
@@ -65,7 +61,7 @@ TEST(GaitPlanner, OneFootInTheAirAtATime) {
 TEST(GaitPlanner, WagIsAddedToEveryFoot) {
   const HighLevelGait gait;  // base gait, Ax 15, Ay 10
   const GaitPlanner with(gait, Morphology{});
-  const GaitPlanner without(withoutWag(), Morphology{});
+  const GaitPlanner without(gaitWithoutWag(), Morphology{});
   for (double t : {0.0, 0.13, 0.5, 0.77}) {
     const Eigen::Vector2d wag = wagOffset(wagParams(gait), t);
     for (Leg leg : kAllLegs) {
@@ -78,8 +74,8 @@ TEST(GaitPlanner, WagIsAddedToEveryFoot) {
 }
 
 TEST(GaitPlanner, StanceFeetMoveBackwardsForwardAndForwardsInReverse) {
-  const GaitPlanner forward(withoutWag(), Morphology{});
-  const GaitPlanner reverse(withoutWag(), Morphology{}, {}, WalkDirection::kReverse);
+  const GaitPlanner forward(gaitWithoutWag(), Morphology{});
+  const GaitPlanner reverse(gaitWithoutWag(), Morphology{}, {}, WalkDirection::kReverse);
   for (Leg leg : kAllLegs) {
     for (const GaitPlanner* p : {&forward, &reverse}) {
       // A phase early in this leg's stance.
